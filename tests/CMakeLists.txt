@@ -1,0 +1,62 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Helpers every test binary shares (paths to the real models, temp folders).
+add_library(test_support STATIC support/test_support.cpp)
+target_include_directories(test_support PUBLIC support)
+target_compile_definitions(test_support PRIVATE
+  ARCHCOLLAGE_MODELS_DIR="${ARCHCOLLAGE_MODELS_DIR}"
+  ARCHCOLLAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  ARCHCOLLAGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+target_link_libraries(test_support PUBLIC GTest::gtest)
+
+# Labels: "unit" needs no Vulkan device (also run under the sanitizers),
+# "render" renders offscreen on any Vulkan device, "gui" needs an X display.
+function(archcollage_test_binary name label)
+  file(GLOB sources CONFIGURE_DEPENDS ${ARGN})
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE test_support GTest::gtest_main ${ARCHCOLLAGE_TEST_LIBS})
+  archcollage_warnings(${name})
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES LABELS ${label} TIMEOUT 600
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+set(ARCHCOLLAGE_TEST_LIBS tools)
+archcollage_test_binary(tools_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
+
+set(ARCHCOLLAGE_TEST_LIBS engine)
+archcollage_test_binary(engine_tests render ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
+
+set(ARCHCOLLAGE_TEST_LIBS app_core)
+archcollage_test_binary(app_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+archcollage_test_binary(cli_tests render ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(TARGET cli_tests)
+  target_compile_definitions(cli_tests PRIVATE ARCHCOLLAGE_EXE="$<TARGET_FILE:archcollage>")
+  add_dependencies(cli_tests archcollage)
+endif()
+
+set(ARCHCOLLAGE_TEST_LIBS engine)
+archcollage_test_binary(gui_tests gui ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+if(TARGET gui_tests)
+  target_compile_definitions(gui_tests PRIVATE ARCHCOLLAGE_EXE="$<TARGET_FILE:archcollage>")
+  add_dependencies(gui_tests archcollage)
+endif()
+
+if(ARCHCOLLAGE_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  if(BENCH_SOURCES)
+    add_executable(archcollage_bench ${BENCH_SOURCES} support/test_support.cpp)
+    target_include_directories(archcollage_bench PRIVATE support)
+    target_compile_definitions(archcollage_bench PRIVATE
+      ARCHCOLLAGE_MODELS_DIR="${ARCHCOLLAGE_MODELS_DIR}"
+      ARCHCOLLAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      ARCHCOLLAGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    target_link_libraries(archcollage_bench PRIVATE app_core benchmark::benchmark_main GTest::gtest)
+  endif()
+endif()

@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "tools/polygon_mesh.hpp"
+
+using tools::PolygonMesh;
+using tools::Vec3;
+
+namespace {
+
+// Unit cube as six quads, outward-facing (counter-clockwise seen from outside).
+PolygonMesh unit_cube() {
+  PolygonMesh m;
+  for (int i = 0; i < 8; ++i) m.add_vertex(Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+  m.add_face({0, 2, 3, 1});  // z = 0, normal -z
+  m.add_face({4, 5, 7, 6});  // z = 1, normal +z
+  m.add_face({0, 1, 5, 4});  // y = 0, normal -y
+  m.add_face({2, 6, 7, 3});  // y = 1, normal +y
+  m.add_face({0, 4, 6, 2});  // x = 0, normal -x
+  m.add_face({1, 3, 7, 5});  // x = 1, normal +x
+  return m;
+}
+
+}  // namespace
+
+TEST(PolygonMesh, KeepsQuadsAsQuads) {
+  const PolygonMesh m = unit_cube();
+  EXPECT_EQ(m.vertex_count(), 8u);
+  EXPECT_EQ(m.face_count(), 6u);
+  EXPECT_EQ(m.corner_count(), 24u);
+  EXPECT_EQ(m.triangle_count(), 12u);
+  for (PolygonMesh::Index f = 0; f < 6; ++f) EXPECT_EQ(m.valence(f), 4u);
+}
+
+TEST(PolygonMesh, NewellNormalsPointOutward) {
+  const PolygonMesh m = unit_cube();
+  const Vec3 expected[6] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {0, 1, 0}, {-1, 0, 0}, {1, 0, 0}};
+  for (PolygonMesh::Index f = 0; f < 6; ++f) {
+    const Vec3 n = m.face_normal(f);
+    EXPECT_NEAR(n.x, expected[f].x, 1e-15);
+    EXPECT_NEAR(n.y, expected[f].y, 1e-15);
+    EXPECT_NEAR(n.z, expected[f].z, 1e-15);
+    EXPECT_DOUBLE_EQ(m.face_area(f), 1.0);
+  }
+}
+
+TEST(PolygonMesh, NonConvexFaceAreaAndCentroid) {
+  // An L-shaped hexagon in the xy plane: 2x2 square minus its upper-right 1x1 quarter.
+  PolygonMesh m;
+  for (Vec3 p : {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0), Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(0, 2, 0)})
+    m.add_vertex(p);
+  m.add_face({0, 1, 2, 3, 4, 5});
+  EXPECT_DOUBLE_EQ(m.face_area(0), 3.0);
+  // Centroid of the L: (3 unit squares at (0.5,0.5), (1.5,0.5), (0.5,1.5)) -> (5/6, 5/6).
+  const Vec3 c = m.face_centroid(0);
+  EXPECT_NEAR(c.x, 5.0 / 6.0, 1e-15);
+  EXPECT_NEAR(c.y, 5.0 / 6.0, 1e-15);
+  EXPECT_EQ(m.triangle_count(), 4u);
+}
+
+TEST(PolygonMesh, BoundingBoxAndCentroid) {
+  const PolygonMesh m = unit_cube();
+  const tools::Aabb box = m.bounding_box();
+  EXPECT_EQ(box.min, Vec3(0.0));
+  EXPECT_EQ(box.max, Vec3(1.0));
+  EXPECT_EQ(m.vertex_centroid(), Vec3(0.5));
+  EXPECT_TRUE(PolygonMesh().bounding_box().empty());
+}
+
+TEST(PolygonMesh, RejectsBadFaces) {
+  PolygonMesh m;
+  m.add_vertex(Vec3(0));
+  m.add_vertex(Vec3(1, 0, 0));
+  EXPECT_THROW(m.add_face({0, 1}), std::invalid_argument);
+  EXPECT_THROW(m.add_face({0, 1, 2}), std::invalid_argument);
+  EXPECT_EQ(m.face_count(), 0u);
+}
+
+TEST(PolygonMesh, AppendRemapsVerticesAndMaterials) {
+  PolygonMesh a = unit_cube();
+  PolygonMesh b = unit_cube();
+  tools::Material brick;
+  brick.name = "brick";
+  const auto brick_index = b.add_material(brick);
+  b.set_face_material(0, brick_index);
+  a.append(b);
+  EXPECT_EQ(a.vertex_count(), 16u);
+  EXPECT_EQ(a.face_count(), 12u);
+  EXPECT_EQ(a.face(6)[0], 8u);
+  EXPECT_EQ(a.materials()[a.face_material(6)].name, "brick");
+  EXPECT_EQ(a.materials()[a.face_material(7)].name, "default");
+}
+
+TEST(PolygonMesh, DegenerateFaceHasZeroNormal) {
+  PolygonMesh m;
+  m.add_vertex(Vec3(0));
+  m.add_vertex(Vec3(1, 0, 0));
+  m.add_vertex(Vec3(2, 0, 0));
+  m.add_face({0, 1, 2});
+  EXPECT_EQ(m.face_normal(0), Vec3(0.0));
+  EXPECT_EQ(m.face_area(0), 0.0);
+}

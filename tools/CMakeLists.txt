@@ -1,0 +1,7 @@
+# tools: the geometry. No Vulkan, no UI, never includes engine/ or app/.
+# One algorithm per source file; the glob keeps parallel work from colliding here.
+file(GLOB TOOLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(tools ${TOOLS_SOURCES})
+target_include_directories(tools PUBLIC include)
+target_link_libraries(tools PUBLIC glm::glm PRIVATE assimp::assimp)
+archcollage_warnings(tools)

@@ -1,0 +1,170 @@
+#include "tools/polygon_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+namespace tools {
+
+void Aabb::extend(const Vec3& p) {
+  min = glm::min(min, p);
+  max = glm::max(max, p);
+}
+
+void Aabb::extend(const Aabb& b) {
+  if (b.empty()) return;
+  extend(b.min);
+  extend(b.max);
+}
+
+double Aabb::diagonal() const { return empty() ? 0.0 : glm::length(max - min); }
+
+PolygonMesh::Index PolygonMesh::add_vertex(const Vec3& p) {
+  positions_.push_back(p);
+  return static_cast<Index>(positions_.size() - 1);
+}
+
+PolygonMesh::Index PolygonMesh::add_face(std::span<const Index> vertices, Index material) {
+  if (vertices.size() < 3)
+    throw std::invalid_argument("a face needs at least 3 vertices, got " + std::to_string(vertices.size()));
+  for (Index v : vertices)
+    if (v >= positions_.size())
+      throw std::invalid_argument("face vertex index " + std::to_string(v) + " is out of range (mesh has " +
+                                  std::to_string(positions_.size()) + " vertices)");
+  if (material >= materials_.size())
+    throw std::invalid_argument("face material index " + std::to_string(material) + " is out of range");
+  corner_vertex_.insert(corner_vertex_.end(), vertices.begin(), vertices.end());
+  face_start_.push_back(static_cast<Index>(corner_vertex_.size()));
+  face_material_.push_back(material);
+  if (!corner_uv_.empty()) corner_uv_.resize(corner_vertex_.size(), Vec2(0.0));
+  normals_valid_ = false;
+  return static_cast<Index>(face_material_.size() - 1);
+}
+
+void PolygonMesh::append(const PolygonMesh& other) {
+  const Index vertex_offset = static_cast<Index>(positions_.size());
+  std::vector<Index> material_map(other.materials_.size());
+  for (std::size_t m = 0; m < other.materials_.size(); ++m) material_map[m] = add_material(other.materials_[m]);
+
+  const bool keep_uvs = has_uvs() || other.has_uvs();
+  if (keep_uvs && corner_uv_.empty()) corner_uv_.assign(corner_vertex_.size(), Vec2(0.0));
+
+  positions_.insert(positions_.end(), other.positions_.begin(), other.positions_.end());
+  const Index corner_offset = static_cast<Index>(corner_vertex_.size());
+  for (Index c : other.corner_vertex_) corner_vertex_.push_back(c + vertex_offset);
+  for (std::size_t f = 1; f < other.face_start_.size(); ++f) face_start_.push_back(other.face_start_[f] + corner_offset);
+  for (Index m : other.face_material_) face_material_.push_back(material_map[m]);
+  if (keep_uvs) {
+    if (other.has_uvs())
+      corner_uv_.insert(corner_uv_.end(), other.corner_uv_.begin(), other.corner_uv_.end());
+    else
+      corner_uv_.resize(corner_vertex_.size(), Vec2(0.0));
+  }
+  normals_valid_ = false;
+}
+
+void PolygonMesh::clear() { *this = PolygonMesh(); }
+
+void PolygonMesh::reserve(std::size_t vertices, std::size_t faces, std::size_t corners) {
+  positions_.reserve(vertices);
+  face_start_.reserve(faces + 1);
+  face_material_.reserve(faces);
+  corner_vertex_.reserve(corners);
+}
+
+std::size_t PolygonMesh::triangle_count() const { return corner_vertex_.size() - 2 * face_count(); }
+
+PolygonMesh::Index PolygonMesh::add_material(const Material& m) {
+  for (std::size_t i = 0; i < materials_.size(); ++i)
+    if (materials_[i].name == m.name && materials_[i].texture_path == m.texture_path &&
+        materials_[i].base_color == m.base_color)
+      return static_cast<Index>(i);
+  materials_.push_back(m);
+  return static_cast<Index>(materials_.size() - 1);
+}
+
+void PolygonMesh::set_corner_uvs(std::vector<Vec2> uvs) {
+  if (!uvs.empty() && uvs.size() != corner_vertex_.size())
+    throw std::invalid_argument("corner uv count " + std::to_string(uvs.size()) + " does not match corner count " +
+                                std::to_string(corner_vertex_.size()));
+  corner_uv_ = std::move(uvs);
+}
+
+Vec3 newell_vector(const PolygonMesh& mesh, PolygonMesh::Index face) {
+  const auto verts = mesh.face(face);
+  Vec3 n(0.0);
+  // Summing about the first vertex keeps the products small for faces far
+  // from the origin (building models in metres at survey coordinates).
+  const Vec3 origin = mesh.position(verts[0]);
+  for (std::size_t i = 0; i < verts.size(); ++i) {
+    const Vec3 a = mesh.position(verts[i]) - origin;
+    const Vec3 b = mesh.position(verts[(i + 1) % verts.size()]) - origin;
+    n += glm::cross(a, b);
+  }
+  return n;
+}
+
+const std::vector<Vec3>& PolygonMesh::face_normals() const {
+  if (!normals_valid_) {
+    face_normals_.resize(face_count());
+    for (Index f = 0; f < face_count(); ++f) {
+      const Vec3 n = newell_vector(*this, f);
+      const double len = glm::length(n);
+      face_normals_[f] = len > 0.0 && std::isfinite(len) ? n / len : Vec3(0.0);
+    }
+    normals_valid_ = true;
+  }
+  return face_normals_;
+}
+
+void PolygonMesh::set_face_normals(std::vector<Vec3> normals) {
+  if (normals.size() != face_count())
+    throw std::invalid_argument("face normal count " + std::to_string(normals.size()) + " does not match face count " +
+                                std::to_string(face_count()));
+  face_normals_ = std::move(normals);
+  normals_valid_ = true;
+}
+
+Aabb PolygonMesh::bounding_box() const {
+  Aabb box;
+  for (const Vec3& p : positions_) box.extend(p);
+  return box;
+}
+
+Vec3 PolygonMesh::vertex_centroid() const {
+  if (positions_.empty()) return Vec3(0.0);
+  Vec3 sum(0.0);
+  for (const Vec3& p : positions_) sum += p;
+  return sum / static_cast<double>(positions_.size());
+}
+
+double PolygonMesh::face_area(Index f) const { return 0.5 * glm::length(newell_vector(*this, f)); }
+
+Vec3 PolygonMesh::face_centroid(Index f) const {
+  const auto verts = face(f);
+  const Vec3 n = newell_vector(*this, f);
+  const Vec3 origin = position(verts[0]);
+  Vec3 weighted(0.0);
+  double total = 0.0;
+  // Fan from the first vertex with areas signed along the face normal, so
+  // non-convex faces weigh their reflex parts correctly.
+  for (std::size_t i = 1; i + 1 < verts.size(); ++i) {
+    const Vec3 a = position(verts[i]) - origin;
+    const Vec3 b = position(verts[i + 1]) - origin;
+    const double w = glm::dot(glm::cross(a, b), n);
+    weighted += w * (a + b) / 3.0;
+    total += w;
+  }
+  if (total == 0.0 || !std::isfinite(total)) {
+    Vec3 mean(0.0);
+    for (Index v : verts) mean += position(v);
+    return mean / static_cast<double>(verts.size());
+  }
+  return origin + weighted / total;
+}
+
+}  // namespace tools
