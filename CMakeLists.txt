@@ -42,6 +42,7 @@ set(ARCHCOLLAGE_MODELS_DIR "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH "Fo
 add_subdirectory(shaders)
 add_subdirectory(tools)
 add_subdirectory(engine)
+add_subdirectory(content)
 add_subdirectory(app)
 
 if(ARCHCOLLAGE_TESTS)

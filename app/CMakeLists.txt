@@ -3,7 +3,7 @@ file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER APP_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(app_core ${APP_SOURCES})
 target_include_directories(app_core PUBLIC src)
-target_link_libraries(app_core PUBLIC engine tools nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_link_libraries(app_core PUBLIC engine tools content nlohmann_json::nlohmann_json SQLite::SQLite3)
 archcollage_warnings(app_core)
 
 add_executable(archcollage src/main.cpp)

@@ -29,6 +29,9 @@ endfunction()
 set(ARCHCOLLAGE_TEST_LIBS tools)
 archcollage_test_binary(tools_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
 
+set(ARCHCOLLAGE_TEST_LIBS content)
+archcollage_test_binary(content_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/content/*.cpp)
+
 set(ARCHCOLLAGE_TEST_LIBS engine)
 archcollage_test_binary(engine_tests render ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
 
