@@ -1,0 +1,299 @@
+#include "component_library.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+#include <system_error>
+
+#include "tools/mesh_blob.hpp"
+
+namespace app {
+
+namespace {
+
+constexpr int kSchemaVersion = 1;
+
+const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS source_models (
+  id          INTEGER PRIMARY KEY,
+  name        TEXT NOT NULL,
+  source      TEXT NOT NULL,
+  attribution TEXT NOT NULL DEFAULT '',
+  mesh        BLOB NOT NULL,
+  added_at    TEXT NOT NULL DEFAULT (datetime('now'))
+);
+CREATE TABLE IF NOT EXISTS components (
+  id              INTEGER PRIMARY KEY,
+  model_id        INTEGER NOT NULL REFERENCES source_models(id) ON DELETE CASCADE,
+  name            TEXT NOT NULL,
+  label           TEXT NOT NULL CHECK (label IN ('top', 'central', 'bottom', 'side')),
+  suggested_label TEXT NOT NULL,
+  placement       TEXT NOT NULL,
+  vertex_count    INTEGER NOT NULL,
+  face_count      INTEGER NOT NULL,
+  triangle_count  INTEGER NOT NULL,
+  normal_count    INTEGER NOT NULL,
+  region_count    INTEGER NOT NULL,
+  mesh            BLOB NOT NULL,
+  mesh_hash       TEXT NOT NULL,
+  metadata        TEXT NOT NULL,
+  thumbnail       BLOB
+);
+CREATE INDEX IF NOT EXISTS components_by_label ON components(label);
+CREATE INDEX IF NOT EXISTS components_by_model ON components(model_id);
+CREATE TABLE IF NOT EXISTS textures (
+  id       INTEGER PRIMARY KEY,
+  model_id INTEGER NOT NULL REFERENCES source_models(id) ON DELETE CASCADE,
+  name     TEXT NOT NULL,
+  data     BLOB NOT NULL
+);
+)sql";
+
+const char* kSummaryColumns =
+    "c.id, c.model_id, m.name, c.name, c.label, c.suggested_label, c.vertex_count, c.face_count, "
+    "c.triangle_count, c.normal_count, c.region_count, c.mesh_hash, c.thumbnail IS NOT NULL";
+
+ComponentSummary read_summary(const Statement& s) {
+  ComponentSummary c;
+  c.id = s.column_int(0);
+  c.model_id = s.column_int(1);
+  c.model_name = s.column_text(2);
+  c.name = s.column_text(3);
+  c.label = s.column_text(4);
+  c.suggested_label = s.column_text(5);
+  c.vertices = s.column_int(6);
+  c.faces = s.column_int(7);
+  c.triangles = s.column_int(8);
+  c.normals = s.column_int(9);
+  c.regions = s.column_int(10);
+  c.mesh_hash = s.column_text(11);
+  c.has_thumbnail = s.column_int(12) != 0;
+  return c;
+}
+
+[[noreturn]] void no_component(std::int64_t id) {
+  throw std::out_of_range("no component with id " + std::to_string(id) + " in the library");
+}
+
+std::filesystem::path prepare_parent(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  return path;
+}
+
+}  // namespace
+
+void check_label(const std::string& label) {
+  const auto& all = component_labels();
+  if (std::find(all.begin(), all.end(), label) == all.end())
+    throw std::invalid_argument("'" + label + "' is not a component label (use top, central, bottom or side)");
+}
+
+ComponentLibrary::ComponentLibrary(const std::filesystem::path& path) : db_(prepare_parent(path), true) {
+  auto version = db_.prepare("PRAGMA user_version");
+  version.step();
+  const auto v = version.column_int(0);
+  if (v > kSchemaVersion)
+    throw DatabaseError(path.string() + ": the library was written by a newer archcollage (schema " +
+                        std::to_string(v) + ", this build knows " + std::to_string(kSchemaVersion) + ")");
+  if (v < kSchemaVersion) {
+    Transaction t(db_);
+    db_.exec(kSchema);
+    db_.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion));
+    t.commit();
+  }
+}
+
+std::int64_t ComponentLibrary::add(const NewSourceModel& model) {
+  for (const NewComponent& c : model.components) {
+    check_label(c.label);
+    check_label(c.suggested_label);
+  }
+  Transaction t(db_);
+  db_.prepare("INSERT INTO source_models(name, source, attribution, mesh) VALUES (?, ?, ?, ?)")
+      .bind(1, model.name)
+      .bind(2, model.source)
+      .bind(3, model.attribution)
+      .bind(4, tools::encode_mesh_blob(model.mesh))
+      .run();
+  const std::int64_t model_id = db_.last_insert_id();
+
+  auto insert = db_.prepare(
+      "INSERT INTO components(model_id, name, label, suggested_label, placement, vertex_count, face_count, "
+      "triangle_count, normal_count, region_count, mesh, mesh_hash, metadata, thumbnail) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  for (const NewComponent& c : model.components) {
+    const auto blob = tools::encode_mesh_blob(c.mesh);
+    const auto count = [&](const char* key) -> std::int64_t {
+      return c.metadata.contains(key) ? c.metadata[key].size() : 0;
+    };
+    insert.bind(1, model_id)
+        .bind(2, c.name)
+        .bind(3, c.label)
+        .bind(4, c.suggested_label)
+        .bind(5, c.placement.dump())
+        .bind(6, std::int64_t(c.mesh.vertex_count()))
+        .bind(7, std::int64_t(c.mesh.face_count()))
+        .bind(8, std::int64_t(c.mesh.triangle_count()))
+        .bind(9, count("normals"))
+        .bind(10, count("regions"))
+        .bind(11, blob)
+        .bind(12, tools::content_hash(blob))
+        .bind(13, c.metadata.dump());
+    if (c.thumbnail_png.empty())
+      insert.bind_null(14);
+    else
+      insert.bind(14, c.thumbnail_png);
+    insert.run();
+    insert.reset();
+  }
+  auto texture = db_.prepare("INSERT INTO textures(model_id, name, data) VALUES (?, ?, ?)");
+  for (const NewTexture& tex : model.textures) {
+    texture.bind(1, model_id).bind(2, tex.name).bind(3, tex.data).run();
+    texture.reset();
+  }
+  t.commit();
+  return model_id;
+}
+
+std::vector<ComponentSummary> ComponentLibrary::list(const std::optional<std::string>& label) {
+  if (label) check_label(*label);
+  auto s = db_.prepare(std::string("SELECT ") + kSummaryColumns +
+                       " FROM components c JOIN source_models m ON m.id = c.model_id" +
+                       (label ? " WHERE c.label = ?" : "") + " ORDER BY c.id");
+  if (label) s.bind(1, *label);
+  std::vector<ComponentSummary> out;
+  while (s.step()) out.push_back(read_summary(s));
+  return out;
+}
+
+std::vector<ModelSummary> ComponentLibrary::models() {
+  auto s = db_.prepare(
+      "SELECT m.id, m.name, m.source, m.attribution, (SELECT count(*) FROM components c WHERE c.model_id = m.id) "
+      "FROM source_models m ORDER BY m.id");
+  std::vector<ModelSummary> out;
+  while (s.step()) out.push_back({s.column_int(0), s.column_text(1), s.column_text(2), s.column_text(3), s.column_int(4)});
+  return out;
+}
+
+ComponentSummary ComponentLibrary::summary(std::int64_t id) {
+  auto s = db_.prepare(std::string("SELECT ") + kSummaryColumns +
+                       " FROM components c JOIN source_models m ON m.id = c.model_id WHERE c.id = ?");
+  s.bind(1, id);
+  if (!s.step()) no_component(id);
+  return read_summary(s);
+}
+
+tools::PolygonMesh ComponentLibrary::mesh(std::int64_t id) {
+  auto s = db_.prepare("SELECT mesh FROM components WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) no_component(id);
+  try {
+    return tools::decode_mesh_blob(s.column_blob(0));
+  } catch (const tools::MeshBlobError& e) {
+    throw DatabaseError(path().string() + ": component " + std::to_string(id) + ": " + e.what());
+  }
+}
+
+nlohmann::json ComponentLibrary::placement(std::int64_t id) {
+  auto s = db_.prepare("SELECT placement FROM components WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) no_component(id);
+  return nlohmann::json::parse(s.column_text(0), nullptr, false);
+}
+
+nlohmann::json ComponentLibrary::metadata(std::int64_t id) {
+  auto s = db_.prepare("SELECT metadata FROM components WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) no_component(id);
+  return nlohmann::json::parse(s.column_text(0), nullptr, false);
+}
+
+std::vector<std::uint8_t> ComponentLibrary::thumbnail(std::int64_t id) {
+  auto s = db_.prepare("SELECT thumbnail FROM components WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) no_component(id);
+  return s.column_blob(0);
+}
+
+tools::PolygonMesh ComponentLibrary::source_mesh(std::int64_t model_id) {
+  auto s = db_.prepare("SELECT mesh FROM source_models WHERE id = ?");
+  s.bind(1, model_id);
+  if (!s.step()) throw std::out_of_range("no source model with id " + std::to_string(model_id) + " in the library");
+  try {
+    return tools::decode_mesh_blob(s.column_blob(0));
+  } catch (const tools::MeshBlobError& e) {
+    throw DatabaseError(path().string() + ": source model " + std::to_string(model_id) + ": " + e.what());
+  }
+}
+
+std::vector<NewTexture> ComponentLibrary::textures(std::int64_t model_id) {
+  auto s = db_.prepare("SELECT name, data FROM textures WHERE model_id = ? ORDER BY id");
+  s.bind(1, model_id);
+  std::vector<NewTexture> out;
+  while (s.step()) out.push_back({s.column_text(0), s.column_blob(1)});
+  return out;
+}
+
+void ComponentLibrary::set_label(std::int64_t id, const std::string& label) {
+  check_label(label);
+  Transaction t(db_);
+  db_.prepare("UPDATE components SET label = ? WHERE id = ?").bind(1, label).bind(2, id).run();
+  if (db_.changes() == 0) no_component(id);
+  t.commit();
+}
+
+void ComponentLibrary::remove_component(std::int64_t id) {
+  Transaction t(db_);
+  db_.prepare("DELETE FROM components WHERE id = ?").bind(1, id).run();
+  if (db_.changes() == 0) no_component(id);
+  t.commit();
+}
+
+void ComponentLibrary::remove_model(std::int64_t model_id) {
+  Transaction t(db_);
+  db_.prepare("DELETE FROM source_models WHERE id = ?").bind(1, model_id).run();
+  if (db_.changes() == 0) throw std::out_of_range("no source model with id " + std::to_string(model_id));
+  t.commit();
+}
+
+std::filesystem::path default_library_path() {
+  if (const char* p = std::getenv("ARCHCOLLAGE_LIBRARY"); p && *p) return p;
+  if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x)
+    return std::filesystem::path(x) / "archcollage" / "library.sqlite";
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return std::filesystem::path(h) / ".local" / "share" / "archcollage" / "library.sqlite";
+  return "archcollage-library.sqlite";
+}
+
+std::filesystem::path builtin_library_path() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  for (const auto& candidate : {exe.parent_path() / "builtin-library.sqlite",
+                                exe.parent_path() / ".." / "share" / "archcollage" / "builtin-library.sqlite"})
+    if (std::filesystem::is_regular_file(candidate, ec)) return candidate;
+  return {};
+}
+
+ComponentLibrary open_library(const std::optional<std::filesystem::path>& path) {
+  if (path) return ComponentLibrary(*path);
+  const auto target = default_library_path();
+  std::error_code ec;
+  if (!std::filesystem::exists(target, ec)) {
+    if (const auto builtin = builtin_library_path(); !builtin.empty()) {
+      // Copy to a temporary name and rename, so a half-copied file never
+      // poses as the user's library.
+      std::filesystem::create_directories(target.parent_path(), ec);
+      const auto tmp = target.string() + ".tmp" + std::to_string(::getpid());
+      if (std::filesystem::copy_file(builtin, tmp, std::filesystem::copy_options::overwrite_existing, ec))
+        std::filesystem::rename(tmp, target, ec);
+      if (ec) std::filesystem::remove(tmp, ec);
+    }
+  }
+  return ComponentLibrary(target);
+}
+
+}  // namespace app
