@@ -1,0 +1,272 @@
+#include "tools/ray_cast.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+namespace tools {
+
+namespace {
+
+constexpr int kBins = 16;
+constexpr std::uint32_t kMaxLeafFaces = 8;
+// Cost of visiting a node relative to intersecting one face, for the SAH.
+constexpr double kTraversalCost = 1.0;
+
+double half_area(const Aabb& b) {
+  if (b.empty()) return 0.0;
+  const Vec3 e = b.max - b.min;
+  return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+
+// Ray parameter interval inside the box, clipped to [t0, t1]. IEEE infinities
+// from a zero direction component make the slab test work without branches.
+bool hits_box(const Aabb& b, const Vec3& origin, const Vec3& inv_dir, double t0, double t1) {
+  for (int a = 0; a < 3; ++a) {
+    double near = (b.min[a] - origin[a]) * inv_dir[a];
+    double far = (b.max[a] - origin[a]) * inv_dir[a];
+    if (near > far) std::swap(near, far);
+    // A NaN (0 * inf: origin on the slab with a zero direction) must not cull.
+    if (near > t0) t0 = near;
+    if (far < t1) t1 = far;
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+double box_entry(const Aabb& b, const Vec3& origin, const Vec3& inv_dir, double t0, double t1) {
+  for (int a = 0; a < 3; ++a) {
+    double near = (b.min[a] - origin[a]) * inv_dir[a];
+    double far = (b.max[a] - origin[a]) * inv_dir[a];
+    if (near > far) std::swap(near, far);
+    if (near > t0) t0 = near;
+    if (far < t1) t1 = far;
+    if (t0 > t1) return std::numeric_limits<double>::infinity();
+  }
+  return t0;
+}
+
+}  // namespace
+
+FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
+  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+    const Vec3& p = mesh.position(v);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw std::invalid_argument("cannot build a ray-cast BVH: vertex " + std::to_string(v) +
+                                  " has a NaN or infinite coordinate");
+  }
+  const std::size_t n = mesh.face_count();
+  if (n == 0) return;
+  if (n >= std::numeric_limits<std::uint32_t>::max() / 2)
+    throw std::invalid_argument("cannot build a ray-cast BVH over " + std::to_string(n) + " faces (too many)");
+  // Fill the normal cache now, so that later const queries only read it.
+  (void)mesh.face_normals();
+
+  std::vector<Aabb> boxes(n);
+  std::vector<Vec3> centers(n);
+  for (Index f = 0; f < n; ++f) {
+    for (Index v : mesh.face(f)) boxes[f].extend(mesh.position(v));
+    centers[f] = boxes[f].center();
+  }
+  face_order_.resize(n);
+  std::iota(face_order_.begin(), face_order_.end(), Index(0));
+  nodes_.reserve(n);
+  nodes_.push_back({});
+
+  struct Task {
+    std::uint32_t node, begin, end;
+    int depth;
+  };
+  std::vector<Task> stack{{0, 0, static_cast<std::uint32_t>(n), 1}};
+  while (!stack.empty()) {
+    const Task task = stack.back();
+    stack.pop_back();
+    depth_ = std::max(depth_, task.depth);
+    Aabb box, center_box;
+    for (std::uint32_t i = task.begin; i < task.end; ++i) {
+      box.extend(boxes[face_order_[i]]);
+      center_box.extend(centers[face_order_[i]]);
+    }
+    nodes_[task.node].box = box;
+    const std::uint32_t count = task.end - task.begin;
+    const Vec3 extent = center_box.size();
+    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+    auto make_leaf = [&] {
+      nodes_[task.node].first = task.begin;
+      nodes_[task.node].count = count;
+    };
+    if (count <= 2 || extent[axis] <= 0.0) {
+      make_leaf();
+      continue;
+    }
+
+    std::uint32_t mid = task.begin;
+    bool split = false;
+    if (task.depth < kMaxSahDepth) {
+      // Binned SAH along the widest axis of the face centres.
+      std::array<Aabb, kBins> bin_box;
+      std::array<std::uint32_t, kBins> bin_count{};
+      const double lo = center_box.min[axis];
+      const double scale = kBins / extent[axis] * (1.0 - 1e-12);
+      auto bin_of = [&](Index f) { return std::min(kBins - 1, static_cast<int>((centers[f][axis] - lo) * scale)); };
+      for (std::uint32_t i = task.begin; i < task.end; ++i) {
+        const int b = bin_of(face_order_[i]);
+        ++bin_count[b];
+        bin_box[b].extend(boxes[face_order_[i]]);
+      }
+      std::array<double, kBins> right_cost{};
+      Aabb acc;
+      std::uint32_t acc_count = 0;
+      for (int b = kBins - 1; b > 0; --b) {
+        acc.extend(bin_box[b]);
+        acc_count += bin_count[b];
+        right_cost[b] = half_area(acc) * acc_count;
+      }
+      acc = Aabb{};
+      acc_count = 0;
+      double best = std::numeric_limits<double>::infinity();
+      int best_bin = -1;
+      for (int b = 1; b < kBins; ++b) {
+        acc.extend(bin_box[b - 1]);
+        acc_count += bin_count[b - 1];
+        if (acc_count == 0 || acc_count == count) continue;
+        const double cost = half_area(acc) * acc_count + right_cost[b];
+        if (cost < best) {
+          best = cost;
+          best_bin = b;
+        }
+      }
+      const double leaf_cost = half_area(box) * count;
+      if (best_bin > 0 && count <= kMaxLeafFaces && leaf_cost <= kTraversalCost * half_area(box) + best) {
+        make_leaf();
+        continue;
+      }
+      if (best_bin > 0) {
+        mid = static_cast<std::uint32_t>(
+            std::partition(face_order_.begin() + task.begin, face_order_.begin() + task.end,
+                           [&](Index f) { return bin_of(f) < best_bin; }) -
+            face_order_.begin());
+        split = mid != task.begin && mid != task.end;
+      }
+    }
+    if (!split) {
+      // Median split: always halves, which bounds the depth.
+      mid = task.begin + count / 2;
+      std::nth_element(face_order_.begin() + task.begin, face_order_.begin() + mid, face_order_.begin() + task.end,
+                       [&](Index a, Index b) { return centers[a][axis] < centers[b][axis]; });
+    }
+    const auto left = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back({});
+    nodes_.push_back({});
+    nodes_[task.node].first = left;
+    nodes_[task.node].count = 0;
+    stack.push_back({left + 1, mid, task.end, task.depth + 1});
+    stack.push_back({left, task.begin, mid, task.depth + 1});
+  }
+}
+
+bool FaceBvh::intersect_face(Index f, const Vec3& origin, const Vec3& direction, double t_min, double t_max,
+                             bool both_sided, RayHit& hit) const {
+  const Vec3& normal = mesh_->face_normal(f);
+  const double facing = glm::dot(direction, normal);
+  if (normal == Vec3(0.0) || facing == 0.0) return false;
+  if (!both_sided && facing > 0.0) return false;
+  const auto verts = mesh_->face(f);
+  const Vec3& p0 = mesh_->position(verts[0]);
+  const Vec3 to_origin = origin - p0;
+  int winding = 0;
+  double t_hit = 0.0;
+  for (std::size_t i = 1; i + 1 < verts.size(); ++i) {
+    // Moller-Trumbore, accepting either orientation; edges are inclusive so
+    // that a ray through a shared edge or fan diagonal is not lost.
+    const Vec3 e1 = mesh_->position(verts[i]) - p0;
+    const Vec3 e2 = mesh_->position(verts[i + 1]) - p0;
+    const Vec3 pvec = glm::cross(direction, e2);
+    const double det = glm::dot(e1, pvec);
+    if (det == 0.0) continue;
+    const double inv_det = 1.0 / det;
+    const double u = glm::dot(to_origin, pvec) * inv_det;
+    if (u < 0.0 || u > 1.0) continue;
+    const Vec3 qvec = glm::cross(to_origin, e1);
+    const double v = glm::dot(direction, qvec) * inv_det;
+    if (v < 0.0 || u + v > 1.0) continue;
+    const double t = glm::dot(e2, qvec) * inv_det;
+    if (!(t >= t_min && t <= t_max)) continue;
+    if (verts.size() == 3) {
+      winding = 1;
+    } else {
+      winding += glm::dot(glm::cross(e1, e2), normal) >= 0.0 ? 1 : -1;
+    }
+    t_hit = t;
+  }
+  if (winding == 0) return false;
+  hit.face = f;
+  hit.t = t_hit;
+  hit.point = origin + t_hit * direction;
+  hit.front = facing < 0.0;
+  return true;
+}
+
+template <class OnHit>
+void FaceBvh::traverse(const Vec3& origin, const Vec3& direction, double t_min, double& t_max, bool both_sided,
+                       OnHit&& on_hit) const {
+  if (nodes_.empty() || !(t_min <= t_max)) return;
+  const Vec3 inv_dir = 1.0 / direction;
+  std::array<std::uint32_t, kMaxDepth + 2> stack;
+  std::size_t top = 0;
+  if (!hits_box(nodes_[0].box, origin, inv_dir, t_min, t_max)) return;
+  stack[top++] = 0;
+  RayHit hit;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (node.count > 0) {
+      for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
+        if (intersect_face(face_order_[i], origin, direction, t_min, t_max, both_sided, hit)) on_hit(hit);
+      continue;
+    }
+    // Visit the nearer child first so that nearest-hit queries shrink t_max early.
+    const double t_left = box_entry(nodes_[node.first].box, origin, inv_dir, t_min, t_max);
+    const double t_right = box_entry(nodes_[node.first + 1].box, origin, inv_dir, t_min, t_max);
+    const bool left_first = t_left <= t_right;
+    const double t_near = left_first ? t_left : t_right, t_far = left_first ? t_right : t_left;
+    const std::uint32_t near_child = left_first ? node.first : node.first + 1;
+    if (t_far <= t_max) stack[top++] = near_child == node.first ? node.first + 1 : node.first;
+    if (t_near <= t_max) stack[top++] = near_child;
+  }
+}
+
+std::optional<RayHit> FaceBvh::cast(const Vec3& origin, const Vec3& direction, const RayCastOptions& options) const {
+  std::optional<RayHit> best;
+  double t_max = options.t_max;
+  traverse(origin, direction, options.t_min, t_max, options.both_sided, [&](const RayHit& hit) {
+    if (!best || hit.t < best->t) {
+      best = hit;
+      t_max = hit.t;
+    }
+  });
+  return best;
+}
+
+std::vector<RayHit> FaceBvh::cast_all(const Vec3& origin, const Vec3& direction, const RayCastOptions& options) const {
+  std::vector<RayHit> hits;
+  double t_max = options.t_max;
+  traverse(origin, direction, options.t_min, t_max, options.both_sided,
+           [&](const RayHit& hit) { hits.push_back(hit); });
+  std::sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) { return a.t < b.t || (a.t == b.t && a.face < b.face); });
+  return hits;
+}
+
+std::vector<RayHit> FaceBvh::segment_hits(const Vec3& a, const Vec3& b, bool both_sided) const {
+  RayCastOptions options;
+  options.t_min = 0.0;
+  options.t_max = 1.0;
+  options.both_sided = both_sided;
+  return cast_all(a, b - a, options);
+}
+
+}  // namespace tools
