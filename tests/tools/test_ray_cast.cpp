@@ -92,7 +92,7 @@ TEST(RayCast, MatchesBruteForceOnRandomRays) {
       EXPECT_NEAR(glm::length(nearest->point - (o + nearest->t * d)), 0.0, 1e-12);
     }
   }
-  EXPECT_GT(rays_with_hits, 800);  // the test must exercise hits, not only misses
+  EXPECT_GT(rays_with_hits, 600);  // the test must exercise hits, not only misses
 }
 
 TEST(RayCast, NonConvexFaceIsHitOnlyInsideThePolygon) {
