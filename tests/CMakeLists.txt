@@ -35,7 +35,7 @@ archcollage_test_binary(content_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/content/*
 set(ARCHCOLLAGE_TEST_LIBS engine)
 archcollage_test_binary(engine_tests render ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
 
-set(ARCHCOLLAGE_TEST_LIBS app_core)
+set(ARCHCOLLAGE_TEST_LIBS app_core content)
 archcollage_test_binary(app_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 archcollage_test_binary(cli_tests render ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 if(TARGET cli_tests)

@@ -26,6 +26,9 @@ struct Transform {
   Quat rotation{1.0, 0.0, 0.0, 0.0};  ///< unit quaternion (w, x, y, z)
   Vec3 scale{1.0};                    ///< per-axis, each > 0
 
+  /// Exact equality of the three factors (what undo/redo must restore).
+  bool operator==(const Transform&) const = default;
+
   [[nodiscard]] static Transform identity() { return {}; }
   [[nodiscard]] static Transform from_translation(const Vec3& t) { return {t, Quat(1, 0, 0, 0), Vec3(1.0)}; }
   [[nodiscard]] static Transform from_rotation(const Quat& q) { return {Vec3(0.0), q, Vec3(1.0)}; }

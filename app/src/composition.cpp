@@ -1,0 +1,237 @@
+#include "composition.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "base64.hpp"
+#include "tools/atomic_file.hpp"
+#include "tools/mesh_blob.hpp"
+
+namespace app {
+
+const Instance* Composition::find(InstanceId id) const {
+  for (const Instance& i : state_.instances)
+    if (i.id == id) return &i;
+  return nullptr;
+}
+
+const Instance& Composition::instance(InstanceId id) const {
+  if (const Instance* i = find(id)) return *i;
+  throw CompositionError("the composition has no instance " + std::to_string(id));
+}
+
+std::vector<InstanceId> Composition::slaves_of(InstanceId master) const {
+  std::vector<InstanceId> out;
+  for (const Instance& i : state_.instances)
+    if (i.master == master) out.push_back(i.id);
+  return out;
+}
+
+std::string Composition::add_asset(ComponentAsset asset) {
+  if (!asset.mesh) throw CompositionError("component '" + asset.name + "' has no mesh");
+  if (asset.hash.empty()) asset.hash = tools::content_hash(tools::encode_mesh_blob(*asset.mesh));
+  const std::string hash = asset.hash;
+  assets_.try_emplace(hash, std::move(asset));
+  return hash;
+}
+
+const ComponentAsset& Composition::asset(const std::string& hash) const {
+  const auto it = assets_.find(hash);
+  if (it == assets_.end()) throw CompositionError("the composition has no component with hash " + hash);
+  return it->second;
+}
+
+tools::Vec3 Composition::world_centroid(InstanceId id) const {
+  const Instance& i = instance(id);
+  return i.transform.apply_point(asset(i.component).mesh->vertex_centroid());
+}
+
+std::vector<std::pair<InstanceId, InstanceId>> Composition::master_slave_pairs() const {
+  std::vector<std::pair<InstanceId, InstanceId>> out;
+  for (const Instance& i : state_.instances)
+    if (i.master) out.emplace_back(*i.master, i.id);
+  return out;
+}
+
+tools::PolygonMesh transformed(const tools::PolygonMesh& mesh, const tools::Transform& t) {
+  tools::PolygonMesh out = mesh;
+  for (tools::Vec3& p : out.positions()) p = t.apply_point(p);
+  // Scales are positive (check_forest), so no transform mirrors and the face
+  // winding stays outward.
+  out.invalidate_normals();
+  return out;
+}
+
+tools::PolygonMesh Composition::merged_world_mesh() const {
+  tools::PolygonMesh out;
+  for (const Instance& i : state_.instances) out.append(transformed(*asset(i.component).mesh, i.transform));
+  return out;
+}
+
+void check_forest(const CompositionState& state) {
+  std::set<InstanceId> ids;
+  for (const Instance& i : state.instances) {
+    if (i.id == 0 || i.id >= state.next_id)
+      throw CompositionError("instance id " + std::to_string(i.id) + " is outside the document's id range");
+    if (!ids.insert(i.id).second) throw CompositionError("instance id " + std::to_string(i.id) + " is used twice");
+    for (double s : {i.transform.scale.x, i.transform.scale.y, i.transform.scale.z})
+      if (!(s > 0.0) || !std::isfinite(s))
+        throw CompositionError("instance " + std::to_string(i.id) + " has a scale that is not a positive number");
+  }
+  for (const Instance& i : state.instances) {
+    if (!i.master) continue;
+    if (!ids.count(*i.master))
+      throw CompositionError("instance " + std::to_string(i.id) + " names a master " + std::to_string(*i.master) +
+                             " that does not exist");
+    // Walk up: a chain longer than the instance count means a cycle.
+    std::optional<InstanceId> at = i.master;
+    for (std::size_t steps = 0; at; ++steps) {
+      if (*at == i.id || steps > state.instances.size())
+        throw CompositionError("instance " + std::to_string(i.id) + " would be its own master (a cycle)");
+      const auto it = std::find_if(state.instances.begin(), state.instances.end(),
+                                   [&](const Instance& x) { return x.id == *at; });
+      at = it->master;
+    }
+  }
+  if (state.active_master && !ids.count(*state.active_master))
+    throw CompositionError("the active master " + std::to_string(*state.active_master) + " does not exist");
+}
+
+void Composition::replace_state(CompositionState state) {
+  check_forest(state);
+  for (const Instance& i : state.instances)
+    if (!assets_.count(i.component))
+      throw CompositionError("instance " + std::to_string(i.id) + " uses unknown component " + i.component);
+  state_ = std::move(state);
+}
+
+// --- JSON ------------------------------------------------------------------
+
+namespace {
+
+nlohmann::json vec(const tools::Vec3& v) { return {v.x, v.y, v.z}; }
+
+template <typename T>
+T get(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) throw CompositionError(where + ": missing \"" + key + "\"");
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw CompositionError(where + ": \"" + key + "\" has the wrong type");
+  }
+}
+
+tools::Vec3 get_vec3(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto a = get<std::vector<double>>(j, key, where);
+  if (a.size() != 3) throw CompositionError(where + ": \"" + key + "\" must have 3 numbers");
+  return {a[0], a[1], a[2]};
+}
+
+}  // namespace
+
+nlohmann::json composition_to_json(const Composition& doc) {
+  nlohmann::json components = nlohmann::json::object();
+  for (const auto& [hash, a] : doc.assets()) {
+    const auto blob = tools::encode_mesh_blob(*a.mesh);
+    components[hash] = {{"name", a.name},
+                        {"label", a.label},
+                        {"library_id", a.library_id ? nlohmann::json(*a.library_id) : nlohmann::json()},
+                        {"mesh", base64_encode(blob)}};
+  }
+  nlohmann::json instances = nlohmann::json::array();
+  for (const Instance& i : doc.instances()) {
+    const auto& q = i.transform.rotation;
+    instances.push_back({{"id", i.id},
+                         {"component", i.component},
+                         {"name", i.name},
+                         {"translation", vec(i.transform.translation)},
+                         {"rotation", {q.w, q.x, q.y, q.z}},
+                         {"scale", vec(i.transform.scale)},
+                         {"master", i.master ? nlohmann::json(*i.master) : nlohmann::json()},
+                         {"texture", i.texture},
+                         {"deformations", i.deformations}});
+  }
+  const auto& s = doc.state();
+  return {{"format", "archcollage-composition"},
+          {"version", kCompositionFormatVersion},
+          {"components", components},
+          {"instances", instances},
+          {"active_master", s.active_master ? nlohmann::json(*s.active_master) : nlohmann::json()},
+          {"next_id", s.next_id}};
+}
+
+Composition composition_from_json(const nlohmann::json& j) {
+  if (!j.is_object() || j.value("format", "") != "archcollage-composition")
+    throw CompositionError("not an archcollage composition (no \"format\": \"archcollage-composition\")");
+  const int version = get<int>(j, "version", "composition");
+  if (version > kCompositionFormatVersion)
+    throw CompositionError("composition format version " + std::to_string(version) +
+                           " is newer than this build reads (" + std::to_string(kCompositionFormatVersion) + ")");
+  Composition doc;
+  const auto& components = j.at("components");
+  if (!components.is_object()) throw CompositionError("\"components\" must be an object");
+  for (const auto& [hash, c] : components.items()) {
+    const std::string where = "component " + hash;
+    std::vector<std::uint8_t> blob;
+    try {
+      blob = base64_decode(get<std::string>(c, "mesh", where));
+    } catch (const std::invalid_argument& e) {
+      throw CompositionError(where + ": mesh is not valid base64 (" + e.what() + ")");
+    }
+    if (tools::content_hash(blob) != hash)
+      throw CompositionError(where + ": mesh does not match its hash (the file is damaged)");
+    ComponentAsset a;
+    a.hash = hash;
+    a.name = get<std::string>(c, "name", where);
+    a.label = get<std::string>(c, "label", where);
+    if (c.contains("library_id") && !c["library_id"].is_null()) a.library_id = get<std::int64_t>(c, "library_id", where);
+    try {
+      a.mesh = std::make_shared<const tools::PolygonMesh>(tools::decode_mesh_blob(blob));
+    } catch (const tools::MeshBlobError& e) {
+      throw CompositionError(where + ": " + e.what());
+    }
+    doc.add_asset(std::move(a));
+  }
+  CompositionState state;
+  state.next_id = get<InstanceId>(j, "next_id", "composition");
+  for (const auto& ji : j.at("instances")) {
+    Instance i;
+    i.id = get<InstanceId>(ji, "id", "instance");
+    const std::string where = "instance " + std::to_string(i.id);
+    i.component = get<std::string>(ji, "component", where);
+    i.name = get<std::string>(ji, "name", where);
+    i.transform.translation = get_vec3(ji, "translation", where);
+    const auto q = get<std::vector<double>>(ji, "rotation", where);
+    if (q.size() != 4) throw CompositionError(where + ": \"rotation\" must be a quaternion [w, x, y, z]");
+    i.transform.rotation = tools::Quat(q[0], q[1], q[2], q[3]);
+    i.transform.scale = get_vec3(ji, "scale", where);
+    if (!ji.at("master").is_null()) i.master = get<InstanceId>(ji, "master", where);
+    i.texture = get<std::string>(ji, "texture", where);
+    i.deformations = ji.value("deformations", nlohmann::json::array());
+    state.instances.push_back(std::move(i));
+  }
+  if (!j.at("active_master").is_null()) state.active_master = get<InstanceId>(j, "active_master", "composition");
+  doc.replace_state(std::move(state));
+  return doc;
+}
+
+void save_composition(const Composition& doc, const std::filesystem::path& path) {
+  const std::string text = composition_to_json(doc).dump(1) + "\n";
+  tools::write_file_atomically(path, text);
+}
+
+Composition load_composition(const std::filesystem::path& path) {
+  const std::string text = tools::read_file(path);
+  if (text.empty()) throw CompositionError(path.string() + ": the file is empty");
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded()) throw CompositionError(path.string() + ": not valid JSON (truncated or damaged?)");
+  try {
+    return composition_from_json(j);
+  } catch (const CompositionError& e) {
+    throw CompositionError(path.string() + ": " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    throw CompositionError(path.string() + ": " + e.what());
+  }
+}
+
+}  // namespace app

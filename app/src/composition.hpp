@@ -1,0 +1,113 @@
+// The composition document: component instances placed in the world, their
+// master/slave forest, and the component meshes they use.
+//
+// Components are immutable assets keyed by the content hash of their mesh, so
+// a composition file can carry them and reopen without the library it came
+// from. Instances are small value records; every edit goes through the undo
+// stack (undo_stack.hpp), which is why the document exposes no mutators that
+// bypass it other than the ones the commands use.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tools/polygon_mesh.hpp"
+#include "tools/transform.hpp"
+
+namespace app {
+
+using InstanceId = std::uint64_t;
+
+/// A component as the document knows it: its mesh and where it came from.
+struct ComponentAsset {
+  std::string hash;  ///< content hash of the mesh blob: the key
+  std::string name;
+  std::string label;
+  std::optional<std::int64_t> library_id;  ///< id in the library it was taken from, if any
+  std::shared_ptr<const tools::PolygonMesh> mesh;
+};
+
+/// One placed copy of a component.
+struct Instance {
+  InstanceId id = 0;
+  std::string component;  ///< ComponentAsset::hash
+  std::string name;
+  tools::Transform transform;
+  std::optional<InstanceId> master;  ///< the instance this one is a slave of
+  std::string texture;               ///< texture-mode assignment; empty for the source colours
+  nlohmann::json deformations = nlohmann::json::array();  ///< parametric face deformations, applied in order
+
+  bool operator==(const Instance&) const = default;
+};
+
+/// The part of the document that edits change. Small, so the undo stack can keep copies.
+struct CompositionState {
+  std::vector<Instance> instances;  ///< in load order
+  std::optional<InstanceId> active_master;
+  InstanceId next_id = 1;
+
+  bool operator==(const CompositionState&) const = default;
+};
+
+struct CompositionError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Composition {
+ public:
+  [[nodiscard]] const CompositionState& state() const { return state_; }
+  [[nodiscard]] const std::vector<Instance>& instances() const { return state_.instances; }
+  [[nodiscard]] const Instance* find(InstanceId id) const;
+  /// \throw CompositionError naming the id.
+  [[nodiscard]] const Instance& instance(InstanceId id) const;
+  [[nodiscard]] std::vector<InstanceId> slaves_of(InstanceId master) const;
+
+  /// Registers a component mesh (idempotent by hash); returns its hash.
+  std::string add_asset(ComponentAsset asset);
+  [[nodiscard]] const ComponentAsset& asset(const std::string& hash) const;
+  [[nodiscard]] const std::map<std::string, ComponentAsset>& assets() const { return assets_; }
+  [[nodiscard]] const tools::PolygonMesh& mesh_of(InstanceId id) const { return *asset(instance(id).component).mesh; }
+
+  /// Vertex centroid of the instance in world space (the end of its centroid line).
+  [[nodiscard]] tools::Vec3 world_centroid(InstanceId id) const;
+  /// The master–slave pairs, each once: (master, slave).
+  [[nodiscard]] std::vector<std::pair<InstanceId, InstanceId>> master_slave_pairs() const;
+  /// All instances merged into one mesh in world space (for export and rendering).
+  [[nodiscard]] tools::PolygonMesh merged_world_mesh() const;
+
+  // Used by the commands and by loading; checks the forest stays a forest.
+  void replace_state(CompositionState state);
+
+ private:
+  CompositionState state_;
+  std::map<std::string, ComponentAsset> assets_;
+};
+
+/// Applies a transform to every vertex of a copy of the mesh.
+[[nodiscard]] tools::PolygonMesh transformed(const tools::PolygonMesh& mesh, const tools::Transform& t);
+
+/// Checks the master links form a forest over existing instances.
+/// \throw CompositionError describing the first problem.
+void check_forest(const CompositionState& state);
+
+// --- files -----------------------------------------------------------------
+
+inline constexpr int kCompositionFormatVersion = 1;
+
+/// The document as JSON (format "archcollage-composition", documented in README).
+[[nodiscard]] nlohmann::json composition_to_json(const Composition& doc);
+/// \throw CompositionError with what is wrong (missing key, bad value, unknown version, damaged mesh).
+[[nodiscard]] Composition composition_from_json(const nlohmann::json& j);
+
+/// Saves atomically (temporary file, then rename). \throw tools::FileError / CompositionError naming the file.
+void save_composition(const Composition& doc, const std::filesystem::path& path);
+[[nodiscard]] Composition load_composition(const std::filesystem::path& path);
+
+}  // namespace app

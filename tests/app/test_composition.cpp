@@ -1,0 +1,166 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "composition.hpp"
+#include "content/builtin_buildings.hpp"
+#include "test_support.hpp"
+#include "tools/atomic_file.hpp"
+#include "undo_stack.hpp"
+
+using namespace app;
+
+namespace {
+
+std::string add_building(Composition& doc, const std::string& name) {
+  ComponentAsset a;
+  a.name = name;
+  a.label = "central";
+  a.mesh = std::make_shared<const tools::PolygonMesh>(content::find_builtin_building(name)->generate());
+  return doc.add_asset(std::move(a));
+}
+
+tools::Transform at(double x, double y, double z) { return tools::Transform::from_translation({x, y, z}); }
+
+}  // namespace
+
+TEST(Composition, NewInstancesChainAndMakeMasterBranches) {
+  Composition doc;
+  UndoStack undo(doc);
+  const auto house = add_building(doc, "gabled-house");
+  undo.apply(add_instance(house, "A", at(0, 0, 0)));
+  undo.apply(add_instance(house, "B", at(20, 0, 0)));
+  const InstanceId a = doc.instances()[0].id, b = doc.instances()[1].id;
+  EXPECT_FALSE(doc.instance(a).master);
+  EXPECT_EQ(doc.instance(b).master, a);
+  EXPECT_EQ(doc.state().active_master, b) << "the newly loaded instance becomes the master";
+  undo.apply(make_master(a));
+  undo.apply(add_instance(house, "C", at(0, 20, 0)));
+  const InstanceId c = doc.instances()[2].id;
+  EXPECT_EQ(doc.instance(c).master, a);
+  EXPECT_EQ(doc.slaves_of(a).size(), 2u) << "a master can have many slaves";
+  EXPECT_EQ(doc.master_slave_pairs().size(), 2u);
+
+  // The centroid line joins the two vertex centroids in world space.
+  const auto local = doc.mesh_of(a).vertex_centroid();
+  EXPECT_EQ(doc.world_centroid(c), local + tools::Vec3(0, 20, 0));
+}
+
+TEST(Composition, SwapRolesAndRejectCycles) {
+  Composition doc;
+  UndoStack undo(doc);
+  const auto h = add_building(doc, "gabled-house");
+  undo.apply(add_instance(h, "A", {}));
+  undo.apply(add_instance(h, "B", {}));
+  undo.apply(add_instance(h, "C", {}));
+  const InstanceId a = 1, b = 2, c = 3;
+  undo.apply(swap_roles(b));
+  EXPECT_FALSE(doc.instance(b).master);
+  EXPECT_EQ(doc.instance(a).master, b);
+  EXPECT_EQ(doc.instance(c).master, b);
+
+  const CompositionState before = doc.state();
+  EXPECT_THROW(undo.apply(set_master(b, c)), CompositionError) << "b -> c -> b is a cycle";
+  EXPECT_THROW(undo.apply(swap_roles(b)), CompositionError) << "b has no master";
+  EXPECT_THROW(undo.apply(set_transform(99, {})), CompositionError);
+  EXPECT_EQ(doc.state(), before) << "a refused command leaves the document as it was";
+
+  undo.apply(remove_instance(b));
+  EXPECT_FALSE(doc.instance(a).master) << "slaves of a removed instance go to its master";
+  EXPECT_FALSE(doc.instance(c).master);
+}
+
+TEST(Composition, EveryCommandUndoesAndRedoesExactly) {
+  Composition doc;
+  UndoStack undo(doc);
+  const auto house = add_building(doc, "gabled-house");
+  const auto tower = add_building(doc, "clock-tower");
+  tools::Transform tilted = at(1, 2, 3);
+  tilted.rotation = glm::normalize(tools::Quat(0.9, 0.1, 0.3, -0.2));
+  tilted.scale = {1.5, 1.5, 1.5};
+  const std::vector<Command> commands = {
+      add_instance(house, "base", {}),     add_instance(tower, "tower", at(0, 10, 0)),
+      add_instance(house, "wing", at(12, 0, 0)), set_transform(2, tilted),
+      make_master(1),                       set_master(3, 1),
+      swap_roles(3),                        set_texture(2, "brick"),
+      set_deformations(1, nlohmann::json::array({{{"face", 3}, {"offset", {0, 1, 0}}}})),
+      rename_instance(2, "spire"),          remove_instance(3),
+  };
+  std::vector<CompositionState> states = {doc.state()};
+  for (const Command& c : commands) {
+    undo.apply(c);
+    states.push_back(doc.state());
+    EXPECT_NE(states.back(), states[states.size() - 2]) << c.name << " changed nothing";
+  }
+  for (std::size_t k = commands.size(); k-- > 0;) {
+    ASSERT_TRUE(undo.can_undo());
+    undo.undo();
+    EXPECT_EQ(doc.state(), states[k]) << "undo of " << commands[k].name;
+  }
+  EXPECT_FALSE(undo.can_undo());
+  for (std::size_t k = 0; k < commands.size(); ++k) {
+    undo.redo();
+    EXPECT_EQ(doc.state(), states[k + 1]) << "redo of " << commands[k].name;
+  }
+  EXPECT_FALSE(undo.can_redo());
+  undo.undo();
+  undo.apply(rename_instance(1, "fresh"));
+  EXPECT_FALSE(undo.can_redo()) << "a new edit drops the redo history";
+}
+
+TEST(Composition, SaveLoadSaveIsByteIdentical) {
+  const auto dir = testsupport::scratch_dir("composition_files");
+  Composition doc;
+  UndoStack undo(doc);
+  const auto house = add_building(doc, "gabled-house");
+  const auto keep = add_building(doc, "castle-keep");
+  undo.apply(add_instance(house, "house", {}));
+  tools::Transform t = at(0.1, 1.0 / 3.0, 1e-17);
+  t.rotation = glm::normalize(tools::Quat(0.3, 0.4, 0.5, 0.6));
+  t.scale = {0.7, 0.7, 0.7};
+  undo.apply(add_instance(keep, "keep", t));
+  undo.apply(set_texture(2, "stone"));
+
+  const auto first = dir / "a.archcollage";
+  const auto second = dir / "b.archcollage";
+  save_composition(doc, first);
+  const Composition loaded = load_composition(first);
+  EXPECT_EQ(loaded.state(), doc.state());
+  EXPECT_EQ(loaded.mesh_of(2).positions(), doc.mesh_of(2).positions()) << "meshes travel inside the file";
+  save_composition(loaded, second);
+  EXPECT_EQ(tools::read_file(first), tools::read_file(second));
+}
+
+TEST(Composition, DamagedFilesGiveClearErrors) {
+  const auto dir = testsupport::scratch_dir("composition_damaged");
+  Composition doc;
+  UndoStack undo(doc);
+  undo.apply(add_instance(add_building(doc, "pagoda"), "p", {}));
+  const auto good = dir / "good.archcollage";
+  save_composition(doc, good);
+  const std::string text = tools::read_file(good);
+
+  auto expect_error = [&](const std::string& name, const std::string& content, const std::string& needle) {
+    const auto path = dir / name;
+    std::ofstream(path, std::ios::binary) << content;
+    try {
+      (void)load_composition(path);
+      ADD_FAILURE() << name << " loaded";
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(name), std::string::npos) << what;
+      EXPECT_NE(what.find(needle), std::string::npos) << what;
+    }
+  };
+  expect_error("empty.archcollage", "", "empty");
+  expect_error("truncated.archcollage", text.substr(0, text.size() / 2), "JSON");
+  expect_error("other.archcollage", "{\"hello\": 1}", "not an archcollage composition");
+  std::string newer = text;
+  newer.replace(newer.find("\"version\": 1"), 12, "\"version\": 7");
+  expect_error("newer.archcollage", newer, "newer");
+  std::string damaged = text;
+  const auto mesh_at = damaged.find("\"mesh\": \"") + 20;
+  damaged[mesh_at] = damaged[mesh_at] == 'A' ? 'B' : 'A';
+  expect_error("damaged.archcollage", damaged, "hash");
+  EXPECT_THROW((void)load_composition(dir / "missing.archcollage"), tools::FileError);
+}
