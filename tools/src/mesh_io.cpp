@@ -1,0 +1,690 @@
+#include "tools/mesh_io.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <system_error>
+#include <unordered_map>
+
+#include <assimp/DefaultLogger.hpp>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/Logger.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <glm/mat4x4.hpp>
+
+#include "tools/triangulate.hpp"
+
+#include <unistd.h>
+
+namespace tools {
+
+namespace fs = std::filesystem;
+
+MeshIoError::MeshIoError(fs::path path, const std::string& problem)
+    : std::runtime_error(path.string() + ": " + problem), path_(std::move(path)), problem_(problem) {}
+
+namespace {
+
+using Index = PolygonMesh::Index;
+
+// --- Assimp's log, per import ---------------------------------------------
+//
+// Assimp logs through one process-wide logger. Ours forwards each message to
+// the report of the import running on the same thread, so concurrent imports
+// on different threads keep their messages apart.
+
+thread_local std::vector<std::string>* t_log_sink = nullptr;
+constexpr std::size_t kMaxLoggedMessages = 200;
+
+class ReportLogger final : public Assimp::Logger {
+ public:
+  ReportLogger() : Logger(Logger::NORMAL) {}
+  bool attachStream(Assimp::LogStream* stream, unsigned int) override {
+    delete stream;  // we own attached streams and have no use for them
+    return true;
+  }
+  bool detachStream(Assimp::LogStream*, unsigned int) override { return false; }
+
+ protected:
+  void OnDebug(const char*) override {}
+  void OnVerboseDebug(const char*) override {}
+  void OnInfo(const char*) override {}
+  void OnWarn(const char* message) override { record("warn: ", message); }
+  void OnError(const char* message) override { record("error: ", message); }
+
+ private:
+  static void record(const char* level, const char* message) {
+    if (!t_log_sink) return;
+    if (t_log_sink->size() < kMaxLoggedMessages)
+      t_log_sink->push_back(level + std::string(message));
+    else if (t_log_sink->size() == kMaxLoggedMessages)
+      t_log_sink->push_back("(further messages suppressed)");
+  }
+};
+
+void install_logger() {
+  static std::once_flag once;
+  std::call_once(once, [] { Assimp::DefaultLogger::set(new ReportLogger); });
+}
+
+struct LogCapture {
+  explicit LogCapture(std::vector<std::string>& sink) : previous(t_log_sink) {
+    install_logger();
+    t_log_sink = &sink;
+  }
+  ~LogCapture() { t_log_sink = previous; }
+  LogCapture(const LogCapture&) = delete;
+  LogCapture& operator=(const LogCapture&) = delete;
+  std::vector<std::string>* previous;
+};
+
+// --- input checks -----------------------------------------------------------
+
+// Problems Assimp would report vaguely ("Unable to open file") or not at all.
+void check_readable_file(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw MeshIoError(path, "cannot be accessed: " + ec.message());
+  if (!fs::exists(status)) throw MeshIoError(path, "file does not exist");
+  if (fs::is_directory(status)) throw MeshIoError(path, "is a directory, not a mesh file");
+  if (!fs::is_regular_file(status)) throw MeshIoError(path, "is not a regular file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw MeshIoError(path, "cannot read the file size: " + ec.message());
+  if (size == 0) throw MeshIoError(path, "file is empty (0 bytes)");
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) throw MeshIoError(path, std::string("cannot be opened for reading: ") + std::strerror(errno));
+}
+
+std::string lower_extension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+glm::dmat4 to_dmat4(const aiMatrix4x4& m) {
+  // Assimp is row-major (a1..a4 is the first row), glm column-major.
+  return glm::dmat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4, m.d4);
+}
+
+std::string mesh_label(const aiMesh& mesh, unsigned index) {
+  std::string label = "mesh " + std::to_string(index);
+  if (mesh.mName.length > 0) label += " '" + std::string(mesh.mName.C_Str()) + "'";
+  return label;
+}
+
+std::string format_vec(const aiVector3D& v) {
+  std::ostringstream s;
+  s << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+  return s.str();
+}
+
+// --- materials ----------------------------------------------------------------
+
+std::string texture_reference(const aiScene& scene, const aiMaterial& mat, const fs::path& model_dir,
+                              ImportReport& report) {
+  aiString file;
+  if (mat.GetTexture(aiTextureType_BASE_COLOR, 0, &file) != AI_SUCCESS &&
+      mat.GetTexture(aiTextureType_DIFFUSE, 0, &file) != AI_SUCCESS)
+    return {};
+  std::string path = file.C_Str();
+  if (path.empty()) return {};
+  if (path[0] == '*') return path;  // already an embedded index
+  // FBX embeds textures under their original file name.
+  if (auto [texture, index] = scene.GetEmbeddedTextureAndIndex(path.c_str()); texture && index >= 0)
+    return "*" + std::to_string(index);
+  std::replace(path.begin(), path.end(), '\\', '/');  // Windows-authored files
+  fs::path resolved(path);
+  if (resolved.is_relative()) resolved = model_dir / resolved;
+  resolved = resolved.lexically_normal();
+  std::error_code ec;
+  if (!fs::exists(resolved, ec)) report.missing_textures.push_back(resolved.string());
+  return resolved.string();
+}
+
+Material convert_material(const aiScene& scene, const aiMaterial& mat, unsigned index, const fs::path& model_dir,
+                          ImportReport& report) {
+  Material out;
+  aiString name;
+  out.name = mat.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0 ? std::string(name.C_Str())
+                                                                            : "material " + std::to_string(index);
+  aiColor4D color;
+  if (mat.Get(AI_MATKEY_BASE_COLOR, color) == AI_SUCCESS) {
+    out.base_color = {color.r, color.g, color.b, color.a};
+  } else if (mat.Get(AI_MATKEY_COLOR_DIFFUSE, color) == AI_SUCCESS) {
+    float opacity = 1.0f;
+    mat.Get(AI_MATKEY_OPACITY, opacity);
+    out.base_color = {color.r, color.g, color.b, opacity};
+  }
+  out.texture_path = texture_reference(scene, mat, model_dir, report);
+  return out;
+}
+
+EmbeddedTexture convert_texture(const aiTexture& tex) {
+  EmbeddedTexture out;
+  out.name = tex.mFilename.C_Str();
+  out.format_hint = std::string(tex.achFormatHint, strnlen(tex.achFormatHint, sizeof(tex.achFormatHint)));
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(tex.pcData);
+  if (tex.mHeight == 0) {
+    out.bytes.assign(bytes, bytes + tex.mWidth);
+  } else {
+    out.width = tex.mWidth;
+    out.height = tex.mHeight;
+    out.bytes.assign(bytes, bytes + std::size_t(tex.mWidth) * tex.mHeight * sizeof(aiTexel));
+  }
+  return out;
+}
+
+// --- welding --------------------------------------------------------------------
+
+struct PositionKey {
+  std::uint64_t x, y, z;
+  bool operator==(const PositionKey&) const = default;
+};
+struct PositionKeyHash {
+  std::size_t operator()(const PositionKey& k) const {
+    std::uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
+    h ^= (k.y + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2)) * 0xBF58476D1CE4E5B9ull;
+    h ^= (k.z + 0x94D049BB133111EBull + (h << 6) + (h >> 2)) * 0x94D049BB133111EBull;
+    return static_cast<std::size_t>(h ^ (h >> 31));
+  }
+};
+
+std::uint64_t key_bits(double d) { return std::bit_cast<std::uint64_t>(d == 0.0 ? 0.0 : d); }  // -0 == +0
+
+// Returns for each input position the index of its representative in `out`.
+std::vector<Index> weld_exact(const std::vector<Vec3>& in, std::vector<Vec3>& out) {
+  std::vector<Index> map(in.size());
+  std::unordered_map<PositionKey, Index, PositionKeyHash> seen;
+  seen.reserve(in.size());
+  out.reserve(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const Vec3& p = in[i];
+    auto [it, inserted] = seen.try_emplace({key_bits(p.x), key_bits(p.y), key_bits(p.z)}, static_cast<Index>(out.size()));
+    if (inserted) out.push_back(p);
+    map[i] = it->second;
+  }
+  return map;
+}
+
+// Grid of cells one tolerance wide: a vertex within the tolerance of an
+// earlier representative is in the same or a neighbouring cell.
+std::vector<Index> weld_tolerant(const std::vector<Vec3>& in, double tolerance, std::vector<Vec3>& out) {
+  std::vector<Index> map(in.size());
+  std::unordered_map<PositionKey, Index, PositionKeyHash> cell_head;  // cell -> first representative in it
+  std::vector<Index> next_in_cell;
+  cell_head.reserve(in.size());
+  out.reserve(in.size());
+  const double tol2 = tolerance * tolerance;
+  auto cell_of = [&](const Vec3& p) { return glm::i64vec3(glm::floor(p / tolerance)); };
+  constexpr Index kNone = ~Index(0);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const Vec3& p = in[i];
+    const glm::i64vec3 c = cell_of(p);
+    Index found = kNone;
+    for (int dx = -1; dx <= 1 && found == kNone; ++dx)
+      for (int dy = -1; dy <= 1 && found == kNone; ++dy)
+        for (int dz = -1; dz <= 1 && found == kNone; ++dz) {
+          const PositionKey key{std::uint64_t(c.x + dx), std::uint64_t(c.y + dy), std::uint64_t(c.z + dz)};
+          auto it = cell_head.find(key);
+          if (it == cell_head.end()) continue;
+          for (Index r = it->second; r != kNone; r = next_in_cell[r]) {
+            const Vec3 d = out[r] - p;
+            if (glm::dot(d, d) <= tol2) {
+              found = r;
+              break;
+            }
+          }
+        }
+    if (found == kNone) {
+      found = static_cast<Index>(out.size());
+      out.push_back(p);
+      const PositionKey key{std::uint64_t(c.x), std::uint64_t(c.y), std::uint64_t(c.z)};
+      auto [it, inserted] = cell_head.try_emplace(key, found);
+      next_in_cell.push_back(inserted ? kNone : it->second);
+      it->second = found;
+    }
+    map[i] = found;
+  }
+  return map;
+}
+
+// --- scene flattening -------------------------------------------------------------
+
+// Faces as Assimp gives them, placed in world space, before welding.
+struct Soup {
+  std::vector<Vec3> positions;
+  std::vector<Index> face_start{0};
+  std::vector<Index> corners;
+  std::vector<Index> face_material;
+  std::vector<Vec2> uvs;  // per corner, empty when no mesh has uvs
+  bool has_uvs = false;
+};
+
+void check_finite_vertices(const fs::path& path, const aiMesh& mesh, unsigned mesh_index) {
+  for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+    const aiVector3D& p = mesh.mVertices[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw MeshIoError(path, "vertex " + std::to_string(v) + " of " + mesh_label(mesh, mesh_index) +
+                                  " has a non-finite coordinate " + format_vec(p));
+  }
+}
+
+void add_instance(const fs::path& path, const aiMesh& mesh, unsigned mesh_index, const glm::dmat4& world,
+                  const std::vector<Index>& material_map, Soup& soup, ImportReport& report) {
+  const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
+  if (mirrored) ++report.mirrored_instances;
+  const auto base = static_cast<Index>(soup.positions.size());
+  for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+    const aiVector3D& p = mesh.mVertices[v];
+    const Vec3 q = Vec3(world * glm::dvec4(p.x, p.y, p.z, 1.0));
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+      throw MeshIoError(path, "vertex " + std::to_string(v) + " of " + mesh_label(mesh, mesh_index) +
+                                  " is not finite after its node transform");
+    soup.positions.push_back(q);
+  }
+  const aiVector3D* uv = mesh.mTextureCoords[0];
+  const Index material = mesh.mMaterialIndex < material_map.size() ? material_map[mesh.mMaterialIndex] : 0;
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    const aiFace& face = mesh.mFaces[f];
+    if (face.mNumIndices < 3) continue;
+    ++report.instanced_faces;
+    const std::size_t first = soup.corners.size();
+    for (unsigned k = 0; k < face.mNumIndices; ++k) {
+      const unsigned i = face.mIndices[k];
+      if (i >= mesh.mNumVertices)
+        throw MeshIoError(path, "face " + std::to_string(f) + " of " + mesh_label(mesh, mesh_index) +
+                                    " refers to vertex " + std::to_string(i) + " but the mesh has " +
+                                    std::to_string(mesh.mNumVertices) + " vertices");
+      soup.corners.push_back(base + i);
+      if (soup.has_uvs) soup.uvs.push_back(uv ? Vec2(uv[i].x, uv[i].y) : Vec2(0.0));
+    }
+    if (mirrored) {
+      // Keep the first corner, reverse the rest: same polygon, opposite normal.
+      std::reverse(soup.corners.begin() + static_cast<std::ptrdiff_t>(first) + 1, soup.corners.end());
+      if (soup.has_uvs) std::reverse(soup.uvs.begin() + static_cast<std::ptrdiff_t>(first) + 1, soup.uvs.end());
+    }
+    soup.face_start.push_back(static_cast<Index>(soup.corners.size()));
+    soup.face_material.push_back(material);
+  }
+}
+
+PolygonMesh weld_soup(Soup& soup, std::vector<Material> materials, double relative_tolerance, ImportReport& report) {
+  report.vertices_before_weld = soup.positions.size();
+  std::vector<Vec3> welded;
+  std::vector<Index> map;
+  if (relative_tolerance > 0.0) {
+    Aabb box;
+    for (const Vec3& p : soup.positions) box.extend(p);
+    const double tol = relative_tolerance * box.diagonal();
+    map = tol > 0.0 ? weld_tolerant(soup.positions, tol, welded) : weld_exact(soup.positions, welded);
+  } else {
+    map = weld_exact(soup.positions, welded);
+  }
+  soup.positions.clear();
+  soup.positions.shrink_to_fit();
+
+  PolygonMesh mesh;
+  mesh.materials() = std::move(materials);
+  mesh.reserve(welded.size(), soup.face_material.size(), soup.corners.size());
+  for (const Vec3& p : welded) mesh.add_vertex(p);
+
+  std::vector<Index> face;
+  std::vector<Index> sorted;
+  std::vector<Vec2> kept_uvs;
+  if (soup.has_uvs) kept_uvs.reserve(soup.uvs.size());
+  for (std::size_t f = 0; f + 1 < soup.face_start.size(); ++f) {
+    face.clear();
+    for (Index c = soup.face_start[f]; c < soup.face_start[f + 1]; ++c) face.push_back(map[soup.corners[c]]);
+    sorted.assign(face.begin(), face.end());
+    std::sort(sorted.begin(), sorted.end());
+    if (std::unique(sorted.begin(), sorted.end()) - sorted.begin() < 3) {
+      ++report.dropped_degenerate_faces;
+      continue;
+    }
+    mesh.add_face(face, soup.face_material[f]);
+    if (soup.has_uvs)
+      kept_uvs.insert(kept_uvs.end(), soup.uvs.begin() + soup.face_start[f], soup.uvs.begin() + soup.face_start[f + 1]);
+  }
+  if (soup.has_uvs) mesh.set_corner_uvs(std::move(kept_uvs));
+  return mesh;
+}
+
+}  // namespace
+
+ImportedModel import_mesh(const fs::path& path, const ImportOptions& options) {
+  check_readable_file(path);
+  if (!(options.weld_tolerance >= 0.0) || !std::isfinite(options.weld_tolerance))
+    throw std::invalid_argument("ImportOptions::weld_tolerance must be finite and >= 0");
+
+  ImportedModel model;
+  ImportReport& report = model.report;
+  Assimp::Importer importer;
+  const aiScene* scene = nullptr;
+  {
+    LogCapture capture(report.warnings);
+    try {
+      // No triangulation and no vertex joining: n-gons stay, and our own
+      // welding is exact and faster. Validation catches out-of-range indices
+      // and similar corruption before we read the data.
+      scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
+    } catch (const std::exception& e) {
+      throw MeshIoError(path, std::string("Assimp failed: ") + e.what());
+    }
+  }
+  if (!scene) {
+    std::string why = importer.GetErrorString();
+    if (why.empty()) why = "unknown error";
+    throw MeshIoError(path, "not a readable mesh file (Assimp: " + why + ")");
+  }
+  if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
+    report.warnings.push_back("warn: Assimp marked the scene incomplete (no usable geometry)");
+
+  const fs::path model_dir = path.parent_path();
+  for (unsigned t = 0; t < scene->mNumTextures; ++t) model.textures.push_back(convert_texture(*scene->mTextures[t]));
+
+  PolygonMesh& mesh = model.mesh;
+  std::vector<Index> material_map(scene->mNumMaterials, 0);
+  std::vector<Material> materials;
+  for (unsigned m = 0; m < scene->mNumMaterials; ++m)
+    materials.push_back(convert_material(*scene, *scene->mMaterials[m], m, model_dir, report));
+
+  Soup soup;
+  report.meshes = scene->mNumMeshes;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh& am = *scene->mMeshes[m];
+    report.stored_faces += am.mNumFaces;
+    for (unsigned f = 0; f < am.mNumFaces; ++f) {
+      if (am.mFaces[f].mNumIndices == 1) ++report.dropped_points;
+      if (am.mFaces[f].mNumIndices == 2) ++report.dropped_lines;
+    }
+    if (am.mTextureCoords[0]) soup.has_uvs = true;
+    check_finite_vertices(path, am, m);
+  }
+
+  // Walk the node tree, accumulating transforms in double precision.
+  std::vector<bool> used(scene->mNumMeshes, false);
+  std::vector<std::pair<const aiNode*, glm::dmat4>> stack;
+  if (scene->mRootNode) stack.emplace_back(scene->mRootNode, to_dmat4(scene->mRootNode->mTransformation));
+  // Materials are added lazily so that only used ones land in the mesh.
+  std::vector<bool> material_added(scene->mNumMaterials, false);
+  auto material_index = [&](unsigned m) {
+    if (m >= scene->mNumMaterials) return;
+    if (!material_added[m]) {
+      material_map[m] = mesh.add_material(materials[m]);
+      material_added[m] = true;
+    }
+  };
+  while (!stack.empty()) {
+    auto [node, world] = stack.back();
+    stack.pop_back();
+    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+      const unsigned m = node->mMeshes[i];
+      if (m >= scene->mNumMeshes) throw MeshIoError(path, "a node refers to mesh " + std::to_string(m) + " which does not exist");
+      used[m] = true;
+      material_index(scene->mMeshes[m]->mMaterialIndex);
+      add_instance(path, *scene->mMeshes[m], m, world, material_map, soup, report);
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c)
+      stack.emplace_back(node->mChildren[c], world * to_dmat4(node->mChildren[c]->mTransformation));
+  }
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    if (used[m]) continue;
+    ++report.unused_meshes;
+    material_index(scene->mMeshes[m]->mMaterialIndex);
+    add_instance(path, *scene->mMeshes[m], m, glm::dmat4(1.0), material_map, soup, report);
+  }
+
+  if (soup.face_material.empty()) {
+    std::string what = "contains no polygon faces";
+    if (report.dropped_points + report.dropped_lines > 0)
+      what += " (only " + std::to_string(report.dropped_points) + " points and " +
+              std::to_string(report.dropped_lines) + " lines)";
+    throw MeshIoError(path, what);
+  }
+
+  mesh = weld_soup(soup, mesh.materials(), options.weld_tolerance, report);
+  if (mesh.face_count() == 0)
+    throw MeshIoError(path, "every face is degenerate (fewer than 3 distinct vertices after welding)");
+  return model;
+}
+
+// --- export -----------------------------------------------------------------------
+
+namespace {
+
+struct ExportFormat {
+  const char* extension;
+  const char* assimp_id;
+  bool triangles_only;
+  std::size_t max_valence;  // faces above this are triangulated
+  bool materials;
+};
+
+constexpr ExportFormat kFormats[] = {
+    {".obj", "obj", false, ~std::size_t(0), true},
+    {".ply", "plyb", false, 255, false},  // PLY face lists count in one byte
+    {".stl", "stlb", true, 3, false},
+    {".gltf", "gltf2", true, 3, true},
+    {".glb", "glb2", true, 3, true},
+};
+
+const ExportFormat* find_format(const std::string& ext) {
+  for (const ExportFormat& f : kFormats)
+    if (ext == f.extension) return &f;
+  return nullptr;
+}
+
+aiMaterial* make_material(const Material& m, const fs::path& out_dir) {
+  auto* mat = new aiMaterial;
+  aiString name(m.name);
+  mat->AddProperty(&name, AI_MATKEY_NAME);
+  const aiColor4D color(m.base_color.r, m.base_color.g, m.base_color.b, m.base_color.a);
+  mat->AddProperty(&color, 1, AI_MATKEY_COLOR_DIFFUSE);
+  mat->AddProperty(&color, 1, AI_MATKEY_BASE_COLOR);
+  const float opacity = m.base_color.a;
+  mat->AddProperty(&opacity, 1, AI_MATKEY_OPACITY);
+  if (!m.texture_path.empty() && m.texture_path[0] != '*') {
+    fs::path tex(m.texture_path);
+    if (tex.is_absolute()) tex = tex.lexically_proximate(out_dir);
+    aiString file(tex.generic_string());
+    mat->AddProperty(&file, AI_MATKEY_TEXTURE(aiTextureType_DIFFUSE, 0));
+  }
+  return mat;
+}
+
+// Assimp meshes carry one material and per-vertex uvs: one aiMesh per
+// material, with a vertex per distinct (vertex, uv) pair.
+std::unique_ptr<aiScene> build_scene(const PolygonMesh& mesh, const ExportFormat& format, const fs::path& out_dir) {
+  // Faces to write, as corner lists: either the face itself or its triangles.
+  bool need_triangles = format.triangles_only;
+  for (Index f = 0; f < mesh.face_count() && !need_triangles; ++f) need_triangles = mesh.valence(f) > format.max_valence;
+  Triangulation tri;
+  std::vector<std::uint32_t> first_triangle;  // per face, into tri.triangles
+  if (need_triangles) {
+    tri = triangulate(mesh);
+    first_triangle.assign(mesh.face_count() + 1, 0);
+    for (std::uint32_t face : tri.triangle_face) ++first_triangle[face + 1];
+    for (std::size_t f = 0; f < mesh.face_count(); ++f) first_triangle[f + 1] += first_triangle[f];
+  }
+
+  auto scene = std::make_unique<aiScene>();
+  scene->mRootNode = new aiNode("root");
+  const std::size_t material_count = mesh.materials().size();
+  scene->mMaterials = new aiMaterial* [material_count] {};
+  scene->mNumMaterials = static_cast<unsigned>(material_count);
+  for (std::size_t m = 0; m < material_count; ++m) scene->mMaterials[m] = make_material(mesh.materials()[m], out_dir);
+
+  std::vector<std::vector<Index>> faces_of_material(material_count);
+  for (Index f = 0; f < mesh.face_count(); ++f) faces_of_material[mesh.face_material(f)].push_back(f);
+  // The scene owns every array from the moment it is allocated, so nothing
+  // leaks if an allocation below throws.
+  const auto used_materials = static_cast<unsigned>(
+      std::count_if(faces_of_material.begin(), faces_of_material.end(), [](const auto& fs) { return !fs.empty(); }));
+  scene->mMeshes = new aiMesh* [used_materials] {};
+  scene->mNumMeshes = used_materials;
+  unsigned next_mesh = 0;
+  for (std::size_t m = 0; m < material_count; ++m) {
+    if (faces_of_material[m].empty()) continue;
+    auto* am = new aiMesh;
+    scene->mMeshes[next_mesh++] = am;
+    am->mMaterialIndex = static_cast<unsigned>(m);
+    am->mName = aiString(mesh.materials()[m].name);
+
+    // (vertex, uv) -> aiMesh vertex.
+    struct Key {
+      Index v;
+      std::uint64_t u, w;
+      bool operator==(const Key&) const = default;
+    };
+    struct KeyHash {
+      std::size_t operator()(const Key& k) const {
+        return std::hash<std::uint64_t>()((std::uint64_t(k.v) * 0x9E3779B97F4A7C15ull) ^ (k.u * 31 + k.w));
+      }
+    };
+    std::unordered_map<Key, unsigned, KeyHash> vertex_of;
+    std::vector<Index> src_vertex;
+    std::vector<Vec2> src_uv;
+    std::vector<std::vector<unsigned>> out_faces;
+    auto corner_vertex = [&](std::size_t corner) {
+      const Index v = mesh.corner_vertices()[corner];
+      const Vec2 uv = mesh.has_uvs() ? mesh.corner_uvs()[corner] : Vec2(0.0);
+      auto [it, inserted] = vertex_of.try_emplace(Key{v, key_bits(uv.x), key_bits(uv.y)}, unsigned(src_vertex.size()));
+      if (inserted) {
+        src_vertex.push_back(v);
+        src_uv.push_back(uv);
+      }
+      return it->second;
+    };
+    // Corner index of vertex v in face f (for triangles, which name vertices).
+    auto corner_of = [&](Index f, Index v) {
+      const std::size_t first = mesh.first_corner(f);
+      const auto verts = mesh.face(f);
+      for (std::size_t k = 0; k < verts.size(); ++k)
+        if (verts[k] == v) return first + k;
+      return first;
+    };
+    bool has_polygons = false, has_triangles = false;
+    for (Index f : faces_of_material[m]) {
+      if (need_triangles && (format.triangles_only || mesh.valence(f) > format.max_valence)) {
+        for (std::uint32_t t = first_triangle[f]; t < first_triangle[f + 1]; ++t) {
+          std::vector<unsigned> face;
+          for (Index v : tri.triangles[t]) face.push_back(corner_vertex(corner_of(f, v)));
+          out_faces.push_back(std::move(face));
+          has_triangles = true;
+        }
+      } else {
+        std::vector<unsigned> face;
+        for (std::size_t c = mesh.first_corner(f); c < mesh.first_corner(f) + mesh.valence(f); ++c)
+          face.push_back(corner_vertex(c));
+        (face.size() == 3 ? has_triangles : has_polygons) = true;
+        out_faces.push_back(std::move(face));
+      }
+    }
+    am->mVertices = new aiVector3D[src_vertex.size()];
+    am->mNumVertices = static_cast<unsigned>(src_vertex.size());
+    for (std::size_t i = 0; i < src_vertex.size(); ++i) {
+      const Vec3& p = mesh.position(src_vertex[i]);
+      am->mVertices[i] = aiVector3D(float(p.x), float(p.y), float(p.z));
+    }
+    if (mesh.has_uvs()) {
+      am->mTextureCoords[0] = new aiVector3D[src_vertex.size()];
+      am->mNumUVComponents[0] = 2;
+      for (std::size_t i = 0; i < src_vertex.size(); ++i)
+        am->mTextureCoords[0][i] = aiVector3D(float(src_uv[i].x), float(src_uv[i].y), 0.0f);
+    }
+    am->mFaces = new aiFace[out_faces.size()];
+    am->mNumFaces = static_cast<unsigned>(out_faces.size());
+    for (std::size_t i = 0; i < out_faces.size(); ++i) {
+      aiFace& face = am->mFaces[i];
+      face.mNumIndices = static_cast<unsigned>(out_faces[i].size());
+      face.mIndices = new unsigned[out_faces[i].size()];
+      std::copy(out_faces[i].begin(), out_faces[i].end(), face.mIndices);
+    }
+    am->mPrimitiveTypes = (has_triangles ? unsigned(aiPrimitiveType_TRIANGLE) : 0u) | (has_polygons ? unsigned(aiPrimitiveType_POLYGON) : 0u);
+  }
+  scene->mRootNode->mMeshes = new unsigned[scene->mNumMeshes];
+  scene->mRootNode->mNumMeshes = scene->mNumMeshes;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) scene->mRootNode->mMeshes[i] = i;
+  return scene;
+}
+
+}  // namespace
+
+std::vector<std::string> export_extensions() {
+  std::vector<std::string> out;
+  for (const ExportFormat& f : kFormats) out.emplace_back(f.extension);
+  return out;
+}
+
+void export_mesh(const PolygonMesh& mesh, const fs::path& path) {
+  const ExportFormat* format = find_format(lower_extension(path));
+  if (!format) {
+    std::string known;
+    for (const ExportFormat& f : kFormats) known += std::string(known.empty() ? "" : ", ") + f.extension;
+    throw MeshIoError(path, "cannot write '" + path.extension().string() + "' files (known: " + known + ")");
+  }
+  if (mesh.face_count() == 0) throw MeshIoError(path, "the mesh has no faces to write");
+  for (const Vec3& p : mesh.positions())
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw MeshIoError(path, "the mesh has a non-finite vertex position");
+  if (path.filename().empty()) throw MeshIoError(path, "no file name given");
+
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw MeshIoError(path, "the folder " + dir.string() + " does not exist");
+
+  std::unique_ptr<aiScene> scene;
+  try {
+    scene = build_scene(mesh, *format, fs::absolute(dir, ec));
+  } catch (const std::bad_alloc&) {
+    throw MeshIoError(path, "out of memory while preparing the export");
+  }
+
+  // Write into a private folder beside the target (same file system, so the
+  // renames below are atomic), under the final file name so that companion
+  // files (.mtl, .bin) get the names the main file refers to.
+  static std::atomic<unsigned> counter{0};
+  const fs::path staging =
+      dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  fs::remove_all(staging, ec);
+  if (!fs::create_directory(staging, ec))
+    throw MeshIoError(path, "cannot create a temporary folder in " + dir.string() + ": " + ec.message());
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ignore;
+      fs::remove_all(dir, ignore);
+    }
+  } cleanup{staging};
+
+  {
+    std::vector<std::string> log;
+    LogCapture capture(log);
+    Assimp::Exporter exporter;
+    if (exporter.Export(scene.get(), format->assimp_id, (staging / path.filename()).string()) != AI_SUCCESS)
+      throw MeshIoError(path, std::string("Assimp could not write it: ") + exporter.GetErrorString());
+  }
+
+  // Companions first, the main file last: once the main file appears, what it refers to is there.
+  std::vector<fs::path> written;
+  for (const auto& entry : fs::directory_iterator(staging, ec)) written.push_back(entry.path());
+  if (ec) throw MeshIoError(path, "cannot list the temporary folder: " + ec.message());
+  std::stable_partition(written.begin(), written.end(), [&](const fs::path& p) { return p.filename() != path.filename(); });
+  for (const fs::path& file : written) {
+    fs::rename(file, dir / file.filename(), ec);
+    if (ec) throw MeshIoError(path, "cannot move " + file.filename().string() + " into place: " + ec.message());
+  }
+}
+
+}  // namespace tools
