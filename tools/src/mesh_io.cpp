@@ -383,14 +383,24 @@ ImportedModel import_mesh(const fs::path& path, const ImportOptions& options) {
     }
   }
   if (!scene) {
-    std::string why = importer.GetErrorString();
-    if (why.empty()) why = "unknown error";
-    throw MeshIoError(path, "not a readable mesh file (Assimp: " + why + ")");
+    const std::string why = importer.GetErrorString();
+    if (why.find("No suitable reader") != std::string::npos)
+      throw MeshIoError(path, "not a mesh format Assimp can read (unknown file type or corrupt header)");
+    throw MeshIoError(path, "cannot be read as a mesh (Assimp: " + (why.empty() ? std::string("unknown error") : why) + ")");
   }
   if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
     report.warnings.push_back("warn: Assimp marked the scene incomplete (no usable geometry)");
 
-  const fs::path model_dir = path.parent_path();
+  std::error_code ec;
+  const fs::path model_dir = fs::absolute(path, ec).parent_path();
+  if (scene->mMetaData) {
+    // FBX: the file's unit in centimetres. We leave AI_CONFIG_FBX_CONVERT_TO_M
+    // off and report the value, so coordinates stay as the file has them.
+    double scale = 0.0;
+    float scale_f = 0.0f;
+    if (scene->mMetaData->Get(std::string("UnitScaleFactor"), scale)) report.unit_scale_factor = scale;
+    else if (scene->mMetaData->Get(std::string("UnitScaleFactor"), scale_f)) report.unit_scale_factor = scale_f;
+  }
   for (unsigned t = 0; t < scene->mNumTextures; ++t) model.textures.push_back(convert_texture(*scene->mTextures[t]));
 
   PolygonMesh& mesh = model.mesh;

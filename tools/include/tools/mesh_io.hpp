@@ -76,6 +76,9 @@ struct ImportReport {
   std::size_t meshes = 0;                ///< meshes in the file
   std::size_t unused_meshes = 0;         ///< meshes no node refers to (imported untransformed)
   std::size_t mirrored_instances = 0;    ///< mesh instances whose transform flips orientation
+  /// The file's own unit, in centimetres per unit, where it states one (FBX
+  /// "UnitScaleFactor"); 0 when it states none. Informational: not applied.
+  double unit_scale_factor = 0.0;
   /// Texture files the materials name that do not exist on disk (the
   /// material keeps the path).
   std::vector<std::string> missing_textures;
@@ -95,9 +98,10 @@ struct ImportedModel {
 /// - Each mesh is placed by the accumulated transform of every node that
 ///   refers to it; a transform with negative determinant reverses the face
 ///   winding so normals keep pointing outwards.
-/// - Units are what Assimp gives: FBX files come with their own unit scale
-///   folded into the node transforms by Assimp (the Kenney FBX files are in
-///   centimetres times 100, for example); no further scaling happens here.
+/// - Units are what Assimp gives (node transforms included), with no
+///   scaling of our own. FBX files state their unit, reported as
+///   ImportReport::unit_scale_factor and left unapplied, so an FBX whose
+///   unit is the centimetre comes out in centimetres.
 /// - Materials keep name, base colour (glTF base colour, else diffuse; alpha
 ///   from opacity) and the first base-colour/diffuse texture. Texture paths
 ///   are made absolute against the model file's folder; embedded ones are
