@@ -1,9 +1,11 @@
 // Normal metadata of a component (section 3.2.2 of Yang & Tsai, Figure 5):
 // the distinct face normals under an angular tolerance, and for each the faces
-// that carry it and their vertex indices.
+// that carry it and their vertex indices (the "reference table").
 //
-// IMPLEMENTED BY: tools/src/normal_table.cpp (contract fixed here so that
-// snapping, deformation and the app can code against it in parallel).
+// The table is a value: it copies the face lists it describes, so it stays
+// valid when the mesh it was built from is moved or destroyed (it can be
+// stored next to a component in the database). It describes the mesh as it was
+// at construction; rebuild it after editing the mesh.
 #pragma once
 
 #include <cstdint>
@@ -17,39 +19,81 @@ namespace tools {
 /// Default angular tolerance for "the same normal": 0.5 degrees.
 inline constexpr double kDefaultNormalToleranceRadians = 0.5 * 3.14159265358979323846 / 180.0;
 
+/// Face normal used by the metadata: the mesh's stored normal when it is a
+/// finite unit vector, otherwise Newell's normal ("computed where missing").
+/// (0,0,0) for a degenerate face (zero area, or non-finite coordinates).
+[[nodiscard]] Vec3 metadata_face_normal(const PolygonMesh& mesh, PolygonMesh::Index face);
+
 class NormalTable {
  public:
   using Index = PolygonMesh::Index;
   static constexpr Index kNone = ~Index(0);
 
-  /// One distinct normal: its representative direction (unit) and its faces.
+  /// One distinct normal: its representative direction (unit) and its faces (ascending).
   struct Entry {
     Vec3 normal;
     std::vector<Index> faces;
   };
 
-  /// \pre tolerance_radians in (0, pi/4]. Degenerate faces (zero normal) go in no entry.
-  /// Groups faces greedily: a face joins the first entry whose normal is within
-  /// the tolerance of its own, else starts a new one.
+  /// Groups faces greedily in face order: a face joins the lowest-numbered
+  /// entry whose representative normal is within the tolerance of its own,
+  /// else starts a new entry with its normal as representative. Representatives
+  /// never drift, so every face of an entry is within the tolerance of it
+  /// (two faces of one entry are at most twice the tolerance apart).
+  /// Degenerate faces (see metadata_face_normal) go in no entry.
+  /// Runs in O(faces + corners) expected time.
+  /// \pre tolerance_radians in (0, pi/4].
+  /// \throw std::invalid_argument when the tolerance is outside that range or not finite.
   explicit NormalTable(const PolygonMesh& mesh, double tolerance_radians = kDefaultNormalToleranceRadians);
 
+  /// The paper's "total number of normals in a component".
   [[nodiscard]] std::size_t distinct_count() const { return entries_.size(); }
   [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
-  /// Entry index of face f, or kNone for a degenerate face.
+  [[nodiscard]] std::size_t face_count() const { return entry_of_face_.size(); }
+  /// Number of faces left out as degenerate.
+  [[nodiscard]] std::size_t degenerate_face_count() const { return degenerate_faces_; }
+  /// Entry index of face f, or kNone for a degenerate face. \pre f < face_count()
   [[nodiscard]] Index entry_of_face(Index f) const { return entry_of_face_[f]; }
-  /// Entry whose normal is within the tolerance of n, or kNone. O(1) expected.
+  /// Unit normal of face f as the table saw it ((0,0,0) when degenerate). \pre f < face_count()
+  [[nodiscard]] const Vec3& face_normal(Index f) const { return face_normal_[f]; }
+  /// Entry whose representative is within the tolerance of direction n (any
+  /// length), the lowest-numbered one when several are; kNone when none is or
+  /// n is zero or not finite. O(1) expected: a hash grid over the unit sphere.
   [[nodiscard]] Index find(const Vec3& n) const;
-  /// Vertex indices of every face with entry e, face by face (the paper's reference table).
+  /// Vertex indices of face f as they were at construction. \pre f < face_count()
+  [[nodiscard]] std::span<const Index> face_vertices(Index f) const {
+    return {face_vertices_.data() + face_start_[f], face_start_[f + 1] - face_start_[f]};
+  }
+  /// Vertex indices of every face with entry e, face by face in the order of
+  /// entries()[e].faces (the paper's reference table row). \pre e < distinct_count()
   [[nodiscard]] std::vector<std::vector<Index>> vertex_indices(Index e) const;
+  /// Distinct vertices of the faces with entry e, ascending. \pre e < distinct_count()
+  [[nodiscard]] std::vector<Index> distinct_vertices(Index e) const;
   [[nodiscard]] double tolerance() const { return tolerance_; }
 
  private:
-  const PolygonMesh* mesh_;
+  struct Cell {
+    std::uint64_t key;
+    Index first_entry;
+  };
+  [[nodiscard]] Index find_unit(const Vec3& n) const;
+  void insert_into_grid(Index entry);
+  [[nodiscard]] const Cell* find_cell(std::uint64_t key) const;
+
   double tolerance_;
+  double cos_tolerance_;
+  double cell_size_;
   std::vector<Entry> entries_;
   std::vector<Index> entry_of_face_;
-  // Spatial hash over the unit sphere for O(1) lookup; see normal_table.cpp.
-  std::vector<std::pair<std::uint64_t, Index>> buckets_;
+  std::vector<Vec3> face_normal_;
+  std::size_t degenerate_faces_ = 0;
+  std::vector<Index> face_start_;
+  std::vector<Index> face_vertices_;
+  // Hash grid on the unit sphere (open addressing, power-of-two size): cell
+  // key -> first entry in that cell; next_in_cell_ chains entries per cell.
+  std::vector<Cell> cells_;
+  std::size_t used_cells_ = 0;
+  std::vector<Index> next_in_cell_;
 };
 
 }  // namespace tools

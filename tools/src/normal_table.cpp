@@ -1,0 +1,176 @@
+#include "tools/normal_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+namespace tools {
+
+namespace {
+
+constexpr std::uint64_t kEmptyKey = ~std::uint64_t(0);
+constexpr int kAxisBits = 21;
+constexpr std::int64_t kAxisOffset = std::int64_t(1) << (kAxisBits - 1);
+
+std::uint64_t pack_cell(std::int64_t x, std::int64_t y, std::int64_t z) {
+  const std::uint64_t mask = (std::uint64_t(1) << kAxisBits) - 1;
+  return (std::uint64_t(x + kAxisOffset) & mask) | ((std::uint64_t(y + kAxisOffset) & mask) << kAxisBits) |
+         ((std::uint64_t(z + kAxisOffset) & mask) << (2 * kAxisBits));
+}
+
+// splitmix64 finaliser: cell keys of neighbouring directions differ in few
+// bits, and the table size is a power of two, so the low bits must be mixed.
+std::uint64_t mix(std::uint64_t k) {
+  k ^= k >> 30;
+  k *= 0xbf58476d1ce4e5b9ULL;
+  k ^= k >> 27;
+  k *= 0x94d049bb133111ebULL;
+  k ^= k >> 31;
+  return k;
+}
+
+bool is_unit(const Vec3& n) {
+  const double len2 = glm::dot(n, n);
+  return std::isfinite(len2) && std::abs(len2 - 1.0) < 1e-6;
+}
+
+}  // namespace
+
+Vec3 metadata_face_normal(const PolygonMesh& mesh, PolygonMesh::Index face) {
+  const Vec3& stored = mesh.face_normal(face);
+  if (is_unit(stored)) return stored;
+  const Vec3 n = newell_vector(mesh, face);
+  const double len = glm::length(n);
+  return len > 0.0 && std::isfinite(len) ? n / len : Vec3(0.0);
+}
+
+NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : tolerance_(tolerance_radians) {
+  if (!(tolerance_radians > 0.0) || !(tolerance_radians <= 3.14159265358979323846 / 4.0))
+    throw std::invalid_argument("normal tolerance must be in (0, pi/4] radians, got " +
+                                std::to_string(tolerance_radians));
+  cos_tolerance_ = std::cos(tolerance_radians);
+  // Unit vectors within the tolerance are at most this far apart (chord). Cells
+  // twice as wide let a query see every candidate in 2x2x2 cells; the slack
+  // covers rounding, and the floor keeps cell coordinates within kAxisBits.
+  const double chord = 2.0 * std::sin(0.5 * tolerance_radians) * (1.0 + 1e-6) + 1e-12;
+  cell_size_ = std::max(2.0 * chord, 4.0 / double(kAxisOffset));
+
+  const std::size_t faces = mesh.face_count();
+  const auto& normals = mesh.face_normals();
+  face_normal_.resize(faces);
+  entry_of_face_.assign(faces, kNone);
+  face_start_.resize(faces + 1);
+  face_vertices_ = mesh.corner_vertices();
+  for (Index f = 0; f < faces; ++f) face_start_[f] = static_cast<Index>(mesh.first_corner(f));
+  face_start_[faces] = static_cast<Index>(mesh.corner_count());
+  cells_.assign(16, Cell{kEmptyKey, kNone});
+
+  for (Index f = 0; f < faces; ++f) {
+    const Vec3 n = is_unit(normals[f]) ? normals[f] : metadata_face_normal(mesh, f);
+    face_normal_[f] = n;
+    if (n == Vec3(0.0)) {
+      ++degenerate_faces_;
+      continue;
+    }
+    Index e = find_unit(n);
+    if (e == kNone) {
+      e = static_cast<Index>(entries_.size());
+      entries_.push_back(Entry{n, {}});
+      next_in_cell_.push_back(kNone);
+      insert_into_grid(e);
+    }
+    entries_[e].faces.push_back(f);
+    entry_of_face_[f] = e;
+  }
+}
+
+const NormalTable::Cell* NormalTable::find_cell(std::uint64_t key) const {
+  const std::size_t mask = cells_.size() - 1;
+  for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
+    if (cells_[i].key == key) return &cells_[i];
+    if (cells_[i].key == kEmptyKey) return nullptr;
+  }
+}
+
+void NormalTable::insert_into_grid(Index entry) {
+  // Keep the load factor at most 1/2 so probe sequences stay short.
+  if (2 * (used_cells_ + 1) > cells_.size()) {
+    std::vector<Cell> old = std::move(cells_);
+    cells_.assign(old.size() * 2, Cell{kEmptyKey, kNone});
+    const std::size_t mask = cells_.size() - 1;
+    for (const Cell& c : old) {
+      if (c.key == kEmptyKey) continue;
+      std::size_t i = mix(c.key) & mask;
+      while (cells_[i].key != kEmptyKey) i = (i + 1) & mask;
+      cells_[i] = c;
+    }
+  }
+  const Vec3 g = glm::floor(entries_[entry].normal / cell_size_);
+  const std::uint64_t key = pack_cell(std::int64_t(g.x), std::int64_t(g.y), std::int64_t(g.z));
+  const std::size_t mask = cells_.size() - 1;
+  std::size_t i = mix(key) & mask;
+  while (cells_[i].key != kEmptyKey && cells_[i].key != key) i = (i + 1) & mask;
+  // Entries are created in increasing index order; appending keeps each
+  // cell's chain ascending, so the first match found in a cell is its lowest.
+  if (cells_[i].key == kEmptyKey) {
+    cells_[i] = Cell{key, entry};
+    ++used_cells_;
+    return;
+  }
+  Index last = cells_[i].first_entry;
+  while (next_in_cell_[last] != kNone) last = next_in_cell_[last];
+  next_in_cell_[last] = entry;
+}
+
+NormalTable::Index NormalTable::find_unit(const Vec3& n) const {
+  const Vec3 scaled = n / cell_size_;
+  const Vec3 g = glm::floor(scaled);
+  const Vec3 frac = scaled - g;
+  const std::int64_t base[3] = {std::int64_t(g.x), std::int64_t(g.y), std::int64_t(g.z)};
+  const std::int64_t side[3] = {frac.x < 0.5 ? -1 : 1, frac.y < 0.5 ? -1 : 1, frac.z < 0.5 ? -1 : 1};
+  Index best = kNone;
+  for (int corner = 0; corner < 8; ++corner) {
+    const std::uint64_t key = pack_cell(base[0] + ((corner & 1) ? side[0] : 0), base[1] + ((corner & 2) ? side[1] : 0),
+                                        base[2] + ((corner & 4) ? side[2] : 0));
+    const Cell* cell = find_cell(key);
+    if (!cell) continue;
+    for (Index e = cell->first_entry; e != kNone && e < best; e = next_in_cell_[e])
+      if (glm::dot(entries_[e].normal, n) >= cos_tolerance_) {
+        best = e;
+        break;
+      }
+  }
+  return best;
+}
+
+NormalTable::Index NormalTable::find(const Vec3& n) const {
+  const double len = glm::length(n);
+  if (!(len > 0.0) || !std::isfinite(len)) return kNone;
+  return find_unit(n / len);
+}
+
+std::vector<std::vector<NormalTable::Index>> NormalTable::vertex_indices(Index e) const {
+  std::vector<std::vector<Index>> rows;
+  rows.reserve(entries_[e].faces.size());
+  for (Index f : entries_[e].faces) {
+    const auto verts = face_vertices(f);
+    rows.emplace_back(verts.begin(), verts.end());
+  }
+  return rows;
+}
+
+std::vector<NormalTable::Index> NormalTable::distinct_vertices(Index e) const {
+  std::vector<Index> out;
+  for (Index f : entries_[e].faces) {
+    const auto verts = face_vertices(f);
+    out.insert(out.end(), verts.begin(), verts.end());
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace tools

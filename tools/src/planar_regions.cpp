@@ -1,0 +1,301 @@
+#include "tools/planar_regions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+namespace tools {
+
+namespace {
+
+using Index = PlanarRegion::Index;
+constexpr Index kNone = NormalTable::kNone;
+
+void check_options(const PlanarRegionOptions& options) {
+  if (!(options.normal_tolerance_radians > 0.0) || !(options.normal_tolerance_radians <= std::numbers::pi / 4.0))
+    throw std::invalid_argument("planar region normal tolerance must be in (0, pi/4] radians, got " +
+                                std::to_string(options.normal_tolerance_radians));
+  if (!(options.plane_offset_tolerance >= 0.0) || !std::isfinite(options.plane_offset_tolerance))
+    throw std::invalid_argument("planar region plane offset tolerance must be finite and >= 0, got " +
+                                std::to_string(options.plane_offset_tolerance));
+}
+
+// Area, Newell vector and area-weighted centroid of a face in one pass (the
+// same fan construction as PolygonMesh::face_centroid, without recomputing
+// the Newell vector twice).
+struct FaceMoments {
+  Vec3 newell{0.0};
+  Vec3 centroid{0.0};
+};
+
+FaceMoments face_moments(const PolygonMesh& mesh, Index f) {
+  const auto verts = mesh.face(f);
+  const Vec3 origin = mesh.position(verts[0]);
+  FaceMoments m;
+  // The fan's cross products about the first vertex sum to the Newell vector.
+  for (std::size_t i = 1; i + 1 < verts.size(); ++i)
+    m.newell += glm::cross(mesh.position(verts[i]) - origin, mesh.position(verts[i + 1]) - origin);
+  // Fan triangles weighted by their area signed along the face normal, so
+  // reflex parts of non-convex faces count negatively.
+  Vec3 weighted(0.0);
+  double total = 0.0;
+  for (std::size_t i = 1; i + 1 < verts.size(); ++i) {
+    const Vec3 a = mesh.position(verts[i]) - origin;
+    const Vec3 b = mesh.position(verts[i + 1]) - origin;
+    const double w = glm::dot(glm::cross(a, b), m.newell);
+    weighted += w * (a + b) / 3.0;
+    total += w;
+  }
+  m.centroid = total > 0.0 && std::isfinite(total) ? origin + weighted / total : origin;
+  return m;
+}
+
+// The region grower. Scratch arrays are sized once per mesh and reset only
+// where a region touched them, so finding all regions stays linear.
+class RegionBuilder {
+ public:
+  RegionBuilder(const PolygonMesh& mesh, const EdgeTopology& topo, const PlanarRegionOptions& options)
+      : mesh_(mesh), topo_(topo), region_of_face_(mesh.face_count(), kNone), out_head_(mesh.vertex_count(), kNone) {
+    check_options(options);
+    if (topo.corner_edge.size() != mesh.corner_count())
+      throw std::invalid_argument("edge topology does not belong to this mesh (corner count " +
+                                  std::to_string(topo.corner_edge.size()) + " vs " +
+                                  std::to_string(mesh.corner_count()) + ")");
+    cos_tolerance_ = std::cos(options.normal_tolerance_radians);
+    plane_tolerance_ = options.plane_offset_tolerance * mesh.bounding_box().diagonal();
+    normals_.resize(mesh.face_count());
+    for (Index f = 0; f < mesh.face_count(); ++f) normals_[f] = metadata_face_normal(mesh, f);
+  }
+
+  [[nodiscard]] bool degenerate(Index f) const { return normals_[f] == Vec3(0.0); }
+  [[nodiscard]] bool assigned(Index f) const { return region_of_face_[f] != kNone; }
+
+  PlanarRegion grow(Index seed, Index id) {
+    PlanarRegion region;
+    collect_faces(seed, id, region.faces);
+    std::sort(region.faces.begin(), region.faces.end());
+
+    Vec3 newell_sum(0.0), weighted(0.0);
+    for (Index f : region.faces) {
+      const FaceMoments m = face_moments(mesh_, f);
+      const double area = 0.5 * glm::length(m.newell);
+      newell_sum += m.newell;
+      weighted += area * m.centroid;
+      region.area += area;
+    }
+    const double len = glm::length(newell_sum);
+    region.normal = len > 0.0 ? newell_sum / len : normals_[seed];
+    region.centroid = region.area > 0.0 ? weighted / region.area : mesh_.face_centroid(seed);
+
+    trace_boundary(region, id);
+    return region;
+  }
+
+ private:
+  void collect_faces(Index seed, Index id, std::vector<Index>& faces) {
+    const Vec3 n = normals_[seed];
+    const Vec3 origin = mesh_.position(mesh_.face(seed)[0]);
+    auto joins = [&](Index g) {
+      if (region_of_face_[g] != kNone || glm::dot(normals_[g], n) < cos_tolerance_) return false;
+      for (Index v : mesh_.face(g))
+        if (!(std::abs(glm::dot(mesh_.position(v) - origin, n)) <= plane_tolerance_)) return false;
+      return true;
+    };
+    region_of_face_[seed] = id;
+    faces.push_back(seed);
+    for (std::size_t next = 0; next < faces.size(); ++next) {
+      const Index f = faces[next];
+      const std::size_t base = mesh_.first_corner(f);
+      for (std::size_t i = 0; i < mesh_.valence(f); ++i)
+        for (Index g : topo_.faces_of(topo_.corner_edge[base + i]))
+          if (joins(g)) {
+            region_of_face_[g] = id;
+            faces.push_back(g);
+          }
+    }
+  }
+
+  // The half-edges of a region's faces that are not cancelled by an opposite
+  // half-edge of the region on the same edge. Counting per edge (rather than
+  // "the edge has one region face") handles non-manifold edges and faces
+  // that run along one edge twice (keyhole polygons describing a hole).
+  void collect_boundary_half_edges(const PlanarRegion& region, Index id) {
+    half_edges_.clear();
+    for (Index f : region.faces) {
+      const auto verts = mesh_.face(f);
+      const std::size_t base = mesh_.first_corner(f);
+      for (std::size_t i = 0; i < verts.size(); ++i) {
+        const Index a = verts[i], b = verts[(i + 1) % verts.size()];
+        if (a == b) continue;
+        const Index e = topo_.corner_edge[base + i];
+        int net = 0;
+        bool first_forward_is_this = false, seen_forward = false;
+        const auto around = topo_.faces_of(e);
+        for (std::size_t k = 0; k < around.size(); ++k) {
+          const Index g = around[k];
+          if (region_of_face_[g] != id || std::find(around.begin(), around.begin() + k, g) != around.begin() + k)
+            continue;
+          const auto gv = mesh_.face(g);
+          const std::size_t gbase = mesh_.first_corner(g);
+          for (std::size_t j = 0; j < gv.size(); ++j) {
+            if (topo_.corner_edge[gbase + j] != e || gv[j] == gv[(j + 1) % gv.size()]) continue;
+            if (gv[j] == a) {
+              if (!seen_forward) first_forward_is_this = g == f && j == i;
+              seen_forward = true;
+              ++net;
+            } else {
+              --net;
+            }
+          }
+        }
+        if (first_forward_is_this)
+          for (int k = 0; k < net; ++k) half_edges_.push_back({a, b});
+      }
+    }
+  }
+
+  void trace_boundary(PlanarRegion& region, Index id) {
+    collect_boundary_half_edges(region, id);
+    const std::size_t h_count = half_edges_.size();
+    used_.assign(h_count, 0);
+    next_out_.assign(h_count, kNone);
+    for (Index h = 0; h < h_count; ++h) {
+      next_out_[h] = out_head_[half_edges_[h].from];
+      out_head_[half_edges_[h].from] = h;
+    }
+
+    // In-plane frame for choosing among several outgoing edges at a vertex.
+    const Vec3 n = region.normal;
+    const Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+    const Vec3 ax = glm::normalize(glm::cross(helper, n));
+    const Vec3 ay = glm::cross(n, ax);
+    auto flat = [&](Index from, Index to) {
+      const Vec3 d = mesh_.position(to) - mesh_.position(from);
+      return Vec2(glm::dot(d, ax), glm::dot(d, ay));
+    };
+    // With the region on the left, the region's corner at v spans clockwise
+    // from the edge we came in on to the next boundary edge leaving v; taking
+    // that edge keeps loops from crossing at bowtie vertices.
+    auto clockwise_angle = [](Vec2 back, Vec2 out) {
+      const double cross = back.x * out.y - back.y * out.x;
+      double a = std::atan2(-cross, back.x * out.x + back.y * out.y);
+      if (a <= 1e-12) a += 2.0 * std::numbers::pi;
+      return a;
+    };
+
+    struct Loop {
+      std::vector<Index> vertices;
+      double signed_area;
+    };
+    std::vector<Loop> loops;
+    for (Index start = 0; start < h_count; ++start) {
+      if (used_[start]) continue;
+      std::vector<Index> loop;
+      Index h = start;
+      bool closed = false;
+      used_[h] = 1;
+      for (std::size_t steps = 0; steps <= h_count; ++steps) {
+        loop.push_back(half_edges_[h].from);
+        const Index v = half_edges_[h].to;
+        Index chosen = kNone;
+        double best = 1e300;
+        const Vec2 back = flat(v, half_edges_[h].from);
+        for (Index c = out_head_[v]; c != kNone; c = next_out_[c]) {
+          if (used_[c] && c != start) continue;
+          if (chosen == kNone) {
+            chosen = c;
+            continue;
+          }
+          // Several candidates: only a vertex where the region touches itself.
+          if (best == 1e300) best = clockwise_angle(back, flat(v, half_edges_[chosen].to));
+          const double a = clockwise_angle(back, flat(v, half_edges_[c].to));
+          if (a < best) {
+            best = a;
+            chosen = c;
+          }
+        }
+        if (chosen == kNone) break;
+        if (chosen == start) {
+          closed = true;
+          break;
+        }
+        used_[chosen] = 1;
+        h = chosen;
+      }
+      if (!closed || loop.size() < 3) {
+        ++region.dropped_boundary_chains;
+        continue;
+      }
+      Vec3 newell(0.0);
+      const Vec3 origin = mesh_.position(loop[0]);
+      for (std::size_t i = 0; i < loop.size(); ++i)
+        newell += glm::cross(mesh_.position(loop[i]) - origin, mesh_.position(loop[(i + 1) % loop.size()]) - origin);
+      loops.push_back({std::move(loop), 0.5 * glm::dot(newell, n)});
+    }
+    for (const HalfEdge& he : half_edges_) out_head_[he.from] = kNone;
+
+    // Outer loop: the largest counter-clockwise one; then holes by size.
+    auto outer = std::max_element(loops.begin(), loops.end(),
+                                  [](const Loop& a, const Loop& b) { return a.signed_area < b.signed_area; });
+    if (outer != loops.end()) std::iter_swap(loops.begin(), outer);
+    if (loops.size() > 2)
+      std::sort(loops.begin() + 1, loops.end(),
+                [](const Loop& a, const Loop& b) { return std::abs(a.signed_area) > std::abs(b.signed_area); });
+    region.boundary_loops.reserve(loops.size());
+    for (Loop& l : loops) region.boundary_loops.push_back(std::move(l.vertices));
+  }
+
+  struct HalfEdge {
+    Index from, to;
+  };
+
+  const PolygonMesh& mesh_;
+  const EdgeTopology& topo_;
+  double cos_tolerance_ = 1.0;
+  double plane_tolerance_ = 0.0;
+  std::vector<Vec3> normals_;
+  std::vector<Index> region_of_face_;
+  std::vector<Index> out_head_;  // per vertex: first outgoing boundary half-edge of the current region
+  std::vector<HalfEdge> half_edges_;
+  std::vector<Index> next_out_;
+  std::vector<char> used_;
+};
+
+}  // namespace
+
+PlanarRegion grow_planar_region(const PolygonMesh& mesh, const EdgeTopology& topo, PlanarRegion::Index seed,
+                                const PlanarRegionOptions& options) {
+  if (seed >= mesh.face_count())
+    throw std::out_of_range("seed face " + std::to_string(seed) + " is out of range (mesh has " +
+                            std::to_string(mesh.face_count()) + " faces)");
+  RegionBuilder builder(mesh, topo, options);
+  if (builder.degenerate(seed))
+    throw std::invalid_argument("face " + std::to_string(seed) +
+                                " is degenerate (zero area or non-finite coordinates): it has no normal to grow a "
+                                "planar region from");
+  return builder.grow(seed, 0);
+}
+
+std::vector<PlanarRegion> find_planar_regions(const PolygonMesh& mesh, const EdgeTopology& topo,
+                                              const PlanarRegionOptions& options) {
+  RegionBuilder builder(mesh, topo, options);
+  std::vector<PlanarRegion> regions;
+  for (Index f = 0; f < mesh.face_count(); ++f)
+    if (!builder.assigned(f) && !builder.degenerate(f))
+      regions.push_back(builder.grow(f, static_cast<Index>(regions.size())));
+  return regions;
+}
+
+std::vector<PlanarRegion::Index> region_of_faces(const std::vector<PlanarRegion>& regions, std::size_t face_count) {
+  std::vector<PlanarRegion::Index> out(face_count, kNone);
+  for (std::size_t r = 0; r < regions.size(); ++r)
+    for (Index f : regions[r].faces)
+      if (f < face_count) out[f] = static_cast<Index>(r);
+  return out;
+}
+
+}  // namespace tools
