@@ -23,7 +23,7 @@ test: build
 
 test-sanitize: deps
 	@cmake --preset sanitize >/dev/null
-	@cmake --build --preset sanitize -j $(JOBS) --target tools_tests app_tests
+	@cmake --build --preset sanitize -j $(JOBS) --target tools_tests app_tests content_tests
 	@scripts/run-tests.sh $(SANITIZE_BUILD) -L unit
 
 bench: build

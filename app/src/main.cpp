@@ -1,2 +1,9 @@
-#include <cstdio>
-int main() { std::puts("archcollage: under construction"); return 0; }
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  return app::run_cli(args);
+}
