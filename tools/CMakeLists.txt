@@ -1,7 +1,10 @@
 # tools: the geometry. No Vulkan, no UI, never includes engine/ or app/.
 # One algorithm per source file; the glob keeps parallel work from colliding here.
+# CGAL (exact 2D triangulation for cut caps) stays private: its headers appear
+# only in .cpp files, so nothing above tools pays its compile time.
+find_package(CGAL REQUIRED)
 file(GLOB TOOLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tools ${TOOLS_SOURCES})
 target_include_directories(tools PUBLIC include)
-target_link_libraries(tools PUBLIC glm::glm PRIVATE assimp::assimp)
+target_link_libraries(tools PUBLIC glm::glm PRIVATE assimp::assimp CGAL::CGAL)
 archcollage_warnings(tools)

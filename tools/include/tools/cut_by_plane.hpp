@@ -1,0 +1,121 @@
+// Cutting a model in two with a plane, and patching the holes the cut opens
+// (paper, section 3.2.1: "slice a model by a size-adjustable plane ... the
+// resulting holes are automatically patched with polygons").
+//
+// Faces that straddle the plane are split; every closed intersection loop is
+// capped with flat polygons on both sides, so each cap can later serve as an
+// attachable face for snapping.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "tools/polygon_mesh.hpp"
+
+namespace tools {
+
+/// A bounded cutting plane: a rectangle centred on CutPlane::point.
+/// Its axes are `up` projected into the plane (height direction) and
+/// right = normalize(cross(up, normal)) (width direction).
+struct CutRectangle {
+  Vec3 up{0.0, 1.0, 0.0};
+  double half_width = 1.0;   ///< along right
+  double half_height = 1.0;  ///< along up
+};
+
+/// The cutting plane. The front side is the half-space the normal points into.
+struct CutPlane {
+  Vec3 point{0.0};
+  Vec3 normal{0.0, 1.0, 0.0};
+  /// Empty: the plane is infinite and cuts everything it meets.
+  std::optional<CutRectangle> rectangle;
+};
+
+struct CutOptions {
+  /// Vertices closer to the plane than this fraction of the mesh's bounding-box
+  /// diagonal count as lying on it and are moved onto it (so no sliver faces
+  /// thinner than this are made, and coplanar faces are recognised).
+  double plane_tolerance = 1e-10;
+  /// Which input faces are caps from an earlier cut (size face_count(), or
+  /// null). Carried into CutResult::front_is_cap/back_is_cap, so caps stay
+  /// caps when a piece is cut again.
+  const std::vector<bool>* input_is_cap = nullptr;
+  /// Count boundary edges of the input and both outputs for the report. Costs
+  /// an edge hash over the whole mesh; switch off where only the meshes matter.
+  bool count_boundary_edges = true;
+};
+
+/// A chain of cut edges on one side that does not close (open or
+/// non-manifold input). It is cut along but not capped.
+struct OpenChain {
+  bool front = true;               ///< which output it borders
+  std::vector<Vec3> points;        ///< in order along the chain
+  double length = 0.0;             ///< along the chain
+  double gap = 0.0;                ///< distance between its two ends
+};
+
+struct CutReport {
+  // Intersection curves: connected sets of cut edges (a loop for closed input).
+  std::size_t loops_cut = 0;             ///< cut (inside the rectangle, or all for an infinite plane)
+  std::size_t loops_skipped = 0;         ///< crossing the rectangle's border: left uncut
+  std::size_t loops_outside = 0;         ///< wholly outside the rectangle: left uncut
+  std::size_t loops_not_separating = 0;  ///< inside, but cutting there separates nothing (e.g. one arm of a ring): left uncut
+  std::size_t loops_capped = 0;          ///< closed loops patched, counted once per side
+  std::size_t caps_front = 0, caps_back = 0;            ///< cap regions (polygons, with holes where nested)
+  std::size_t cap_faces_front = 0, cap_faces_back = 0;  ///< faces those caps are stored as
+  std::vector<OpenChain> open_chains;                   ///< cut but could not be capped
+  std::size_t cap_crossings = 0;  ///< points where cap loops crossed each other (self-intersecting input)
+  std::size_t split_faces = 0;
+  std::size_t snapped_vertices = 0;  ///< vertices within tolerance, moved onto the plane
+  std::size_t in_plane_faces = 0;    ///< faces lying in the plane (see cut_by_plane)
+  // Boundary edges (one face only); 0 for closed meshes. Not counted when
+  // CutOptions::count_boundary_edges is false.
+  std::size_t boundary_edges_before = 0;
+  std::size_t front_boundary_edges_after = 0, back_boundary_edges_after = 0;
+  // Milliseconds.
+  double classify_ms = 0.0, split_ms = 0.0, cap_ms = 0.0, assemble_ms = 0.0, total_ms = 0.0;
+};
+
+struct CutResult {
+  static constexpr PolygonMesh::Index kCapFace = ~PolygonMesh::Index(0);
+
+  PolygonMesh front;  ///< the side the normal points to
+  PolygonMesh back;
+  /// Per output face: the input face it came from, or kCapFace for a new cap.
+  std::vector<PolygonMesh::Index> front_source_face, back_source_face;
+  /// Per output face: whether it is a cap, of this cut or an earlier one.
+  std::vector<bool> front_is_cap, back_is_cap;
+  CutReport report;
+};
+
+/// Cuts `mesh` with `plane` into a front and a back mesh and caps the holes.
+///
+/// - Straddling faces are split; each cut edge gets exactly one new vertex,
+///   keyed by the edge, so walls and caps share vertices and closed input
+///   gives closed output. Split edges interpolate corner UVs; cap corners get
+///   planar UVs: the plane coordinates (in model units) along right/up axes.
+/// - Faces lying in the plane belong to neither cut interior: one whose normal
+///   points against `plane.normal` goes to the front (it faces away from the
+///   front part, as the front's cap would), otherwise to the back.
+/// - Caps: loops are nested by 2D containment in the plane (even/odd), and
+///   triangulated by an exact-predicate constrained Delaunay triangulation.
+///   A cap region bounded by one simple loop is stored as one n-gon; a region
+///   with holes is stored as its triangles. Front caps face -normal, back caps
+///   +normal, and take the material of a face they border.
+/// - Bounded plane: only curves wholly inside the rectangle are cut. The
+///   surface region they cut off goes to its side; every region not bounded
+///   by such a curve stays whole (faces not split) and goes with the side its
+///   vertex centroid lies on (ties to the back). A curve crossing the border is
+///   counted in loops_skipped and left uncut.
+/// - Open, non-manifold or self-intersecting input is cut anyway; chains that
+///   do not close are reported in CutReport::open_chains, never guessed at.
+///
+/// Either output may be empty when the plane misses the model.
+/// \pre plane.normal non-zero; the rectangle (when given) has positive finite
+///      half extents and an up direction not parallel to the normal.
+/// \throw std::invalid_argument on a bad plane, non-finite vertex coordinates,
+///        or an input_is_cap of the wrong size.
+[[nodiscard]] CutResult cut_by_plane(const PolygonMesh& mesh, const CutPlane& plane, const CutOptions& options = {});
+
+}  // namespace tools

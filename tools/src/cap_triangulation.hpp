@@ -1,0 +1,41 @@
+// Private to tools: the exact 2D triangulation behind cut caps. Kept apart so
+// CGAL is compiled in this one translation unit only.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "tools/polygon_mesh.hpp"
+
+namespace tools::detail {
+
+using Index = PolygonMesh::Index;
+
+/// One closed loop of mesh vertex ids and their coordinates in the plane.
+struct CapLoop {
+  std::vector<Index> vertices;
+  std::vector<Vec2> points;  ///< same length as vertices
+};
+
+/// Cap polygons for a set of loops lying in one plane.
+struct CapFaces {
+  std::vector<Index> corners;           ///< vertex ids, faces back to back
+  std::vector<std::uint32_t> face_start{0};
+  std::vector<std::uint32_t> face_loop;  ///< per face: a loop bounding its region (for the material)
+  /// Points where loops crossed and the triangulation had to add a vertex;
+  /// their ids are first_new_id, first_new_id + 1, ...
+  std::vector<Vec2> new_points;
+  std::size_t regions = 0;
+};
+
+/// Fills the even/odd interior of `loops` (nesting by containment). Faces are
+/// counter-clockwise in the 2D frame, or clockwise when `clockwise`.
+/// A region bounded by one simple loop becomes one polygon, others triangles.
+CapFaces triangulate_caps(const std::vector<CapLoop>& loops, bool clockwise, Index first_new_id);
+
+/// Triangulates one simple polygon (e.g. a non-convex face the plane crosses
+/// several times), as index triples into `points`. Empty if it is not simple.
+std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(const std::vector<Vec2>& points);
+
+}  // namespace tools::detail

@@ -1,0 +1,713 @@
+#include "tools/cut_by_plane.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <memory>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+#include "cap_triangulation.hpp"
+#include "tools/edge_topology.hpp"
+
+namespace tools {
+namespace {
+
+using Index = PolygonMesh::Index;
+constexpr Index kNone = ~Index(0);
+constexpr int kBackSide = 0;
+constexpr int kFrontSide = 1;
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+std::uint64_t edge_key(Index a, Index b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(a) << 32) | b;
+}
+
+// The plane's frame: e1 x e2 = n, so counter-clockwise in (e1, e2) means a
+// normal along +n. For a bounded plane e2 is `up` and e1 its "right".
+struct Frame {
+  Vec3 origin, n, e1, e2;
+  [[nodiscard]] Vec2 to_2d(const Vec3& p) const {
+    const Vec3 d = p - origin;
+    return {glm::dot(d, e1), glm::dot(d, e2)};
+  }
+  [[nodiscard]] Vec3 to_3d(const Vec2& q) const { return origin + q.x * e1 + q.y * e2; }
+};
+
+Frame make_frame(const CutPlane& plane) {
+  const double len = glm::length(plane.normal);
+  if (!(len > 0.0) || !std::isfinite(len)) throw std::invalid_argument("cut plane normal must be non-zero and finite");
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(plane.point[i])) throw std::invalid_argument("cut plane point must be finite");
+  Frame fr;
+  fr.origin = plane.point;
+  fr.n = plane.normal / len;
+  Vec3 up;
+  if (plane.rectangle) {
+    const CutRectangle& r = *plane.rectangle;
+    if (!(r.half_width > 0.0) || !(r.half_height > 0.0) || !std::isfinite(r.half_width) || !std::isfinite(r.half_height))
+      throw std::invalid_argument("cut rectangle half extents must be positive and finite");
+    up = r.up - glm::dot(r.up, fr.n) * fr.n;
+    const double up_len = glm::length(up);
+    if (!(up_len > 1e-9 * glm::length(r.up)) || !std::isfinite(up_len))
+      throw std::invalid_argument("cut rectangle up direction must not be parallel to the plane normal");
+    up /= up_len;
+  } else {
+    // Any direction in the plane; take the world axis least aligned with n.
+    const Vec3 a = std::abs(fr.n.x) < std::abs(fr.n.y)
+                       ? (std::abs(fr.n.x) < std::abs(fr.n.z) ? Vec3(1, 0, 0) : Vec3(0, 0, 1))
+                       : (std::abs(fr.n.y) < std::abs(fr.n.z) ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
+    up = glm::normalize(a - glm::dot(a, fr.n) * fr.n);
+  }
+  fr.e2 = up;
+  fr.e1 = glm::cross(up, fr.n);
+  return fr;
+}
+
+struct UnionFind {
+  std::vector<Index> parent;
+  explicit UnionFind(std::size_t n) : parent(n) {
+    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<Index>(i);
+  }
+  Index find(Index x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(Index a, Index b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+// How often an edge lying in the plane is used, per side and direction
+// (direction 0: from the lower vertex id to the higher).
+struct InPlaneEdge {
+  std::array<std::array<int, 2>, 2> uses{};
+  std::array<Index, 2> material{kNone, kNone};
+};
+
+// A straddling face's part on one side, stored in the piece buffers.
+struct Piece {
+  Index face;
+  std::uint32_t start, end;  // range in piece_vertex / piece_uv
+  int side;
+};
+
+struct AugmentedCorner {
+  Index vertex;
+  int sign;
+  Vec2 uv;
+};
+
+enum class CurveStatus : std::uint8_t { inside, crossing, outside, not_separating };
+
+// Liang-Barsky: does segment a-b meet the rectangle |x| <= hw, |y| <= hh?
+bool segment_meets_rectangle(Vec2 a, Vec2 b, double hw, double hh) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  const double p[4] = {-d.x, d.x, -d.y, d.y};
+  const double q[4] = {a.x + hw, hw - a.x, a.y + hh, hh - a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+class Cutter {
+ public:
+  Cutter(const PolygonMesh& mesh, const CutPlane& plane, const CutOptions& options)
+      : mesh_(mesh), plane_(plane), options_(options), frame_(make_frame(plane)) {}
+
+  CutResult run();
+
+ private:
+  // --- stage 1: classify vertices ---------------------------------------------
+  void classify_vertices();
+  // --- stage 2: classify faces, split straddling ones --------------------------
+  void split_faces();
+  void split_polygon(Index face, const AugmentedCorner* corners, std::size_t count);
+  void split_simple(Index face, const std::vector<AugmentedCorner>& loop);
+  Index cut_vertex(Index a, Index b);
+  void record_in_plane_edges(const AugmentedCorner* loop, std::size_t count, int side, Index material);
+  // --- stage 3: intersection curves --------------------------------------------
+  void build_curves();
+  void classify_curves_against_rectangle();
+  void assign_regions();
+  // --- stage 4: caps -------------------------------------------------------------
+  void make_caps(int side);
+  // --- stage 5: output -----------------------------------------------------------
+  void assemble(CutResult& result);
+
+  [[nodiscard]] Vec3 position_of(Index id) const {
+    if (id < vertex_count_) {
+      const Vec3& p = mesh_.position(id);
+      return sign_[id] == 0 ? p - distance_[id] * frame_.n : p;  // snapped onto the plane
+    }
+    return extra_position_[id - vertex_count_];
+  }
+  [[nodiscard]] int sign_of(Index id) const { return id < vertex_count_ ? sign_[id] : 0; }
+  [[nodiscard]] bool on_inside_curve(Index id) const {
+    if (id >= curve_of_vertex_.size()) return false;
+    const Index c = curve_of_vertex_[id];
+    return c != kNone && curve_status_[c] == CurveStatus::inside;
+  }
+  [[nodiscard]] Index region_node(Index id, int side) const {
+    if (!on_inside_curve(id)) return id;
+    return total_ids_ + 2 * curve_vertex_slot_[id] + static_cast<Index>(side);
+  }
+  [[nodiscard]] bool piece_is_cut(const Piece& p) const {
+    for (std::uint32_t c = p.start; c < p.end; ++c)
+      if (on_inside_curve(piece_vertex_[c])) return true;
+    return false;
+  }
+
+  const PolygonMesh& mesh_;
+  const CutPlane& plane_;
+  const CutOptions& options_;
+  Frame frame_;
+  Index vertex_count_ = 0;
+  Index total_ids_ = 0;  // original vertices + cut vertices (after splitting)
+  CutReport report_;
+
+  std::vector<double> distance_;
+  std::vector<std::int8_t> sign_;
+
+  // Per input face: kBackSide / kFrontSide, or kSplit.
+  static constexpr std::uint8_t kSplit = 2;
+  std::vector<std::uint8_t> face_class_;
+  std::vector<Piece> pieces_;
+  std::vector<Index> piece_vertex_;
+  std::vector<Vec2> piece_uv_;
+  std::vector<AugmentedCorner> scratch_;
+
+  std::unordered_map<std::uint64_t, Index> cut_vertex_of_edge_;
+  std::vector<Vec3> extra_position_;  // cut vertices, then cap crossing points
+  std::unordered_map<std::uint64_t, InPlaneEdge> in_plane_edges_;
+
+  // Curves: connected components of edges where the surface passes the plane.
+  std::vector<Index> curve_of_vertex_;    // by vertex id, kNone off curves
+  std::vector<Index> curve_vertex_slot_;  // by vertex id: dense index among curve vertices
+  std::vector<Index> curve_vertices_;     // the vertex ids of all curves
+  std::vector<CurveStatus> curve_status_;
+
+  // Bounded planes: which side each surface region goes to.
+  std::vector<int> region_side_;  // by union-find root
+  std::unique_ptr<UnionFind> regions_;
+
+  // Per side (kBackSide, kFrontSide): cap polygons and their loops' materials.
+  std::array<detail::CapFaces, 2> cap_faces_;
+  std::array<std::vector<Index>, 2> cap_loop_material_;
+};
+
+void Cutter::classify_vertices() {
+  vertex_count_ = static_cast<Index>(mesh_.vertex_count());
+  const Aabb box = mesh_.bounding_box();
+  if (!(options_.plane_tolerance >= 0.0) || !std::isfinite(options_.plane_tolerance))
+    throw std::invalid_argument("cut plane tolerance must be finite and non-negative");
+  const double eps = options_.plane_tolerance * box.diagonal();
+  distance_.resize(vertex_count_);
+  sign_.resize(vertex_count_);
+  const Vec3 n = frame_.n, o = frame_.origin;
+  for (Index v = 0; v < vertex_count_; ++v) {
+    const Vec3& p = mesh_.position(v);
+    const double d = glm::dot(p - o, n);
+    if (!std::isfinite(d))
+      throw std::invalid_argument("cannot cut: vertex " + std::to_string(v) + " has non-finite coordinates");
+    distance_[v] = d;
+    const bool on = std::abs(d) <= eps;
+    sign_[v] = on ? 0 : (d > 0.0 ? 1 : -1);
+    report_.snapped_vertices += on && d != 0.0;
+  }
+}
+
+Index Cutter::cut_vertex(Index a, Index b) {
+  auto [it, inserted] = cut_vertex_of_edge_.try_emplace(edge_key(a, b), vertex_count_ + Index(extra_position_.size()));
+  if (inserted) {
+    // From the lower id, so both faces of the edge compute the same point.
+    const Index lo = std::min(a, b), hi = std::max(a, b);
+    const double t = distance_[lo] / (distance_[lo] - distance_[hi]);
+    const Vec3& p = mesh_.position(lo);
+    const Vec3& q = mesh_.position(hi);
+    Vec3 x = p + t * (q - p);
+    x -= glm::dot(x - frame_.origin, frame_.n) * frame_.n;  // onto the plane, against rounding
+    extra_position_.push_back(x);
+  }
+  return it->second;
+}
+
+void Cutter::record_in_plane_edges(const AugmentedCorner* loop, std::size_t count, int side, Index material) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const AugmentedCorner& a = loop[i];
+    const AugmentedCorner& b = loop[(i + 1) % count];
+    if (a.sign != 0 || b.sign != 0 || a.vertex == b.vertex) continue;
+    InPlaneEdge& e = in_plane_edges_[edge_key(a.vertex, b.vertex)];
+    ++e.uses[side][a.vertex < b.vertex ? 0 : 1];
+    if (e.material[side] == kNone) e.material[side] = material;
+  }
+}
+
+void Cutter::split_simple(Index face, const std::vector<AugmentedCorner>& loop) {
+  const Index material = mesh_.face_material(face);
+  for (int side : {kFrontSide, kBackSide}) {
+    const int excluded = side == kFrontSide ? -1 : 1;
+    const auto start = static_cast<std::uint32_t>(piece_vertex_.size());
+    for (const AugmentedCorner& c : loop)
+      if (c.sign != excluded) {
+        piece_vertex_.push_back(c.vertex);
+        piece_uv_.push_back(c.uv);
+      }
+    const auto end = static_cast<std::uint32_t>(piece_vertex_.size());
+    if (end - start < 3) {
+      piece_vertex_.resize(start);
+      piece_uv_.resize(start);
+      continue;
+    }
+    pieces_.push_back({face, start, end, side});
+    for (std::uint32_t i = start; i < end; ++i) {
+      const Index a = piece_vertex_[i], b = piece_vertex_[i + 1 < end ? i + 1 : start];
+      if (sign_of(a) != 0 || sign_of(b) != 0 || a == b) continue;
+      InPlaneEdge& e = in_plane_edges_[edge_key(a, b)];
+      ++e.uses[side][a < b ? 0 : 1];
+      if (e.material[side] == kNone) e.material[side] = material;
+    }
+  }
+}
+
+void Cutter::split_polygon(Index face, const AugmentedCorner* corners, std::size_t count) {
+  // Insert one cut vertex on every edge whose ends lie on opposite sides.
+  scratch_.clear();
+  for (std::size_t i = 0; i < count; ++i) {
+    const AugmentedCorner& a = corners[i];
+    const AugmentedCorner& b = corners[(i + 1) % count];
+    scratch_.push_back(a);
+    if (a.sign * b.sign < 0) {
+      const Index lo = std::min(a.vertex, b.vertex);
+      const double t_lo = distance_[lo] / (distance_[lo] - distance_[std::max(a.vertex, b.vertex)]);
+      const double t = lo == a.vertex ? t_lo : 1.0 - t_lo;
+      scratch_.push_back({cut_vertex(a.vertex, b.vertex), 0, a.uv + t * (b.uv - a.uv)});
+    }
+  }
+  split_simple(face, scratch_);
+}
+
+void Cutter::split_faces() {
+  const std::size_t face_count = mesh_.face_count();
+  face_class_.resize(face_count);
+  const bool has_uvs = mesh_.has_uvs();
+  const auto& uvs = mesh_.corner_uvs();
+  std::vector<AugmentedCorner> corners;
+  std::vector<AugmentedCorner> triangle(3);
+  std::vector<Vec2> projected;
+
+  for (Index f = 0; f < face_count; ++f) {
+    const auto verts = mesh_.face(f);
+    bool front = false, back = false;
+    int on_plane = 0;
+    for (Index v : verts) {
+      const int s = sign_[v];
+      front |= s > 0;
+      back |= s < 0;
+      on_plane += s == 0;
+    }
+    if (!(front && back)) {
+      int side;
+      if (front)
+        side = kFrontSide;
+      else if (back)
+        side = kBackSide;
+      else {
+        // In the plane: it faces away from the part behind it, so it closes that part.
+        ++report_.in_plane_faces;
+        side = glm::dot(newell_vector(mesh_, f), frame_.n) < 0.0 ? kFrontSide : kBackSide;
+      }
+      face_class_[f] = static_cast<std::uint8_t>(side);
+      if (on_plane >= 2) {
+        corners.clear();
+        for (Index v : verts) corners.push_back({v, sign_[v], {}});
+        record_in_plane_edges(corners.data(), corners.size(), side, mesh_.face_material(f));
+      }
+      continue;
+    }
+
+    face_class_[f] = kSplit;
+    ++report_.split_faces;
+    const std::size_t base = mesh_.first_corner(f);
+    corners.clear();
+    for (std::size_t i = 0; i < verts.size(); ++i)
+      corners.push_back({verts[i], sign_[verts[i]], has_uvs ? uvs[base + i] : Vec2(0.0)});
+
+    // A convex face is crossed once: two sign changes. A non-convex one may be
+    // crossed several times; triangulate it first so every piece is simple.
+    int changes = 0, last = 0, first = 0;
+    for (const auto& c : corners) {
+      if (c.sign == 0) continue;
+      if (first == 0) first = c.sign;
+      if (last != 0 && c.sign != last) ++changes;
+      last = c.sign;
+    }
+    if (last != first) ++changes;
+    if (changes <= 2) {
+      split_polygon(f, corners.data(), corners.size());
+      continue;
+    }
+    const Vec3 nf = newell_vector(mesh_, f);
+    const Vec3 u = glm::normalize(std::abs(nf.x) > 0.9 * glm::length(nf) ? glm::cross(nf, Vec3(0, 1, 0))
+                                                                          : glm::cross(nf, Vec3(1, 0, 0)));
+    const Vec3 w = glm::cross(glm::normalize(nf), u);
+    projected.clear();
+    for (Index v : verts) projected.emplace_back(glm::dot(mesh_.position(v), u), glm::dot(mesh_.position(v), w));
+    auto triangles = detail::triangulate_polygon(projected);
+    if (triangles.empty())  // not simple: a fan is the best guess
+      for (std::uint32_t i = 1; i + 1 < verts.size(); ++i) triangles.push_back({0, i, i + 1});
+    for (const auto& t : triangles) {
+      for (int k = 0; k < 3; ++k) triangle[k] = corners[t[k]];
+      split_polygon(f, triangle.data(), 3);
+    }
+  }
+  total_ids_ = vertex_count_ + static_cast<Index>(extra_position_.size());
+}
+
+void Cutter::build_curves() {
+  // An in-plane edge used on both sides is where the surface passes through.
+  std::unordered_map<Index, Index> slot;
+  std::vector<std::pair<Index, Index>> crossing;
+  for (const auto& [key, e] : in_plane_edges_) {
+    const bool front = e.uses[kFrontSide][0] + e.uses[kFrontSide][1] > 0;
+    const bool back = e.uses[kBackSide][0] + e.uses[kBackSide][1] > 0;
+    if (!front || !back) continue;
+    const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
+    crossing.emplace_back(a, b);
+    for (Index v : {a, b})
+      if (slot.try_emplace(v, static_cast<Index>(curve_vertices_.size())).second) curve_vertices_.push_back(v);
+  }
+  UnionFind uf(curve_vertices_.size());
+  for (const auto& [a, b] : crossing) uf.unite(slot[a], slot[b]);
+
+  curve_of_vertex_.assign(total_ids_, kNone);
+  curve_vertex_slot_.assign(total_ids_, kNone);
+  std::vector<Index> curve_of_root(curve_vertices_.size(), kNone);
+  for (Index s = 0; s < curve_vertices_.size(); ++s) {
+    const Index root = uf.find(s);
+    if (curve_of_root[root] == kNone) curve_of_root[root] = static_cast<Index>(curve_status_.size()), curve_status_.push_back(CurveStatus::inside);
+    curve_of_vertex_[curve_vertices_[s]] = curve_of_root[root];
+    curve_vertex_slot_[curve_vertices_[s]] = s;
+  }
+  if (plane_.rectangle) classify_curves_against_rectangle();
+}
+
+void Cutter::classify_curves_against_rectangle() {
+  const double hw = plane_.rectangle->half_width, hh = plane_.rectangle->half_height;
+  // A loop drawn on the rectangle's border counts as inside.
+  const double slack = 1e-9 * std::max(hw, hh);
+  std::vector<std::uint8_t> touches_inside(curve_status_.size(), 0), touches_outside(curve_status_.size(), 0);
+  auto is_inside = [&](const Vec2& q) { return std::abs(q.x) <= hw + slack && std::abs(q.y) <= hh + slack; };
+  for (const auto& [key, e] : in_plane_edges_) {
+    const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
+    const Index c = curve_of_vertex_[a];
+    if (c == kNone || curve_of_vertex_[b] != c) continue;
+    const Vec2 pa = frame_.to_2d(position_of(a)), pb = frame_.to_2d(position_of(b));
+    const bool ia = is_inside(pa), ib = is_inside(pb);
+    if (!ia || !ib) touches_outside[c] = 1;
+    if (ia || ib || segment_meets_rectangle(pa, pb, hw, hh)) touches_inside[c] = 1;
+  }
+  for (std::size_t c = 0; c < curve_status_.size(); ++c)
+    curve_status_[c] = !touches_inside[c]  ? CurveStatus::outside
+                       : touches_outside[c] ? CurveStatus::crossing
+                                            : CurveStatus::inside;
+}
+
+// Bounded planes only: the surface is cut along the inside curves and
+// nowhere else, so each connected region goes to one side as a whole.
+// Region nodes are vertex ids, except that a vertex on an inside curve is
+// doubled, one node per side, which is what severs the surface there.
+void Cutter::assign_regions() {
+  const std::size_t face_count = mesh_.face_count();
+  for (int round = 0;; ++round) {
+    regions_ = std::make_unique<UnionFind>(total_ids_ + 2 * curve_vertices_.size());
+    UnionFind& uf = *regions_;
+    std::vector<double> distance_sum(uf.parent.size(), 0.0);
+    auto unite_face = [&](const Index* verts, std::size_t count, int side) {
+      const Index first = region_node(verts[0], side);
+      for (std::size_t i = 1; i < count; ++i) uf.unite(first, region_node(verts[i], side));
+    };
+    std::size_t piece = 0;
+    for (Index f = 0; f < face_count; ++f) {
+      const auto verts = mesh_.face(f);
+      if (face_class_[f] != kSplit) {
+        unite_face(verts.data(), verts.size(), face_class_[f]);
+        continue;
+      }
+      const std::size_t first_piece = piece;
+      bool cut = false;
+      for (; piece < pieces_.size() && pieces_[piece].face == f; ++piece) cut |= piece_is_cut(pieces_[piece]);
+      for (std::size_t p = first_piece; p < piece; ++p)
+        unite_face(&piece_vertex_[pieces_[p].start], pieces_[p].end - pieces_[p].start, pieces_[p].side);
+      if (!cut && piece > first_piece) uf.unite(region_node(verts[0], pieces_[first_piece].side),
+                                                region_node(piece_vertex_[pieces_[first_piece].start], pieces_[first_piece].side));
+    }
+    // Untouched regions go where their vertices lie on average.
+    for (Index f = 0; f < face_count; ++f)
+      for (Index v : mesh_.face(f)) distance_sum[uf.find(v)] += distance_[v];
+    std::vector<std::uint8_t> votes(uf.parent.size(), 0);
+    for (Index v : curve_vertices_) {
+      if (!on_inside_curve(v)) continue;
+      for (int side : {kBackSide, kFrontSide}) votes[uf.find(region_node(v, side))] |= std::uint8_t(1u << side);
+    }
+    // A curve whose two sides stay connected (one arm of a ring) separates
+    // nothing: leave it uncut and try again without it.
+    bool demoted = false;
+    for (Index v : curve_vertices_) {
+      if (!on_inside_curve(v)) continue;
+      const Index c = curve_of_vertex_[v];
+      if (votes[uf.find(region_node(v, kFrontSide))] == 3 || votes[uf.find(region_node(v, kBackSide))] == 3) {
+        curve_status_[c] = CurveStatus::not_separating;
+        demoted = true;
+      }
+    }
+    if (demoted) continue;
+    region_side_.assign(uf.parent.size(), kBackSide);
+    for (Index r = 0; r < uf.parent.size(); ++r) {
+      if (uf.find(r) != r) continue;
+      if (votes[r] == 0)
+        region_side_[r] = distance_sum[r] > 0.0 ? kFrontSide : kBackSide;
+      else
+        region_side_[r] = votes[r] == 2 ? kFrontSide : kBackSide;
+    }
+    return;
+  }
+}
+
+void Cutter::make_caps(int side) {
+  // Cap edges: in-plane edges used unevenly on this side while balanced over
+  // both sides, i.e. closed before the cut. The cap runs against the faces.
+  std::vector<std::pair<Index, Index>> edges;
+  std::vector<Index> edge_material;
+  for (const auto& [key, e] : in_plane_edges_) {
+    const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
+    if (!on_inside_curve(a)) continue;
+    const int total = e.uses[0][0] + e.uses[1][0] - e.uses[0][1] - e.uses[1][1];
+    const int net = e.uses[side][0] - e.uses[side][1];
+    if (total != 0 || net == 0) continue;
+    for (int k = 0; k < std::abs(net); ++k) {
+      edges.emplace_back(net > 0 ? b : a, net > 0 ? a : b);
+      edge_material.push_back(e.material[side]);
+    }
+  }
+  if (edges.empty()) return;
+  std::vector<std::uint32_t> order(edges.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](auto x, auto y) { return edges[x] < edges[y]; });
+  std::vector<std::uint8_t> used(edges.size(), 0);
+  std::unordered_map<Index, int> balance;  // out - in
+  for (const auto& [a, b] : edges) ++balance[a], --balance[b];
+  auto next_edge = [&](Index from) -> std::uint32_t {
+    auto it = std::lower_bound(order.begin(), order.end(), from, [&](std::uint32_t e, Index v) { return edges[e].first < v; });
+    for (; it != order.end() && edges[*it].first == from; ++it)
+      if (!used[*it]) return *it;
+    return ~0u;
+  };
+
+  std::vector<detail::CapLoop> loops;
+  std::vector<Index> loop_material;
+  auto report_open = [&](const std::vector<Index>& chain) {
+    OpenChain oc;
+    oc.front = side == kFrontSide;
+    for (Index v : chain) oc.points.push_back(position_of(v));
+    for (std::size_t i = 1; i < oc.points.size(); ++i) oc.length += glm::length(oc.points[i] - oc.points[i - 1]);
+    oc.gap = glm::length(oc.points.back() - oc.points.front());
+    report_.open_chains.push_back(std::move(oc));
+  };
+  // Open chains first, from the vertices where more chains start than end;
+  // what is left is balanced and decomposes into closed loops.
+  std::vector<Index> chain;
+  for (const auto& [a, b] : edges) {
+    (void)b;
+    while (balance[a] > 0) {
+      --balance[a];
+      chain.assign(1, a);
+      for (std::uint32_t e = next_edge(a); e != ~0u; e = next_edge(chain.back())) {
+        used[e] = 1;
+        chain.push_back(edges[e].second);
+      }
+      ++balance[chain.back()];
+      report_open(chain);
+    }
+  }
+  for (std::uint32_t start = 0; start < edges.size(); ++start) {
+    if (used[start]) continue;
+    used[start] = 1;
+    chain.assign(1, edges[start].first);
+    Index at = edges[start].second;
+    while (at != chain.front()) {
+      chain.push_back(at);
+      const std::uint32_t e = next_edge(at);
+      if (e == ~0u) break;  // cannot happen on a balanced set; never loop forever
+      used[e] = 1;
+      at = edges[e].second;
+    }
+    if (at != chain.front()) {
+      report_open(chain);
+      continue;
+    }
+    if (chain.size() < 3) continue;  // there and back along one edge: encloses nothing
+    detail::CapLoop loop;
+    loop.vertices = chain;
+    for (Index v : chain) loop.points.push_back(frame_.to_2d(position_of(v)));
+    loops.push_back(std::move(loop));
+    loop_material.push_back(edge_material[start]);
+  }
+  report_.loops_capped += loops.size();
+  if (loops.empty()) return;
+
+  const Index first_new = vertex_count_ + static_cast<Index>(extra_position_.size());
+  // Front caps face -n: clockwise in the (e1, e2) frame.
+  detail::CapFaces caps = detail::triangulate_caps(loops, side == kFrontSide, first_new);
+  for (const Vec2& q : caps.new_points) extra_position_.push_back(frame_.to_3d(q));
+  report_.cap_crossings += caps.new_points.size();
+  (side == kFrontSide ? report_.caps_front : report_.caps_back) += caps.regions;
+  (side == kFrontSide ? report_.cap_faces_front : report_.cap_faces_back) += caps.face_loop.size();
+  cap_faces_[side] = std::move(caps);
+  cap_loop_material_[side] = std::move(loop_material);
+}
+
+void Cutter::assemble(CutResult& result) {
+  const bool bounded = plane_.rectangle.has_value();
+  const bool has_uvs = mesh_.has_uvs();
+  const auto& uvs = mesh_.corner_uvs();
+  const std::vector<bool>* was_cap = options_.input_is_cap;
+  std::array<PolygonMesh*, 2> out{&result.back, &result.front};
+  std::array<std::vector<Index>*, 2> source{&result.back_source_face, &result.front_source_face};
+  std::array<std::vector<bool>*, 2> is_cap{&result.back_is_cap, &result.front_is_cap};
+  std::array<std::vector<Vec2>, 2> out_uv;
+  const std::size_t all_ids = vertex_count_ + extra_position_.size();
+  std::array<std::vector<Index>, 2> remap{std::vector<Index>(all_ids, kNone), std::vector<Index>(all_ids, kNone)};
+  for (int side : {kBackSide, kFrontSide}) {
+    out[side]->materials() = mesh_.materials();
+    const std::size_t guess = mesh_.face_count() / 2 + 16;
+    out[side]->reserve(mesh_.vertex_count() / 2 + 16, guess, mesh_.corner_count() / 2 + 16);
+    source[side]->reserve(guess);
+  }
+
+  std::vector<Index> corner_buffer;
+  auto emit = [&](int side, const Index* verts, const Vec2* uv, std::size_t count, Index material, Index src,
+                  bool cap) {
+    corner_buffer.clear();
+    for (std::size_t i = 0; i < count; ++i) {
+      Index& r = remap[side][verts[i]];
+      if (r == kNone) r = out[side]->add_vertex(position_of(verts[i]));
+      corner_buffer.push_back(r);
+    }
+    out[side]->add_face(corner_buffer, material);
+    if (has_uvs) out_uv[side].insert(out_uv[side].end(), uv, uv + count);
+    source[side]->push_back(src);
+    is_cap[side]->push_back(cap);
+  };
+  auto side_of_region = [&](Index vertex, int side) {
+    return bounded ? region_side_[regions_->find(region_node(vertex, side))] : side;
+  };
+
+  std::size_t piece = 0;
+  for (Index f = 0; f < mesh_.face_count(); ++f) {
+    const auto verts = mesh_.face(f);
+    const Index material = mesh_.face_material(f);
+    const bool cap = was_cap && (*was_cap)[f];
+    const Vec2* face_uv = has_uvs ? &uvs[mesh_.first_corner(f)] : nullptr;
+    if (face_class_[f] != kSplit) {
+      emit(side_of_region(verts[0], face_class_[f]), verts.data(), face_uv, verts.size(), material, f, cap);
+      continue;
+    }
+    const std::size_t first_piece = piece;
+    bool cut = !bounded;
+    for (; piece < pieces_.size() && pieces_[piece].face == f; ++piece) cut = cut || piece_is_cut(pieces_[piece]);
+    if (!cut) {  // a bounded plane passing by: the face stays whole
+      emit(side_of_region(verts[0], pieces_[first_piece].side), verts.data(), face_uv, verts.size(), material, f, cap);
+      continue;
+    }
+    for (std::size_t p = first_piece; p < piece; ++p) {
+      const Piece& pc = pieces_[p];
+      const Index* pv = &piece_vertex_[pc.start];
+      emit(side_of_region(pv[0], pc.side), pv, has_uvs ? &piece_uv_[pc.start] : nullptr, pc.end - pc.start, material,
+           f, cap);
+    }
+  }
+
+  std::vector<Vec2> cap_uv;
+  for (int side : {kBackSide, kFrontSide}) {
+    const detail::CapFaces& caps = cap_faces_[side];
+    for (std::size_t k = 0; k + 1 < caps.face_start.size(); ++k) {
+      const Index* verts = &caps.corners[caps.face_start[k]];
+      const std::size_t count = caps.face_start[k + 1] - caps.face_start[k];
+      cap_uv.clear();
+      for (std::size_t i = 0; i < count; ++i) cap_uv.push_back(frame_.to_2d(position_of(verts[i])));
+      const Index material = cap_loop_material_[side][caps.face_loop[k]];
+      emit(side, verts, cap_uv.data(), count, material == kNone ? 0 : material, CutResult::kCapFace, true);
+    }
+    if (has_uvs) out[side]->set_corner_uvs(std::move(out_uv[side]));
+  }
+}
+
+CutResult Cutter::run() {
+  const auto t_start = Clock::now();
+  if (options_.input_is_cap && options_.input_is_cap->size() != mesh_.face_count())
+    throw std::invalid_argument("CutOptions::input_is_cap has " + std::to_string(options_.input_is_cap->size()) +
+                                " entries for a mesh of " + std::to_string(mesh_.face_count()) + " faces");
+  CutResult result;
+  auto t = Clock::now();
+  classify_vertices();
+  report_.classify_ms = ms_since(t);
+
+  t = Clock::now();
+  split_faces();
+  build_curves();
+  if (plane_.rectangle) assign_regions();
+  report_.split_ms = ms_since(t);
+
+  t = Clock::now();
+  make_caps(kFrontSide);
+  make_caps(kBackSide);
+  report_.cap_ms = ms_since(t);
+
+  t = Clock::now();
+  assemble(result);
+  report_.assemble_ms = ms_since(t);
+
+  for (CurveStatus s : curve_status_) {
+    report_.loops_cut += s == CurveStatus::inside;
+    report_.loops_skipped += s == CurveStatus::crossing;
+    report_.loops_outside += s == CurveStatus::outside;
+    report_.loops_not_separating += s == CurveStatus::not_separating;
+  }
+  if (options_.count_boundary_edges) {
+    report_.boundary_edges_before = build_edge_topology(mesh_).boundary_edge_count();
+    report_.front_boundary_edges_after = build_edge_topology(result.front).boundary_edge_count();
+    report_.back_boundary_edges_after = build_edge_topology(result.back).boundary_edge_count();
+  }
+  report_.total_ms = ms_since(t_start);
+  result.report = std::move(report_);
+  return result;
+}
+
+}  // namespace
+
+CutResult cut_by_plane(const PolygonMesh& mesh, const CutPlane& plane, const CutOptions& options) {
+  return Cutter(mesh, plane, options).run();
+}
+
+}  // namespace tools
