@@ -515,8 +515,6 @@ void Cutter::make_caps(int side) {
   for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](auto x, auto y) { return edges[x] < edges[y]; });
   std::vector<std::uint8_t> used(edges.size(), 0);
-  std::unordered_map<Index, int> balance;  // out - in
-  for (const auto& [a, b] : edges) ++balance[a], --balance[b];
   auto next_edge = [&](Index from) -> std::uint32_t {
     auto it = std::lower_bound(order.begin(), order.end(), from, [&](std::uint32_t e, Index v) { return edges[e].first < v; });
     for (; it != order.end() && edges[*it].first == from; ++it)
@@ -526,6 +524,14 @@ void Cutter::make_caps(int side) {
 
   std::vector<detail::CapLoop> loops;
   std::vector<Index> loop_material;
+  auto add_loop = [&](const Index* verts, std::size_t count, Index material) {
+    if (count < 3) return;  // there and back along one edge: encloses nothing
+    detail::CapLoop loop;
+    loop.vertices.assign(verts, verts + count);
+    for (std::size_t i = 0; i < count; ++i) loop.points.push_back(frame_.to_2d(position_of(verts[i])));
+    loops.push_back(std::move(loop));
+    loop_material.push_back(material);
+  };
   auto report_open = [&](const std::vector<Index>& chain) {
     OpenChain oc;
     oc.front = side == kFrontSide;
@@ -534,45 +540,40 @@ void Cutter::make_caps(int side) {
     oc.gap = glm::length(oc.points.back() - oc.points.front());
     report_.open_chains.push_back(std::move(oc));
   };
-  // Open chains first, from the vertices where more chains start than end;
-  // what is left is balanced and decomposes into closed loops.
+  // Walks unused edges from `from` until stuck. Whenever the walk comes back
+  // to a vertex it passed, the part in between is a closed loop and is cut
+  // out, so loops touching at a vertex (or a fin on a loop) stay separate.
   std::vector<Index> chain;
+  std::unordered_map<Index, std::size_t> position_in_chain;
+  auto walk = [&](Index from) {
+    chain.assign(1, from);
+    position_in_chain.clear();
+    position_in_chain[from] = 0;
+    for (std::uint32_t e = next_edge(from); e != ~0u; e = next_edge(chain.back())) {
+      used[e] = 1;
+      const Index to = edges[e].second;
+      auto [it, fresh] = position_in_chain.try_emplace(to, chain.size());
+      if (fresh) {
+        chain.push_back(to);
+        continue;
+      }
+      const std::size_t i = it->second;
+      add_loop(&chain[i], chain.size() - i, edge_material[e]);
+      for (std::size_t k = i + 1; k < chain.size(); ++k) position_in_chain.erase(chain[k]);
+      chain.resize(i + 1);
+    }
+    if (chain.size() > 1) report_open(chain);
+  };
+  // Open chains start where more cap edges leave a vertex than arrive; start
+  // there first, so what is left is balanced and falls into closed loops.
+  std::unordered_map<Index, int> balance;  // out - in
+  for (const auto& [a, b] : edges) ++balance[a], --balance[b];
   for (const auto& [a, b] : edges) {
     (void)b;
-    while (balance[a] > 0) {
-      --balance[a];
-      chain.assign(1, a);
-      for (std::uint32_t e = next_edge(a); e != ~0u; e = next_edge(chain.back())) {
-        used[e] = 1;
-        chain.push_back(edges[e].second);
-      }
-      ++balance[chain.back()];
-      report_open(chain);
-    }
+    for (; balance[a] > 0; --balance[a]) walk(a);
   }
-  for (std::uint32_t start = 0; start < edges.size(); ++start) {
-    if (used[start]) continue;
-    used[start] = 1;
-    chain.assign(1, edges[start].first);
-    Index at = edges[start].second;
-    while (at != chain.front()) {
-      chain.push_back(at);
-      const std::uint32_t e = next_edge(at);
-      if (e == ~0u) break;  // cannot happen on a balanced set; never loop forever
-      used[e] = 1;
-      at = edges[e].second;
-    }
-    if (at != chain.front()) {
-      report_open(chain);
-      continue;
-    }
-    if (chain.size() < 3) continue;  // there and back along one edge: encloses nothing
-    detail::CapLoop loop;
-    loop.vertices = chain;
-    for (Index v : chain) loop.points.push_back(frame_.to_2d(position_of(v)));
-    loops.push_back(std::move(loop));
-    loop_material.push_back(edge_material[start]);
-  }
+  for (std::uint32_t e = 0; e < edges.size(); ++e)
+    if (!used[e]) walk(edges[e].first);
   report_.loops_capped += loops.size();
   if (loops.empty()) return;
 

@@ -1,0 +1,396 @@
+// The plane cut with caps on generated meshes whose geometry is known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "mesh_corpus.hpp"
+#include "tools/cut_by_plane.hpp"
+#include "tools/mesh_measures.hpp"
+
+namespace {
+
+using tools::CutPlane;
+using tools::CutRectangle;
+using tools::CutResult;
+using tools::PolygonMesh;
+using tools::Vec3;
+using testcorpus::check_edges;
+
+CutPlane infinite(const Vec3& point, const Vec3& normal) { return CutPlane{point, normal, std::nullopt}; }
+
+std::size_t count_caps(const std::vector<bool>& is_cap) { return static_cast<std::size_t>(std::count(is_cap.begin(), is_cap.end(), true)); }
+
+// Both parts closed, manifold, consistently oriented, and their volumes add up.
+void expect_clean_split(const PolygonMesh& input, const CutResult& r) {
+  const auto front = check_edges(r.front), back = check_edges(r.back);
+  EXPECT_TRUE(front.closed_manifold_oriented()) << "front: boundary " << front.boundary << " non-manifold "
+                                                << front.non_manifold << " misoriented " << front.misoriented
+                                                << " degenerate " << front.degenerate_faces;
+  EXPECT_TRUE(back.closed_manifold_oriented()) << "back: boundary " << back.boundary << " non-manifold "
+                                               << back.non_manifold << " misoriented " << back.misoriented
+                                               << " degenerate " << back.degenerate_faces;
+  const Vec3 ref = input.bounding_box().center();
+  const double v = tools::mesh_volume(input, ref);
+  const double vf = tools::mesh_volume(r.front, ref), vb = tools::mesh_volume(r.back, ref);
+  EXPECT_GE(vf, -1e-12 * std::abs(v));
+  EXPECT_GE(vb, -1e-12 * std::abs(v));
+  EXPECT_NEAR((vf + vb - v) / v, 0.0, 1e-9) << "front " << vf << " back " << vb << " input " << v;
+  EXPECT_TRUE(r.report.open_chains.empty());
+  EXPECT_EQ(r.report.front_boundary_edges_after, 0u);
+  EXPECT_EQ(r.report.back_boundary_edges_after, 0u);
+  EXPECT_EQ(r.front_source_face.size(), r.front.face_count());
+  EXPECT_EQ(r.back_is_cap.size(), r.back.face_count());
+}
+
+// Every cap face is flat in the plane and faces away from its part.
+void expect_caps_face_outward(const CutResult& r, const CutPlane& plane, double tolerance) {
+  const Vec3 n = glm::normalize(plane.normal);
+  for (int side = 0; side < 2; ++side) {
+    const PolygonMesh& m = side ? r.front : r.back;
+    const auto& is_cap = side ? r.front_is_cap : r.back_is_cap;
+    for (PolygonMesh::Index f = 0; f < m.face_count(); ++f) {
+      if (!is_cap[f]) continue;
+      for (auto v : m.face(f)) EXPECT_NEAR(glm::dot(m.position(v) - plane.point, n), 0.0, tolerance);
+      if (m.face_area(f) > 1e-12) {
+        EXPECT_NEAR(glm::dot(m.face_normal(f), n), side ? -1.0 : 1.0, 1e-9);
+      }
+    }
+  }
+}
+
+double cap_area(const PolygonMesh& m, const std::vector<bool>& is_cap) {
+  double a = 0.0;
+  for (PolygonMesh::Index f = 0; f < m.face_count(); ++f)
+    if (is_cap[f]) a += m.face_area(f);
+  return a;
+}
+
+TEST(CutByPlane, BoxHorizontalCutGivesTwoClosedBoxesWithQuadCaps) {
+  const PolygonMesh box = testcorpus::box({0, 0, 0}, {2, 3, 4});
+  const CutPlane plane = infinite({0, 1.25, 0}, {0, 1, 0});
+  const CutResult r = tools::cut_by_plane(box, plane);
+  expect_clean_split(box, r);
+  expect_caps_face_outward(r, plane, 1e-12);
+  EXPECT_NEAR(tools::mesh_volume(r.back), 2.0 * 1.25 * 4.0, 1e-12);
+  EXPECT_NEAR(tools::mesh_volume(r.front), 2.0 * 1.75 * 4.0, 1e-12);
+  EXPECT_EQ(r.report.loops_cut, 1u);
+  EXPECT_EQ(r.report.loops_capped, 2u);
+  EXPECT_EQ(r.report.split_faces, 4u);
+  // A simple cap stays one polygon: the quad cross-section.
+  ASSERT_EQ(count_caps(r.front_is_cap), 1u);
+  EXPECT_EQ(r.front.valence(static_cast<PolygonMesh::Index>(r.front.face_count() - 1)), 4u);
+  EXPECT_EQ(r.front.face_count(), 6u);
+  EXPECT_EQ(r.back.face_count(), 6u);
+  // One new vertex per cut edge, shared by walls and cap.
+  EXPECT_EQ(r.front.vertex_count(), 8u);
+}
+
+TEST(CutByPlane, TowerWithHoleGivesRingCap) {
+  const double cell = 0.5;
+  const PolygonMesh tower = testcorpus::voxel_mesh(testcorpus::tower_with_hole(4, 6), cell);
+  const CutPlane plane = infinite({0, 1.3, 0}, {0, 1, 0});
+  const CutResult r = tools::cut_by_plane(tower, plane);
+  expect_clean_split(tower, r);
+  expect_caps_face_outward(r, plane, 1e-12);
+  EXPECT_EQ(r.report.loops_cut, 2u);  // outer and inner wall
+  EXPECT_EQ(r.report.caps_front, 1u);
+  EXPECT_EQ(r.report.caps_back, 1u);
+  const double ring = (4 * 4 - 2 * 2) * cell * cell;
+  EXPECT_NEAR(cap_area(r.front, r.front_is_cap), ring, 1e-12);
+  EXPECT_NEAR(cap_area(r.back, r.back_is_cap), ring, 1e-12);
+  EXPECT_NEAR(tools::mesh_volume(r.front), (6 * cell - 1.3) * ring, 1e-12);
+}
+
+TEST(CutByPlane, TorusCutThroughItsHoleGivesRingCaps) {
+  const PolygonMesh t = testcorpus::torus(2.0, 0.5, 48, 24);
+  const CutPlane plane = infinite({0, 0.1, 0}, {0, 1, 0});
+  const CutResult r = tools::cut_by_plane(t, plane);
+  expect_clean_split(t, r);
+  expect_caps_face_outward(r, plane, 1e-12);
+  EXPECT_EQ(r.report.loops_cut, 2u);
+  EXPECT_EQ(r.report.caps_front, 1u);
+}
+
+TEST(CutByPlane, TorusCutAcrossItsTubeGivesTwoCapsPerSide) {
+  const PolygonMesh t = testcorpus::torus(2.0, 0.5, 48, 24);
+  const CutPlane plane = infinite({0.05, 0, 0}, {1, 0, 0.2});
+  const CutResult r = tools::cut_by_plane(t, plane);
+  expect_clean_split(t, r);
+  expect_caps_face_outward(r, plane, 1e-12);
+  EXPECT_EQ(r.report.loops_cut, 2u);
+  EXPECT_EQ(r.report.caps_front, 2u);
+  EXPECT_EQ(r.report.caps_back, 2u);
+  EXPECT_EQ(count_caps(r.front_is_cap), 2u);  // each a single n-gon
+}
+
+TEST(CutByPlane, NestedShellsGiveCapWithHole) {
+  const PolygonMesh m = testcorpus::nested_shells({0, 0, 0}, {4, 4, 4}, {1, 1, 1}, {3, 3, 3});
+  const CutPlane plane = infinite({0, 2.5, 0}, {0, 1, 0});
+  const CutResult r = tools::cut_by_plane(m, plane);
+  expect_clean_split(m, r);
+  expect_caps_face_outward(r, plane, 1e-12);
+  EXPECT_NEAR(cap_area(r.front, r.front_is_cap), 16.0 - 4.0, 1e-12);
+  EXPECT_NEAR(tools::mesh_volume(r.front), 1.5 * 16.0 - 0.5 * 4.0, 1e-12);
+}
+
+TEST(CutByPlane, CapInsideHoleInsideCap) {
+  // A solid block standing inside the cavity of a hollow box: three loops,
+  // nested twice; the middle ring is not capped, the innermost square is.
+  PolygonMesh m = testcorpus::nested_shells({0, 0, 0}, {6, 6, 6}, {1, 1, 1}, {5, 5, 5});
+  m.append(testcorpus::box({2, 2, 2}, {4, 4, 4}));
+  const CutPlane plane = infinite({0, 3, 0}, {0, 1, 0});
+  const CutResult r = tools::cut_by_plane(m, plane);
+  expect_clean_split(m, r);
+  expect_caps_face_outward(r, plane, 1e-12);
+  EXPECT_EQ(r.report.caps_front, 2u);
+  EXPECT_NEAR(cap_area(r.front, r.front_is_cap), (36.0 - 16.0) + 4.0, 1e-12);
+}
+
+TEST(CutByPlane, PlaneThroughVerticesAndFacesInThePlane) {
+  // Cut at a grid height: every cut point is an existing vertex and the
+  // slab's top faces lie in the plane.
+  const PolygonMesh m = testcorpus::voxel_mesh(testcorpus::two_towers(2, 3, 2, 2));
+  const CutPlane plane = infinite({0, 1, 0}, {0, 1, 0});
+  const CutResult r = tools::cut_by_plane(m, plane);
+  expect_clean_split(m, r);
+  expect_caps_face_outward(r, plane, 0.0);
+  EXPECT_EQ(r.report.split_faces, 0u);
+  EXPECT_GT(r.report.in_plane_faces, 0u);
+  EXPECT_NEAR(tools::mesh_volume(r.back), 6.0 * 2.0, 1e-12);        // the slab
+  EXPECT_NEAR(tools::mesh_volume(r.front), 4.0 * 3 + 4.0 * 2, 1e-12);  // the towers
+  EXPECT_EQ(r.report.caps_front, 2u);
+}
+
+TEST(CutByPlane, PlaneOnAFaceLeavesTheMeshWholeOnOneSide) {
+  const PolygonMesh box = testcorpus::box({0, 0, 0}, {1, 1, 1});
+  const CutResult top = tools::cut_by_plane(box, infinite({0, 1, 0}, {0, 1, 0}));
+  EXPECT_EQ(top.front.face_count(), 0u);
+  EXPECT_EQ(top.back.face_count(), 6u);
+  EXPECT_EQ(count_caps(top.back_is_cap), 0u);
+  const CutResult bottom = tools::cut_by_plane(box, infinite({0, 0, 0}, {0, 1, 0}));
+  EXPECT_EQ(bottom.front.face_count(), 6u);
+  EXPECT_EQ(bottom.back.face_count(), 0u);
+  EXPECT_TRUE(check_edges(top.back).closed_manifold_oriented());
+}
+
+TEST(CutByPlane, NearPlaneVerticesAreSnappedNotSliced) {
+  const PolygonMesh box = testcorpus::box({0, 0, 0}, {1, 1, 1});
+  // 1e-13 above the bottom: within tolerance, so the bottom counts as on the plane.
+  const CutResult r = tools::cut_by_plane(box, infinite({0, 1e-13, 0}, {0, 1, 0}));
+  EXPECT_EQ(r.report.snapped_vertices, 4u);
+  EXPECT_EQ(r.report.split_faces, 0u);
+  EXPECT_EQ(r.back.face_count(), 0u);
+  // 1e-7 above: a real, thin slice, still closed and exact.
+  const CutResult thin = tools::cut_by_plane(box, infinite({0, 1e-7, 0}, {0, 1, 0}));
+  expect_clean_split(box, thin);
+  EXPECT_NEAR(tools::mesh_volume(thin.back), 1e-7, 1e-15);
+}
+
+TEST(CutByPlane, NonConvexFacesCrossedManyTimes) {
+  const PolygonMesh comb = testcorpus::comb_prism(4, 1.0);
+  const CutPlane plane = infinite({0, 0, 2.0}, {0, 0.1, 1});
+  const CutResult r = tools::cut_by_plane(comb, plane);
+  expect_clean_split(comb, r);
+  expect_caps_face_outward(r, plane, 1e-12);
+  EXPECT_EQ(r.report.caps_front, 4u);  // one cross-section per tooth
+  EXPECT_EQ(r.report.caps_back, 4u);
+}
+
+TEST(CutByPlane, UvsAreInterpolatedAndCapsGetPlaneCoordinates) {
+  PolygonMesh box = testcorpus::box({0, 0, 0}, {2, 2, 2});
+  // uv = (x + y, z - y) at every corner: linear, so any split point keeps it.
+  std::vector<tools::Vec2> uvs;
+  for (PolygonMesh::Index f = 0; f < box.face_count(); ++f)
+    for (auto v : box.face(f)) uvs.emplace_back(box.position(v).x + box.position(v).y, box.position(v).z - box.position(v).y);
+  box.set_corner_uvs(uvs);
+  const CutPlane plane = infinite({1, 1, 1}, {1, 2, 0.5});
+  const CutResult r = tools::cut_by_plane(box, plane);
+  for (int side = 0; side < 2; ++side) {
+    const PolygonMesh& m = side ? r.front : r.back;
+    const auto& is_cap = side ? r.front_is_cap : r.back_is_cap;
+    ASSERT_TRUE(m.has_uvs());
+    for (PolygonMesh::Index f = 0; f < m.face_count(); ++f) {
+      const std::size_t base = m.first_corner(f);
+      for (std::size_t i = 0; i < m.valence(f); ++i) {
+        const Vec3 p = m.position(m.face(f)[i]);
+        const tools::Vec2 uv = m.corner_uvs()[base + i];
+        if (is_cap[f]) {
+          EXPECT_NEAR(glm::length(p - plane.point), glm::length(uv), 1e-12);  // in-plane coordinates about the point
+        } else {
+          EXPECT_NEAR(uv.x, p.x + p.y, 1e-12);
+          EXPECT_NEAR(uv.y, p.z - p.y, 1e-12);
+        }
+      }
+    }
+  }
+}
+
+TEST(CutByPlane, CapsTakeTheMaterialOfTheFacesTheyBorder) {
+  PolygonMesh box = testcorpus::box({0, 0, 0}, {1, 1, 1});
+  const auto brick = box.add_material({"brick", {0.7f, 0.2f, 0.1f, 1.0f}, ""});
+  for (PolygonMesh::Index f = 0; f < box.face_count(); ++f) box.set_face_material(f, brick);
+  const CutResult r = tools::cut_by_plane(box, infinite({0, 0.5, 0}, {0, 1, 0}));
+  for (PolygonMesh::Index f = 0; f < r.front.face_count(); ++f) EXPECT_EQ(r.front.face_material(f), brick);
+  EXPECT_EQ(r.front.materials()[brick].name, "brick");
+}
+
+TEST(CutByPlane, BoundedCutTakesOneTowerAndLeavesTheOtherWhole) {
+  const PolygonMesh m = testcorpus::voxel_mesh(testcorpus::two_towers(2, 4, 4, 2));
+  // Tower A spans x in [0, 2], tower B x in [4, 6]; z in [0, 2]. Cut at y = 3.5
+  // with a vertical-facing rectangle covering tower A only.
+  CutPlane plane{{1, 3.5, 1}, {0, 1, 0}, CutRectangle{{0, 0, 1}, 1.5, 1.5}};
+  const CutResult r = tools::cut_by_plane(m, plane);
+  expect_clean_split(m, r);
+  EXPECT_EQ(r.report.loops_cut, 1u);
+  EXPECT_EQ(r.report.loops_outside, 1u);
+  const tools::Aabb fb = r.front.bounding_box();
+  EXPECT_NEAR(fb.min.y, 3.5, 1e-12);
+  EXPECT_NEAR(fb.max.x, 2.0, 1e-12);
+  EXPECT_NEAR(tools::mesh_volume(r.front), 4.0 * 1.5, 1e-12);
+  // Tower B still reaches its top in the back part, its faces not split.
+  EXPECT_NEAR(r.back.bounding_box().max.y, 5.0, 1e-12);
+  EXPECT_EQ(r.report.split_faces, 16u);  // counted over the infinite plane: two unit quads per wall, 4 walls, 2 towers
+  std::size_t faces_in_b_above_cut = 0;
+  for (PolygonMesh::Index f = 0; f < r.back.face_count(); ++f)
+    if (r.back.face_centroid(f).x > 3.0 && r.back.face_centroid(f).y > 3.5) ++faces_in_b_above_cut;
+  EXPECT_GT(faces_in_b_above_cut, 0u);
+  EXPECT_EQ(count_caps(r.back_is_cap), 1u);
+}
+
+TEST(CutByPlane, LoopCrossingTheRectangleBorderIsReportedAndNotCut) {
+  const PolygonMesh m = testcorpus::voxel_mesh(testcorpus::two_towers(2, 4, 4, 2));
+  CutPlane plane{{1, 3.5, 1}, {0, 1, 0}, CutRectangle{{0, 0, 1}, 0.5, 3.0}};
+  const CutResult r = tools::cut_by_plane(m, plane);
+  EXPECT_EQ(r.report.loops_skipped, 1u);
+  EXPECT_EQ(r.report.loops_cut, 0u);
+  EXPECT_EQ(r.front.face_count() + r.back.face_count(), m.face_count());
+  EXPECT_EQ(count_caps(r.front_is_cap) + count_caps(r.back_is_cap), 0u);
+}
+
+TEST(CutByPlane, BoundedCutThroughOneArmOfARingSeparatesNothing) {
+  const PolygonMesh t = testcorpus::torus(2.0, 0.5, 32, 16);
+  // Only the tube crossing at x = +2 lies in the rectangle.
+  CutPlane plane{{2, 0, 0.05}, {0, 0, 1}, CutRectangle{{0, 1, 0}, 1.0, 1.0}};
+  const CutResult r = tools::cut_by_plane(t, plane);
+  EXPECT_EQ(r.report.loops_not_separating, 1u);
+  EXPECT_EQ(r.report.loops_cut, 0u);
+  EXPECT_EQ(r.front.face_count() + r.back.face_count(), t.face_count());
+}
+
+TEST(CutByPlane, RepeatedCutsKeepCapsAndClosure) {
+  const PolygonMesh t = testcorpus::torus(2.0, 0.7, 40, 20);
+  const CutResult first = tools::cut_by_plane(t, infinite({0, 0.2, 0}, {0, 1, 0}));
+  expect_clean_split(t, first);
+  tools::CutOptions again;
+  again.input_is_cap = &first.back_is_cap;
+  const CutPlane second_plane = infinite({0.3, 0, 0}, {1, 0.3, 0});
+  const CutResult second = tools::cut_by_plane(first.back, second_plane, again);
+  expect_clean_split(first.back, second);
+  // The first cut's cap is cut too: its pieces on both sides stay caps, and the new caps join them.
+  EXPECT_GT(count_caps(second.front_is_cap), second.report.cap_faces_front);
+  EXPECT_GT(count_caps(second.back_is_cap), second.report.cap_faces_back);
+  double old_cap_area = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    const PolygonMesh& m = side ? second.front : second.back;
+    const auto& is_cap = side ? second.front_is_cap : second.back_is_cap;
+    const auto& src = side ? second.front_source_face : second.back_source_face;
+    for (PolygonMesh::Index f = 0; f < m.face_count(); ++f)
+      if (is_cap[f] && src[f] != CutResult::kCapFace) old_cap_area += m.face_area(f);
+  }
+  EXPECT_NEAR(old_cap_area, cap_area(first.back, first.back_is_cap), 1e-9);
+  const CutResult third = tools::cut_by_plane(second.front, infinite({1.5, 0, 1}, {0.2, -0.4, 1}));
+  expect_clean_split(second.front, third);
+}
+
+Vec3 random_unit(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  Vec3 v;
+  do v = {g(rng), g(rng), g(rng)};
+  while (glm::length(v) < 1e-3);
+  return glm::normalize(v);
+}
+
+void random_plane_property(const PolygonMesh& m, std::uint64_t seed, int planes) {
+  std::mt19937_64 rng(seed);
+  const tools::Aabb box = m.bounding_box();
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < planes; ++i) {
+    const Vec3 p = box.min + Vec3(u(rng), u(rng), u(rng)) * box.size();
+    const CutPlane plane = infinite(p, random_unit(rng));
+    SCOPED_TRACE("plane " + std::to_string(i));
+    const CutResult r = tools::cut_by_plane(m, plane);
+    expect_clean_split(m, r);
+    expect_caps_face_outward(r, plane, 1e-9 * box.diagonal());
+    if (::testing::Test::HasFailure()) return;
+  }
+}
+
+TEST(CutByPlaneProperty, RandomPlanesThroughATorus) { random_plane_property(testcorpus::torus(2.0, 0.6, 36, 18), 7, 200); }
+TEST(CutByPlaneProperty, RandomPlanesThroughABox) { random_plane_property(testcorpus::box({-1, 0, 2}, {3, 1, 2.5}), 11, 200); }
+TEST(CutByPlaneProperty, RandomPlanesThroughATriangulatedSphere) {
+  random_plane_property(testcorpus::triangulated(testcorpus::uv_sphere(1.0, 16, 24)), 13, 200);
+}
+TEST(CutByPlaneProperty, RandomPlanesThroughATowerWithHole) {
+  random_plane_property(testcorpus::voxel_mesh(testcorpus::tower_with_hole(5, 7), 0.3, {10, 0, -4}), 17, 200);
+}
+
+TEST(CutByPlane, OpenBoxIsCutAndItsClosedLoopCapped) {
+  const PolygonMesh m = testcorpus::open_box({0, 0, 0}, {1, 1, 1});
+  const CutResult r = tools::cut_by_plane(m, infinite({0, 0.5, 0}, {0, 1, 0}));
+  EXPECT_EQ(r.report.loops_capped, 2u);
+  EXPECT_TRUE(r.report.open_chains.empty());
+  EXPECT_EQ(r.report.boundary_edges_before, 4u);
+  EXPECT_EQ(r.report.back_boundary_edges_after, 0u);   // floor, walls and cap: closed
+  EXPECT_EQ(r.report.front_boundary_edges_after, 4u);  // the rim it had
+}
+
+TEST(CutByPlane, OpenChainsAreReportedNotCapped) {
+  const PolygonMesh m = testcorpus::open_box({0, 0, 0}, {1, 1, 1});
+  // Vertical cut: the section is a U, open at the top.
+  const CutResult r = tools::cut_by_plane(m, infinite({0.4, 0, 0}, {1, 0, 0}));
+  ASSERT_EQ(r.report.open_chains.size(), 2u);  // one per side
+  for (const auto& chain : r.report.open_chains) {
+    EXPECT_NEAR(chain.length, 3.0, 1e-12);
+    EXPECT_NEAR(chain.gap, 1.0, 1e-12);
+    EXPECT_EQ(chain.points.size(), 4u);
+  }
+  EXPECT_EQ(r.report.loops_capped, 0u);
+  EXPECT_EQ(count_caps(r.front_is_cap), 0u);
+  EXPECT_EQ(r.report.loops_cut, 1u);
+}
+
+TEST(CutByPlane, NonManifoldFinDoesNotStopTheBoxBeingCapped) {
+  const PolygonMesh m = testcorpus::box_with_fin({0, 0, 0}, {1, 1, 1}, 0.5);
+  const CutResult r = tools::cut_by_plane(m, infinite({0, 0.5, 0}, {0, 1, 0}));
+  EXPECT_EQ(r.report.caps_front, 1u);
+  EXPECT_EQ(r.report.caps_back, 1u);
+  EXPECT_NEAR(cap_area(r.front, r.front_is_cap), 1.0, 1e-12);
+  EXPECT_EQ(r.report.open_chains.size(), 2u);  // the fin's section, on each side
+  // Open (the fin), so volumes are taken about one common point: the fin's pieces add up to the fin.
+  const Vec3 ref = m.bounding_box().center();
+  EXPECT_NEAR(tools::mesh_volume(r.front, ref) + tools::mesh_volume(r.back, ref), tools::mesh_volume(m, ref), 1e-12);
+  EXPECT_EQ(check_edges(r.front).non_manifold, 1u);
+}
+
+TEST(CutByPlane, BadInputsThrowClearErrors) {
+  const PolygonMesh box = testcorpus::box({0, 0, 0}, {1, 1, 1});
+  EXPECT_THROW((void)tools::cut_by_plane(box, infinite({0, 0, 0}, {0, 0, 0})), std::invalid_argument);
+  EXPECT_THROW((void)tools::cut_by_plane(box, CutPlane{{0, 0, 0}, {0, 1, 0}, CutRectangle{{0, 2, 0}, 1, 1}}),
+               std::invalid_argument);
+  EXPECT_THROW((void)tools::cut_by_plane(box, CutPlane{{0, 0, 0}, {0, 1, 0}, CutRectangle{{1, 0, 0}, -1, 1}}),
+               std::invalid_argument);
+  PolygonMesh nan_mesh = box;
+  nan_mesh.position(3).y = std::nan("");
+  EXPECT_THROW((void)tools::cut_by_plane(nan_mesh, infinite({0, 0.5, 0}, {0, 1, 0})), std::invalid_argument);
+  std::vector<bool> wrong_size(2, false);
+  tools::CutOptions options;
+  options.input_is_cap = &wrong_size;
+  EXPECT_THROW((void)tools::cut_by_plane(box, infinite({0, 0.5, 0}, {0, 1, 0}), options), std::invalid_argument);
+  const CutResult empty = tools::cut_by_plane(PolygonMesh{}, infinite({0, 0, 0}, {0, 1, 0}));
+  EXPECT_EQ(empty.front.face_count() + empty.back.face_count(), 0u);
+}
+
+}  // namespace
