@@ -3,22 +3,10 @@
 #include <set>
 #include <utility>
 
-#include <glm/geometric.hpp>
-
 #include "content/builtin_buildings.hpp"
 #include "tools/edge_topology.hpp"
+#include "tools/mesh_measures.hpp"
 
-namespace {
-
-// Divergence theorem over planar polygons: V = 1/3 * sum of area * (n . centroid).
-double volume(const tools::PolygonMesh& m) {
-  double v = 0.0;
-  for (tools::PolygonMesh::Index f = 0; f < m.face_count(); ++f)
-    v += m.face_area(f) * glm::dot(m.face_normal(f), m.face_centroid(f)) / 3.0;
-  return v;
-}
-
-}  // namespace
 
 TEST(BuiltinBuildings, AtLeastTenDistinctBuildings) {
   const auto& all = content::builtin_buildings();
@@ -50,7 +38,7 @@ TEST(BuiltinBuildings, ShellsAreClosedManifoldAndOutward) {
         EXPECT_TRUE(directed.insert({vs[i], vs[(i + 1) % vs.size()]}).second) << "face " << f;
       EXPECT_GT(m.face_area(f), 1e-6) << "face " << f;
     }
-    EXPECT_GT(volume(m), 0.0) << "normals point inward";
+    EXPECT_GT(tools::mesh_volume(m), 0.0) << "normals point inward";
     const auto box = m.bounding_box();
     EXPECT_NEAR(box.min.y, 0.0, 1e-12) << "buildings stand on the ground";
   }

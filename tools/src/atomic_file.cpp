@@ -16,8 +16,10 @@ namespace {
 std::filesystem::path temporary_name(const std::filesystem::path& path) {
   static thread_local std::mt19937_64 rng{std::random_device{}()};
   // Keep the extension last so that writers choosing a format by extension still see it.
-  return path.parent_path() / ("." + path.stem().string() + ".tmp" + std::to_string(rng() % 1000000) +
-                               path.extension().string());
+  std::string name = ".";
+  name.append(path.stem().string()).append(".tmp").append(std::to_string(rng() % 1000000));
+  name.append(path.extension().string());
+  return path.parent_path() / name;
 }
 
 void sync_file(const std::filesystem::path& p) {
