@@ -7,6 +7,7 @@ namespace app {
 const std::vector<Subcommand>& subcommands() {
   static const std::vector<Subcommand> all = {
       {info_spec, run_info},
+      {cut_spec, run_cut},
   };
   return all;
 }

@@ -25,5 +25,7 @@ int run_cli(std::span<const std::string> args);
 // One per cmd_*.cpp.
 const CommandSpec& info_spec();
 int run_info(const ParsedArgs& args);
+const CommandSpec& cut_spec();
+int run_cut(const ParsedArgs& args);
 
 }  // namespace app
