@@ -77,7 +77,7 @@ TEST(CutByPlane, BoxHorizontalCutGivesTwoClosedBoxesWithQuadCaps) {
   EXPECT_NEAR(tools::mesh_volume(r.back), 2.0 * 1.25 * 4.0, 1e-12);
   EXPECT_NEAR(tools::mesh_volume(r.front), 2.0 * 1.75 * 4.0, 1e-12);
   EXPECT_EQ(r.report.loops_cut, 1u);
-  EXPECT_EQ(r.report.loops_capped, 2u);
+  EXPECT_EQ(r.report.loops_capped, 1u);
   EXPECT_EQ(r.report.split_faces, 4u);
   // A simple cap stays one polygon: the quad cross-section.
   ASSERT_EQ(count_caps(r.front_is_cap), 1u);
@@ -252,7 +252,7 @@ TEST(CutByPlane, BoundedCutTakesOneTowerAndLeavesTheOtherWhole) {
   EXPECT_NEAR(tools::mesh_volume(r.front), 4.0 * 1.5, 1e-12);
   // Tower B still reaches its top in the back part, its faces not split.
   EXPECT_NEAR(r.back.bounding_box().max.y, 5.0, 1e-12);
-  EXPECT_EQ(r.report.split_faces, 16u);  // counted over the infinite plane: two unit quads per wall, 4 walls, 2 towers
+  EXPECT_EQ(r.report.split_faces, 8u);  // tower A's walls only: two unit quads per wall
   std::size_t faces_in_b_above_cut = 0;
   for (PolygonMesh::Index f = 0; f < r.back.face_count(); ++f)
     if (r.back.face_centroid(f).x > 3.0 && r.back.face_centroid(f).y > 3.5) ++faces_in_b_above_cut;
@@ -340,7 +340,7 @@ TEST(CutByPlaneProperty, RandomPlanesThroughATowerWithHole) {
 TEST(CutByPlane, OpenBoxIsCutAndItsClosedLoopCapped) {
   const PolygonMesh m = testcorpus::open_box({0, 0, 0}, {1, 1, 1});
   const CutResult r = tools::cut_by_plane(m, infinite({0, 0.5, 0}, {0, 1, 0}));
-  EXPECT_EQ(r.report.loops_capped, 2u);
+  EXPECT_EQ(r.report.loops_capped, 1u);
   EXPECT_TRUE(r.report.open_chains.empty());
   EXPECT_EQ(r.report.boundary_edges_before, 4u);
   EXPECT_EQ(r.report.back_boundary_edges_after, 0u);   // floor, walls and cap: closed
@@ -351,7 +351,7 @@ TEST(CutByPlane, OpenChainsAreReportedNotCapped) {
   const PolygonMesh m = testcorpus::open_box({0, 0, 0}, {1, 1, 1});
   // Vertical cut: the section is a U, open at the top.
   const CutResult r = tools::cut_by_plane(m, infinite({0.4, 0, 0}, {1, 0, 0}));
-  ASSERT_EQ(r.report.open_chains.size(), 2u);  // one per side
+  ASSERT_EQ(r.report.open_chains.size(), 1u);
   for (const auto& chain : r.report.open_chains) {
     EXPECT_NEAR(chain.length, 3.0, 1e-12);
     EXPECT_NEAR(chain.gap, 1.0, 1e-12);
@@ -368,7 +368,7 @@ TEST(CutByPlane, NonManifoldFinDoesNotStopTheBoxBeingCapped) {
   EXPECT_EQ(r.report.caps_front, 1u);
   EXPECT_EQ(r.report.caps_back, 1u);
   EXPECT_NEAR(cap_area(r.front, r.front_is_cap), 1.0, 1e-12);
-  EXPECT_EQ(r.report.open_chains.size(), 2u);  // the fin's section, on each side
+  EXPECT_EQ(r.report.open_chains.size(), 1u);  // the fin's section
   // Open (the fin), so volumes are taken about one common point: the fin's pieces add up to the fin.
   const Vec3 ref = m.bounding_box().center();
   EXPECT_NEAR(tools::mesh_volume(r.front, ref) + tools::mesh_volume(r.back, ref), tools::mesh_volume(m, ref), 1e-12);

@@ -72,7 +72,7 @@ void mark_nesting(Cdt& cdt) {
 
 bool inside(const Cdt& cdt, Cdt::Face_handle f) { return !cdt.is_infinite(f) && f->info().nesting % 2 == 1; }
 
-double signed_area(const std::vector<Vec2>& p) {
+double signed_area(const std::vector<Vec2>& p) {  // positive when counter-clockwise
   double a = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec2& u = p[i];
@@ -89,18 +89,38 @@ bool has_repeated_vertex(std::vector<Index> v) {
 
 }  // namespace
 
-CapFaces triangulate_caps(const std::vector<CapLoop>& loops, bool clockwise, Index first_new_id) {
+// Winding number of the loop around q (Sunday's crossing rule).
+int winding_number(const std::vector<Vec2>& loop, const Vec2& q) {
+  int w = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Vec2& a = loop[i];
+    const Vec2& b = loop[(i + 1) % loop.size()];
+    const double side = (b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y);
+    if (a.y <= q.y) {
+      if (b.y > q.y && side > 0.0) ++w;
+    } else if (b.y <= q.y && side < 0.0) {
+      --w;
+    }
+  }
+  return w;
+}
+
+CapFaces triangulate_caps(const std::vector<CapLoop>& loops, Index first_new_id) {
   CapFaces out;
   Cdt cdt;
   std::unordered_map<std::uint64_t, std::uint32_t> loop_of_edge;
+  std::vector<std::vector<Cdt::Vertex_handle>> loop_handles(loops.size());
   for (std::uint32_t l = 0; l < loops.size(); ++l) {
     const CapLoop& loop = loops[l];
-    std::vector<Cdt::Vertex_handle> handles;
+    std::vector<Cdt::Vertex_handle>& handles = loop_handles[l];
     handles.reserve(loop.vertices.size());
     for (std::size_t i = 0; i < loop.vertices.size(); ++i) {
       Cdt::Vertex_handle h = cdt.insert(Kernel::Point_2(loop.points[i].x, loop.points[i].y));
       // Coincident points of different loops (loops touching) share the first id.
-      if (h->info().id == kNoId) h->info().id = loop.vertices[i];
+      if (h->info().id == kNoId)
+        h->info().id = loop.vertices[i];
+      else if (h->info().id != loop.vertices[i])
+        ++out.touching_points;
       handles.push_back(h);
     }
     for (std::size_t i = 0; i < handles.size(); ++i) {
@@ -111,6 +131,13 @@ CapFaces triangulate_caps(const std::vector<CapLoop>& loops, bool clockwise, Ind
       loop_of_edge.emplace(edge_key(a->info().id, b->info().id), l);
     }
   }
+  // A constraint that is no single edge now passes through another point.
+  for (const auto& handles : loop_handles)
+    for (std::size_t i = 0; i < handles.size(); ++i) {
+      const auto& a = handles[i];
+      const auto& b = handles[(i + 1) % handles.size()];
+      if (a != b && !cdt.is_edge(a, b)) ++out.touching_points;
+    }
   // Vertices the triangulation made where constraints cross.
   Index next_id = first_new_id;
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
@@ -119,31 +146,50 @@ CapFaces triangulate_caps(const std::vector<CapLoop>& loops, bool clockwise, Ind
       out.new_points.emplace_back(v->point().x(), v->point().y());
     }
 
-  mark_nesting(cdt);
-
-  // Regions: inside faces connected across unconstrained edges.
+  // Areas: faces connected across unconstrained edges. Each gets the winding
+  // number of the oriented loops around it; nonzero means covered. For a
+  // consistently oriented surface that is the even/odd nesting (a hole's loop
+  // runs the other way), and it also caps overlapping parts as their union.
   std::vector<std::vector<Cdt::Face_handle>> regions;
+  std::vector<int> region_winding;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if (!inside(cdt, f) || f->info().region != kUnset) continue;
+    if (f->info().region != kUnset) continue;
     const int r = static_cast<int>(regions.size());
     regions.emplace_back();
     std::vector<Cdt::Face_handle> stack{f};
     f->info().region = r;
+    bool unbounded = false;
     while (!stack.empty()) {
       Cdt::Face_handle g = stack.back();
       stack.pop_back();
       regions[r].push_back(g);
       for (int i = 0; i < 3; ++i) {
         Cdt::Face_handle n = g->neighbor(i);
-        if (cdt.is_constrained(Cdt::Edge(g, i)) || !inside(cdt, n) || n->info().region != kUnset) continue;
+        if (cdt.is_constrained(Cdt::Edge(g, i)) || n->info().region != kUnset) continue;
+        if (cdt.is_infinite(n)) {
+          unbounded = true;
+          continue;
+        }
         n->info().region = r;
         stack.push_back(n);
       }
     }
+    int w = 0;
+    if (!unbounded) {
+      const Cdt::Face_handle sample = regions[r].front();
+      const auto& p0 = sample->vertex(0)->point();
+      const auto& p1 = sample->vertex(1)->point();
+      const auto& p2 = sample->vertex(2)->point();
+      const Vec2 centre((p0.x() + p1.x() + p2.x()) / 3.0, (p0.y() + p1.y() + p2.y()) / 3.0);
+      for (const CapLoop& loop : loops) w += winding_number(loop.points, centre);
+    }
+    region_winding.push_back(w);
   }
-  out.regions = regions.size();
 
-  for (const auto& region : regions) {
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    if (region_winding[r] == 0) continue;
+    ++out.regions;
+    const auto& region = regions[r];
     // Which loops bound this region, seen through its constrained edges.
     std::vector<std::uint32_t> bounding;
     for (const auto& f : region)
@@ -163,16 +209,15 @@ CapFaces triangulate_caps(const std::vector<CapLoop>& loops, bool clockwise, Ind
                                 !has_repeated_vertex(loops[bounding[0]].vertices);
     if (single_polygon) {
       const CapLoop& loop = loops[bounding[0]];
-      const bool is_ccw = signed_area(loop.points) > 0.0;
-      const std::size_t start = out.corners.size();
       out.corners.insert(out.corners.end(), loop.vertices.begin(), loop.vertices.end());
-      if (is_ccw == clockwise) std::reverse(out.corners.begin() + static_cast<std::ptrdiff_t>(start), out.corners.end());
       out.face_start.push_back(static_cast<std::uint32_t>(out.corners.size()));
       out.face_loop.push_back(material_loop);
       continue;
     }
+    // Triangles run the way the loops around them do: CGAL's faces are
+    // counter-clockwise, which matches loops winding positively.
+    const bool clockwise = region_winding[r] < 0;
     for (const auto& f : region) {
-      // CGAL faces are counter-clockwise.
       const Index a = f->vertex(0)->info().id, b = f->vertex(1)->info().id, c = f->vertex(2)->info().id;
       if (clockwise)
         out.corners.insert(out.corners.end(), {a, c, b});

@@ -27,12 +27,15 @@ struct CapFaces {
   /// their ids are first_new_id, first_new_id + 1, ...
   std::vector<Vec2> new_points;
   std::size_t regions = 0;
+  /// Points merged with another loop's point, or splitting another loop's edge.
+  std::size_t touching_points = 0;
 };
 
-/// Fills the even/odd interior of `loops` (nesting by containment). Faces are
-/// counter-clockwise in the 2D frame, or clockwise when `clockwise`.
-/// A region bounded by one simple loop becomes one polygon, others triangles.
-CapFaces triangulate_caps(const std::vector<CapLoop>& loops, bool clockwise, Index first_new_id);
+/// Fills the area the oriented loops wind around (nonzero winding number:
+/// for consistently oriented loops, the even/odd nesting by containment).
+/// Faces run the way the loops around them do. A region bounded by one simple
+/// loop becomes that loop as one polygon, other regions triangles.
+CapFaces triangulate_caps(const std::vector<CapLoop>& loops, Index first_new_id);
 
 /// Triangulates one simple polygon (e.g. a non-convex face the plane crosses
 /// several times), as index triples into `points`. Empty if it is not simple.

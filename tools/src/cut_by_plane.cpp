@@ -151,7 +151,7 @@ class Cutter {
   void classify_curves_against_rectangle();
   void assign_regions();
   // --- stage 4: caps -------------------------------------------------------------
-  void make_caps(int side);
+  void make_caps();
   // --- stage 5: output -----------------------------------------------------------
   void assemble(CutResult& result);
 
@@ -347,7 +347,6 @@ void Cutter::split_faces() {
     }
 
     face_class_[f] = kSplit;
-    ++report_.split_faces;
     const std::size_t base = mesh_.first_corner(f);
     corners.clear();
     for (std::size_t i = 0; i < verts.size(); ++i)
@@ -494,11 +493,15 @@ void Cutter::assign_regions() {
   }
 }
 
-void Cutter::make_caps(int side) {
-  // Cap edges: in-plane edges used unevenly on this side while balanced over
-  // both sides, i.e. closed before the cut. The cap runs against the faces.
+void Cutter::make_caps() {
+  // Cap edges: in-plane edges used unevenly on the front while balanced over
+  // both sides, i.e. closed before the cut; the back then uses them exactly
+  // the other way. Loops are traced once, as the front cap runs (against the
+  // front faces), and both caps are made from the same loops, so they are
+  // mirror images and cancel exactly in any volume sum.
+  const int side = kFrontSide;
   std::vector<std::pair<Index, Index>> edges;
-  std::vector<Index> edge_material;
+  std::vector<std::array<Index, 2>> edge_material;
   for (const auto& [key, e] : in_plane_edges_) {
     const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
     if (!on_inside_curve(a)) continue;
@@ -507,7 +510,7 @@ void Cutter::make_caps(int side) {
     if (total != 0 || net == 0) continue;
     for (int k = 0; k < std::abs(net); ++k) {
       edges.emplace_back(net > 0 ? b : a, net > 0 ? a : b);
-      edge_material.push_back(e.material[side]);
+      edge_material.push_back(e.material);
     }
   }
   if (edges.empty()) return;
@@ -523,8 +526,8 @@ void Cutter::make_caps(int side) {
   };
 
   std::vector<detail::CapLoop> loops;
-  std::vector<Index> loop_material;
-  auto add_loop = [&](const Index* verts, std::size_t count, Index material) {
+  std::vector<std::array<Index, 2>> loop_material;
+  auto add_loop = [&](const Index* verts, std::size_t count, const std::array<Index, 2>& material) {
     if (count < 3) return;  // there and back along one edge: encloses nothing
     detail::CapLoop loop;
     loop.vertices.assign(verts, verts + count);
@@ -534,7 +537,6 @@ void Cutter::make_caps(int side) {
   };
   auto report_open = [&](const std::vector<Index>& chain) {
     OpenChain oc;
-    oc.front = side == kFrontSide;
     for (Index v : chain) oc.points.push_back(position_of(v));
     for (std::size_t i = 1; i < oc.points.size(); ++i) oc.length += glm::length(oc.points[i] - oc.points[i - 1]);
     oc.gap = glm::length(oc.points.back() - oc.points.front());
@@ -577,15 +579,24 @@ void Cutter::make_caps(int side) {
   report_.loops_capped += loops.size();
   if (loops.empty()) return;
 
+  // The loops run as the front cap must (against the front's faces); the
+  // back cap is the same polygons reversed, sharing any added points.
   const Index first_new = vertex_count_ + static_cast<Index>(extra_position_.size());
-  // Front caps face -n: clockwise in the (e1, e2) frame.
-  detail::CapFaces caps = detail::triangulate_caps(loops, side == kFrontSide, first_new);
+  detail::CapFaces caps = detail::triangulate_caps(loops, first_new);
   for (const Vec2& q : caps.new_points) extra_position_.push_back(frame_.to_3d(q));
-  report_.cap_crossings += caps.new_points.size();
-  (side == kFrontSide ? report_.caps_front : report_.caps_back) += caps.regions;
-  (side == kFrontSide ? report_.cap_faces_front : report_.cap_faces_back) += caps.face_loop.size();
-  cap_faces_[side] = std::move(caps);
-  cap_loop_material_[side] = std::move(loop_material);
+  report_.cap_crossings = caps.new_points.size();
+  report_.cap_touching_points = caps.touching_points;
+  report_.caps_front = report_.caps_back = caps.regions;
+  report_.cap_faces_front = report_.cap_faces_back = caps.face_loop.size();
+  detail::CapFaces back = caps;
+  for (std::size_t k = 0; k + 1 < back.face_start.size(); ++k)
+    std::reverse(back.corners.begin() + back.face_start[k], back.corners.begin() + back.face_start[k + 1]);
+  cap_faces_[kFrontSide] = std::move(caps);
+  cap_faces_[kBackSide] = std::move(back);
+  for (int s : {kFrontSide, kBackSide}) {
+    cap_loop_material_[s].clear();
+    for (const auto& m : loop_material) cap_loop_material_[s].push_back(m[s]);
+  }
 }
 
 void Cutter::assemble(CutResult& result) {
@@ -641,6 +652,8 @@ void Cutter::assemble(CutResult& result) {
       emit(side_of_region(verts[0], pieces_[first_piece].side), verts.data(), face_uv, verts.size(), material, f, cap);
       continue;
     }
+    ++report_.split_faces;
+    report_.split_pieces += piece - first_piece;
     for (std::size_t p = first_piece; p < piece; ++p) {
       const Piece& pc = pieces_[p];
       const Index* pv = &piece_vertex_[pc.start];
@@ -681,8 +694,7 @@ CutResult Cutter::run() {
   report_.split_ms = ms_since(t);
 
   t = Clock::now();
-  make_caps(kFrontSide);
-  make_caps(kBackSide);
+  make_caps();
   report_.cap_ms = ms_since(t);
 
   t = Clock::now();

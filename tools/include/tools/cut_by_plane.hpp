@@ -46,10 +46,10 @@ struct CutOptions {
   bool count_boundary_edges = true;
 };
 
-/// A chain of cut edges on one side that does not close (open or
-/// non-manifold input). It is cut along but not capped.
+/// A chain of cut edges that does not close (open or non-manifold input).
+/// Both parts are cut along it, neither is capped there. Listed once, in the
+/// direction the front part's cap would run.
 struct OpenChain {
-  bool front = true;               ///< which output it borders
   std::vector<Vec3> points;        ///< in order along the chain
   double length = 0.0;             ///< along the chain
   double gap = 0.0;                ///< distance between its two ends
@@ -61,12 +61,17 @@ struct CutReport {
   std::size_t loops_skipped = 0;         ///< crossing the rectangle's border: left uncut
   std::size_t loops_outside = 0;         ///< wholly outside the rectangle: left uncut
   std::size_t loops_not_separating = 0;  ///< inside, but cutting there separates nothing (e.g. one arm of a ring): left uncut
-  std::size_t loops_capped = 0;          ///< closed loops patched, counted once per side
+  std::size_t loops_capped = 0;          ///< closed loops patched (each gives both parts a cap)
   std::size_t caps_front = 0, caps_back = 0;            ///< cap regions (polygons, with holes where nested)
   std::size_t cap_faces_front = 0, cap_faces_back = 0;  ///< faces those caps are stored as
   std::vector<OpenChain> open_chains;                   ///< cut but could not be capped
-  std::size_t cap_crossings = 0;  ///< points where cap loops crossed each other (self-intersecting input)
-  std::size_t split_faces = 0;
+  std::size_t cap_crossings = 0;  ///< points where cap loops cross each other (self-intersecting input)
+  /// Loop points that coincide with another loop's point or lie on its edge
+  /// (unwelded or self-touching input). Caps there may not share the walls'
+  /// vertices exactly, leaving hairline gaps.
+  std::size_t cap_touching_points = 0;
+  std::size_t split_faces = 0;       ///< input faces split by the cut (bounded planes: only where they cut)
+  std::size_t split_pieces = 0;      ///< the faces those became
   std::size_t snapped_vertices = 0;  ///< vertices within tolerance, moved onto the plane
   std::size_t in_plane_faces = 0;    ///< faces lying in the plane (see cut_by_plane)
   // Boundary edges (one face only); 0 for closed meshes. Not counted when
