@@ -57,7 +57,7 @@ int run_cut(const ParsedArgs& args) {
 
   nlohmann::json chains = nlohmann::json::array();
   for (const auto& c : r.open_chains)
-    chains.push_back({{"side", c.front ? "front" : "back"}, {"points", c.points.size()}, {"length", c.length}, {"gap", c.gap}});
+    chains.push_back({{"points", c.points.size()}, {"length", c.length}, {"gap", c.gap}});
   const nlohmann::json j = {
       {"loops_cut", r.loops_cut},
       {"loops_skipped", r.loops_skipped},

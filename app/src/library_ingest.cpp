@@ -1,0 +1,140 @@
+#include "library_ingest.hpp"
+
+#include <chrono>
+#include <numbers>
+
+#include "cut_spec.hpp"
+#include "tools/component_label.hpp"
+#include "tools/edge_topology.hpp"
+#include "tools/normal_table.hpp"
+#include "tools/planar_regions.hpp"
+#include "tools/segment_by_planes.hpp"
+
+namespace app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+nlohmann::json vec(const tools::Vec3& v) { return {v.x, v.y, v.z}; }
+
+}  // namespace
+
+nlohmann::json component_metadata_json(const tools::PolygonMesh& mesh) {
+  const tools::NormalTable table(mesh);
+  const auto topo = tools::build_edge_topology(mesh);
+  const auto regions = tools::find_planar_regions(mesh, topo);
+  nlohmann::json normals = nlohmann::json::array();
+  for (const auto& e : table.entries()) normals.push_back({{"normal", vec(e.normal)}, {"faces", e.faces}});
+  nlohmann::json out_regions = nlohmann::json::array();
+  for (const auto& r : regions)
+    out_regions.push_back({{"normal", vec(r.normal)}, {"centroid", vec(r.centroid)}, {"area", r.area}, {"faces", r.faces}});
+  return {{"tolerance_degrees", table.tolerance() * 180.0 / std::numbers::pi},
+          {"normals", normals},
+          {"regions", out_regions}};
+}
+
+NewSourceModel ingest(const IngestInput& input, const ThumbnailRenderer& thumbnails, IngestReport* report) {
+  IngestReport r;
+  auto t = Clock::now();
+  const tools::SegmentResult segments = tools::segment_by_planes(input.mesh, input.cuts);
+  r.segment_ms = ms_since(t);
+  r.pieces = segments.pieces.size();
+  for (const auto& c : segments.report.cuts) {
+    r.loops_cut += c.loops_cut;
+    r.loops_skipped += c.loops_skipped;
+    r.open_chains += c.open_chains.size();
+  }
+
+  NewSourceModel model;
+  model.name = input.name;
+  model.source = input.source;
+  model.attribution = input.attribution;
+  model.mesh = input.mesh;
+  const tools::Vec3 centre = input.mesh.bounding_box().center();
+  std::size_t index = 0;
+  for (const tools::SegmentPiece& piece : segments.pieces) {
+    std::vector<tools::LabelCut> label_cuts;
+    nlohmann::json made_by = nlohmann::json::array();
+    for (const auto& [cut, side] : piece.sides) {
+      const tools::CutPlane& plane = input.cuts[cut];
+      label_cuts.push_back({plane.point, plane.normal, side == tools::CutSide::front});
+      nlohmann::json j = cut_to_json(plane);
+      j["side"] = side == tools::CutSide::front ? "front" : "back";
+      made_by.push_back(j);
+    }
+    const std::string label(tools::to_string(tools::suggest_component_label(label_cuts, centre)));
+    NewComponent c;
+    c.name = input.name + " " + label + " " + std::to_string(++index);
+    c.label = label;
+    c.suggested_label = label;
+    const auto box = piece.mesh.bounding_box();
+    std::vector<std::size_t> cap_faces;
+    for (std::size_t f = 0; f < piece.is_cap.size(); ++f)
+      if (piece.is_cap[f]) cap_faces.push_back(f);
+    c.placement = {{"cuts", made_by},
+                   {"bbox", {{"min", vec(box.min)}, {"max", vec(box.max)}}},
+                   {"source_bbox", {{"min", vec(input.mesh.bounding_box().min)}, {"max", vec(input.mesh.bounding_box().max)}}},
+                   {"cap_faces", cap_faces}};
+    t = Clock::now();
+    c.metadata = component_metadata_json(piece.mesh);
+    r.metadata_ms += ms_since(t);
+    c.mesh = piece.mesh;
+    if (thumbnails) {
+      t = Clock::now();
+      c.thumbnail_png = thumbnails(c.mesh);
+      r.thumbnail_ms += ms_since(t);
+    }
+    model.components.push_back(std::move(c));
+  }
+  if (report) *report = r;
+  return model;
+}
+
+}  // namespace app
+
+#include <system_error>
+#include <unistd.h>
+
+#include "content/builtin_buildings.hpp"
+
+namespace app {
+
+std::vector<tools::CutPlane> builtin_cut_planes(const std::string& building_name) {
+  const content::BuiltinBuilding* b = content::find_builtin_building(building_name);
+  if (!b) throw std::invalid_argument("no built-in building named '" + building_name + "'");
+  std::vector<tools::CutPlane> planes;
+  for (const content::BuiltinCut& c : b->cuts) {
+    tools::CutPlane p;
+    p.point = c.point;
+    p.normal = c.normal;
+    if (c.up && c.half_extents) p.rectangle = tools::CutRectangle{*c.up, c.half_extents->x, c.half_extents->y};
+    planes.push_back(p);
+  }
+  return planes;
+}
+
+std::size_t build_builtin_library(const std::filesystem::path& path, const ThumbnailRenderer& thumbnails) {
+  // Build beside the target and rename, so an interrupted build never leaves
+  // a half-filled library where the app will look for one.
+  const auto tmp = path.parent_path() / (path.filename().string() + ".building" + std::to_string(::getpid()));
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);
+  std::size_t components = 0;
+  {
+    ComponentLibrary library(tmp);
+    for (const content::BuiltinBuilding& b : content::builtin_buildings()) {
+      IngestInput input{b.title, "builtin:" + b.name, "archcollage built-in content (generated)", b.generate(),
+                        builtin_cut_planes(b.name)};
+      const NewSourceModel model = ingest(input, thumbnails);
+      components += model.components.size();
+      library.add(model);
+    }
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path.string() + ": cannot write the built-in library: " + ec.message());
+  return components;
+}
+
+}  // namespace app

@@ -1,0 +1,56 @@
+// From a source model to library entries: segment by the cut planes, suggest
+// each piece's label, compute its normal metadata and render its thumbnail.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "component_library.hpp"
+#include "tools/cut_by_plane.hpp"
+#include "tools/polygon_mesh.hpp"
+
+namespace app {
+
+/// Renders a component to PNG bytes (the app passes an offscreen renderer;
+/// tests may pass nothing and get no thumbnails).
+using ThumbnailRenderer = std::function<std::vector<std::uint8_t>(const tools::PolygonMesh&)>;
+
+struct IngestInput {
+  std::string name;
+  std::string source;
+  std::string attribution;
+  tools::PolygonMesh mesh;
+  std::vector<tools::CutPlane> cuts;
+};
+
+struct IngestReport {
+  std::size_t pieces = 0;
+  std::size_t loops_cut = 0, loops_skipped = 0, open_chains = 0;
+  double segment_ms = 0.0, metadata_ms = 0.0, thumbnail_ms = 0.0;
+};
+
+/// The normal table and planar regions of a component as stored in the library:
+/// {"tolerance_degrees", "normals": [{"normal", "faces"}], "regions": [{"normal",
+/// "centroid", "area", "faces"}]}.
+[[nodiscard]] nlohmann::json component_metadata_json(const tools::PolygonMesh& mesh);
+
+/// Segments and describes the model; nothing is written yet.
+[[nodiscard]] NewSourceModel ingest(const IngestInput& input, const ThumbnailRenderer& thumbnails,
+                                    IngestReport* report = nullptr);
+
+}  // namespace app
+
+namespace app {
+
+/// Converts a built-in cut (content/) into a tool cut plane.
+[[nodiscard]] std::vector<tools::CutPlane> builtin_cut_planes(const std::string& building_name);
+
+/// Writes every built-in building, segmented, into the library at `path`
+/// (replacing the file atomically). Returns the number of components.
+std::size_t build_builtin_library(const std::filesystem::path& path, const ThumbnailRenderer& thumbnails);
+
+}  // namespace app

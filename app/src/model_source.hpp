@@ -1,0 +1,36 @@
+// What render and view accept: a model file (any format Assimp reads) or a
+// composition file, loaded into meshes ready to draw.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/engine.hpp"
+#include "tools/polygon_mesh.hpp"
+
+namespace app {
+
+struct LoadedDrawable {
+  std::string name;
+  tools::PolygonMesh mesh;  ///< in world space
+};
+
+/// True for files saved by archcollage compose (by extension: .archcollage).
+[[nodiscard]] bool is_composition_file(const std::filesystem::path& path);
+
+/// Loads a model as one drawable, or a composition as one drawable per instance.
+/// \throw the importer's or the composition loader's error naming the file.
+[[nodiscard]] std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path);
+
+/// GPU meshes for the drawables plus the scene that draws them, with a ground
+/// grid sized to the model. The meshes must outlive the scene.
+struct DrawableScene {
+  std::vector<std::unique_ptr<engine::GpuMesh>> meshes;
+  engine::Scene scene;
+};
+[[nodiscard]] DrawableScene make_scene(const engine::Context& context, const std::vector<LoadedDrawable>& drawables,
+                                       bool wireframe);
+
+}  // namespace app
