@@ -1,0 +1,67 @@
+// Records a Scene into a command buffer as one dynamic-rendering pass: lit opaque meshes,
+// wireframe overlay, ground grid, lines and points. Used by both render targets.
+#pragma once
+
+#include "engine/buffer.hpp"
+#include "engine/camera.hpp"
+#include "engine/image.hpp"
+#include "engine/pipeline.hpp"
+#include "engine/scene.hpp"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace engine {
+
+struct RendererCreateInfo {
+  VkFormat colour_format = VK_FORMAT_R8G8B8A8_UNORM;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  /// Per-frame buffers are kept this many times so the CPU can fill one while the GPU reads another.
+  uint32_t frames_in_flight = 1;
+};
+
+/// The attachments of one frame. The target has put them in COLOR_ATTACHMENT_OPTIMAL /
+/// DEPTH_ATTACHMENT_OPTIMAL; their previous contents are discarded (cleared).
+struct FrameAttachments {
+  VkExtent2D extent{};
+  VkImageView colour = VK_NULL_HANDLE;   ///< multisampled image when samples > 1, else the final image
+  VkImageView resolve = VK_NULL_HANDLE;  ///< final single-sample image when samples > 1
+  VkImageView depth = VK_NULL_HANDLE;
+};
+
+class Renderer {
+ public:
+  Renderer(const Context& context, const RendererCreateInfo& info);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Fills frame slot `frame` (whose previous submission must have completed) with this
+  /// frame's uniforms and line vertices, then records the pass into `cmd`.
+  void record(VkCommandBuffer cmd, uint32_t frame, const FrameAttachments& target, const Scene& scene,
+              const Camera& camera);
+
+  VkSampleCountFlagBits samples() const { return info_.samples; }
+  VkFormat colour_format() const { return info_.colour_format; }
+  VkFormat depth_format() const;
+
+ private:
+  struct FrameData {
+    Buffer uniforms;
+    Buffer lines;  // line + point vertices, grows on demand
+  };
+  const Pipeline& pipeline(std::optional<Pipeline>& slot, int kind);
+
+  const Context& context_;
+  RendererCreateInfo info_;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineCache cache_ = VK_NULL_HANDLE;
+  std::unique_ptr<Texture> white_;
+  std::vector<FrameData> frames_;
+  // Built on first use: pipeline compilation dominates start-up on CPU devices.
+  std::optional<Pipeline> mesh_, wire_edges_, wire_triangles_, grid_, lines_, lines_on_top_, points_,
+      points_on_top_;
+};
+
+}  // namespace engine

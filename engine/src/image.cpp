@@ -1,0 +1,144 @@
+#include "engine/image.hpp"
+
+#include "engine/buffer.hpp"
+#include "vk_check.hpp"
+
+#include <cstring>
+#include <utility>
+
+namespace engine {
+
+GpuImage::GpuImage(const Context& context, const ImageCreateInfo& info)
+    : device_(context.device()), format_(info.format), extent_(info.extent), aspect_(info.aspect) {
+  if (info.extent.width == 0 || info.extent.height == 0)
+    throw std::invalid_argument("engine::GpuImage: width and height must be positive");
+  VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  ci.imageType = VK_IMAGE_TYPE_2D;
+  ci.format = info.format;
+  ci.extent = {info.extent.width, info.extent.height, 1};
+  ci.mipLevels = 1;
+  ci.arrayLayers = 1;
+  ci.samples = info.samples;
+  ci.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ci.usage = info.usage | (info.transient ? VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT : 0);
+  ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VK_CHECK(vkCreateImage(device_, &ci, nullptr, &image_));
+  try {
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(device_, image_, &req);
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    const VkMemoryPropertyFlags lazy = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_LAZILY_ALLOCATED_BIT;
+    ai.memoryTypeIndex = info.transient && context.has_memory_type(req.memoryTypeBits, lazy)
+                             ? context.find_memory_type(req.memoryTypeBits, lazy)
+                             : context.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    VK_CHECK(vkAllocateMemory(device_, &ai, nullptr, &memory_));
+    VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
+
+    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vi.image = image_;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = info.format;
+    vi.subresourceRange = {info.aspect, 0, 1, 0, 1};
+    VK_CHECK(vkCreateImageView(device_, &vi, nullptr, &view_));
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+GpuImage::~GpuImage() { release(); }
+
+GpuImage::GpuImage(GpuImage&& other) noexcept { *this = std::move(other); }
+
+GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
+  if (this != &other) {
+    release();
+    device_ = std::exchange(other.device_, VK_NULL_HANDLE);
+    image_ = std::exchange(other.image_, VK_NULL_HANDLE);
+    memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
+    view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+    format_ = other.format_;
+    extent_ = other.extent_;
+    aspect_ = other.aspect_;
+  }
+  return *this;
+}
+
+void GpuImage::release() {
+  if (view_) vkDestroyImageView(device_, view_, nullptr);
+  if (image_) vkDestroyImage(device_, image_, nullptr);
+  if (memory_) vkFreeMemory(device_, memory_, nullptr);
+  view_ = VK_NULL_HANDLE;
+  image_ = VK_NULL_HANDLE;
+  memory_ = VK_NULL_HANDLE;
+}
+
+void transition_images(VkCommandBuffer cmd, std::initializer_list<ImageTransition> transitions) {
+  VkImageMemoryBarrier2 barriers[8];
+  uint32_t count = 0;
+  for (const ImageTransition& t : transitions) {
+    if (count == 8) break;
+    VkImageMemoryBarrier2& b = barriers[count++];
+    b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    b.srcStageMask = t.src_stage;
+    b.srcAccessMask = t.src_access;
+    b.dstStageMask = t.dst_stage;
+    b.dstAccessMask = t.dst_access;
+    b.oldLayout = t.old_layout;
+    b.newLayout = t.new_layout;
+    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = t.image;
+    b.subresourceRange = {t.aspect, 0, 1, 0, 1};
+  }
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.imageMemoryBarrierCount = count;
+  dep.pImageMemoryBarriers = barriers;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+Texture::Texture(const Context& context, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba, bool repeat)
+    : device_(context.device()) {
+  if (width == 0 || height == 0) throw std::invalid_argument("engine::Texture: width and height must be positive");
+  if (rgba.size() != std::size_t(width) * height * 4)
+    throw std::invalid_argument("engine::Texture: expected " + std::to_string(std::size_t(width) * height * 4) +
+                                " bytes of RGBA8, got " + std::to_string(rgba.size()));
+  image_ = GpuImage(context, {.extent = {width, height},
+                              .format = VK_FORMAT_R8G8B8A8_UNORM,
+                              .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+  Buffer staging(context, {.size = rgba.size(), .usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT, .host_visible = true});
+  std::memcpy(staging.mapped(), rgba.data(), rgba.size());
+  context.immediate_submit([&](VkCommandBuffer cmd) {
+    transition_images(cmd, {{.image = image_.handle(),
+                             .new_layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                             .dst_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                             .dst_access = VK_ACCESS_2_TRANSFER_WRITE_BIT}});
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {width, height, 1};
+    vkCmdCopyBufferToImage(cmd, staging.handle(), image_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    transition_images(cmd, {{.image = image_.handle(),
+                             .old_layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                             .new_layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                             .src_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                             .src_access = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                             .dst_stage = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                             .dst_access = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT}});
+  });
+  VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  si.magFilter = VK_FILTER_LINEAR;
+  si.minFilter = VK_FILTER_LINEAR;
+  si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  const VkSamplerAddressMode mode = repeat ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  si.addressModeU = si.addressModeV = si.addressModeW = mode;
+  si.maxLod = 0.0f;
+  VK_CHECK(vkCreateSampler(device_, &si, nullptr, &sampler_));
+}
+
+Texture::~Texture() {
+  if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+}
+
+}  // namespace engine

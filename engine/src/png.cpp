@@ -1,0 +1,31 @@
+#include "engine/png.hpp"
+
+#include <stdexcept>
+
+// The one translation unit that holds the stb implementations.
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_FAILURE_USERMSG
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
+
+namespace engine {
+
+void write_png(const std::filesystem::path& path, const RgbaImage& image) {
+  if (image.width == 0 || image.height == 0 || image.pixels.size() != std::size_t(image.width) * image.height * 4)
+    throw std::runtime_error("cannot write " + path.string() + ": image is empty or its pixel buffer has the wrong size");
+  if (!stbi_write_png(path.string().c_str(), int(image.width), int(image.height), 4, image.pixels.data(),
+                      int(image.width * 4)))
+    throw std::runtime_error("cannot write PNG file " + path.string() + " (folder missing or not writable?)");
+}
+
+RgbaImage read_image(const std::filesystem::path& path) {
+  int w = 0, h = 0, channels = 0;
+  stbi_uc* data = stbi_load(path.string().c_str(), &w, &h, &channels, 4);
+  if (!data) throw std::runtime_error("cannot read image " + path.string() + ": " + stbi_failure_reason());
+  RgbaImage image{uint32_t(w), uint32_t(h), std::vector<uint8_t>(data, data + std::size_t(w) * h * 4)};
+  stbi_image_free(data);
+  return image;
+}
+
+}  // namespace engine
