@@ -12,3 +12,5 @@
 #include "engine/render_target.hpp"
 #include "engine/renderer.hpp"
 #include "engine/scene.hpp"
+#include "engine/swapchain.hpp"
+#include "engine/window.hpp"

@@ -1,0 +1,154 @@
+// Engine-level window test: a real GLFW window with a swapchain (run under Xvfb by
+// scripts/run-tests.sh). Frames, resize, iconify/restore, all without validation messages.
+#include "test_support.hpp"
+
+#include <engine/engine.hpp>
+#include <gtest/gtest.h>
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+using namespace engine;
+
+namespace {
+
+class WindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::getenv("DISPLAY") || !*std::getenv("DISPLAY"))
+      GTEST_SKIP() << "DISPLAY is not set: window tests need an X server (scripts/run-tests.sh starts Xvfb)";
+    ContextCreateInfo info;
+    info.enable_validation = true;
+    info.enable_presentation = true;
+    info.on_validation_message = [this](const std::string& m) { messages_.push_back(m); };
+    context_ = std::make_unique<Context>(info);
+  }
+  void TearDown() override {
+    context_.reset();  // destruction can report leaks too
+    for (const std::string& m : messages_) ADD_FAILURE() << "validation message: " << m;
+  }
+  Context& context() { return *context_; }
+
+  /// Renders until `done` holds or two seconds pass (window systems apply changes asynchronously).
+  static void render_until(Window& window, const Scene& scene, const std::function<bool()>& done) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (std::chrono::steady_clock::now() < deadline) {
+      window.poll_events();
+      window.render(scene);
+      if (done()) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+
+  std::vector<std::string> messages_;
+  std::unique_ptr<Context> context_;
+};
+
+Scene red_cube_scene(const GpuMesh& cube) {
+  Scene scene;
+  scene.grid.visible = false;
+  scene.background = {0.5f, 0.5f, 0.5f, 1.0f};
+  scene.items.push_back({.mesh = &cube, .colour = {1, 0, 0, 1}});
+  return scene;
+}
+
+TEST_F(WindowTest, DrawsFramesSurvivesResizeAndIconify) {
+  GpuMesh cube(context(), make_box(glm::vec3(-1), glm::vec3(1)));
+  const Scene scene = red_cube_scene(cube);
+  Window window(context(), {.title = "engine window test", .width = 320, .height = 240});
+  window.camera().set_preset(ViewPreset::Iso);
+  window.camera().frame(scene.bounds(), window.aspect());
+
+  for (int i = 0; i < 5; ++i) {
+    window.poll_events();
+    EXPECT_TRUE(window.render(scene));
+  }
+  EXPECT_EQ(window.frames_presented(), 5u);
+  EXPECT_EQ(window.extent().width, 320u);
+
+  // What is on screen: red cube in the middle, background at the corners.
+  window.request_capture();
+  ASSERT_TRUE(window.render(scene));
+  std::optional<RgbaImage> shot = window.take_capture();
+  if (window.swapchain().transfer_source()) {
+    ASSERT_TRUE(shot.has_value());
+    ASSERT_EQ(shot->width, 320u);
+    const auto centre = shot->at(160, 120);
+    EXPECT_GT(centre[0], 60);
+    EXPECT_LT(centre[1], 10);
+    EXPECT_NEAR(shot->at(2, 2)[0], 128, 2);
+    write_png(testsupport::scratch_dir("gui-window") / "capture.png", *shot);
+  }
+
+  // Resize: the swapchain follows the framebuffer.
+  const uint32_t recreations = window.swapchain_recreations();
+  glfwSetWindowSize(window.glfw_window(), 480, 300);
+  render_until(window, scene, [&] { return window.extent().width == 480u && window.extent().height == 300u; });
+  EXPECT_EQ(window.extent().width, 480u);
+  EXPECT_EQ(window.extent().height, 300u);
+  EXPECT_GT(window.swapchain_recreations(), recreations);
+  window.request_capture();
+  window.render(scene);
+  if (auto resized = window.take_capture()) {
+    EXPECT_EQ(resized->width, 480u);
+    EXPECT_GT(resized->at(240, 150)[0], 60);
+  }
+
+  // Iconify and restore; without a window manager iconify may be a no-op, either way
+  // rendering must carry on (render() returns false while the framebuffer is 0x0).
+  glfwIconifyWindow(window.glfw_window());
+  for (int i = 0; i < 5; ++i) {
+    window.poll_events();
+    window.render(scene);
+  }
+  glfwRestoreWindow(window.glfw_window());
+  const uint64_t before = window.frames_presented();
+  render_until(window, scene, [&] { return window.frames_presented() >= before + 3; });
+  EXPECT_GE(window.frames_presented(), before + 3);
+}
+
+TEST_F(WindowTest, RunLoopCallsPerFrameUntilClosed) {
+  GpuMesh cube(context(), make_box(glm::vec3(-1), glm::vec3(1)));
+  Scene scene = red_cube_scene(cube);
+  Window window(context(), {.width = 200, .height = 150});
+  window.camera().frame(scene.bounds(), window.aspect());
+  int calls = 0;
+  window.run(scene, [&](Window& w) {
+    // The per-frame hook may edit the scene and the camera.
+    scene.items[0].colour = {0, 1, 0, 1};
+    w.camera().orbit(0.05f, 0.0f);
+    if (++calls == 10) w.request_close();
+  });
+  EXPECT_EQ(calls, 10);
+  EXPECT_GE(window.frames_presented(), 9u);
+}
+
+TEST_F(WindowTest, OverlayHookRunsEveryFrameOnTheSwapchainImage) {
+  GpuMesh cube(context(), make_box(glm::vec3(-1), glm::vec3(1)));
+  const Scene scene = red_cube_scene(cube);
+  Window window(context(), {.width = 160, .height = 120});
+  int overlay_calls = 0;
+  window.overlay = [&](const OverlayFrame& f) {
+    EXPECT_NE(f.cmd, VK_NULL_HANDLE);
+    EXPECT_EQ(f.view, window.swapchain().views()[f.image_index]);
+    EXPECT_EQ(f.extent.width, 160u);
+    ++overlay_calls;
+  };
+  for (int i = 0; i < 4; ++i) window.render(scene);
+  EXPECT_EQ(overlay_calls, 4);
+}
+
+TEST(WindowWithoutPresentation, IsRejectedWithAReason) {
+  Context context;  // no presentation: no display needed for this check
+  try {
+    Window window(context);
+    ADD_FAILURE() << "expected an exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("enable_presentation"), std::string::npos);
+  }
+}
+
+}  // namespace
