@@ -9,6 +9,6 @@ layout(location = 0) out vec4 v_colour;
 
 void main() {
   v_colour = in_colour;
-  gl_PointSize = frame.viewport.z;
+  gl_PointSize = frame.params.y;
   gl_Position = frame.view_proj * vec4(pull_towards_eye(in_position), 1.0);
 }

@@ -38,7 +38,8 @@ float Camera::near_plane() const {
   return std::max(distance * 0.01f, distance - 2.0f * scene_radius);
 }
 
-float Camera::far_plane() const { return distance + 2.0f * scene_radius; }
+// Far enough for the ground grid, which reaches 3 distances beyond the target.
+float Camera::far_plane() const { return std::max(distance + 2.0f * scene_radius, 4.0f * distance); }
 
 glm::mat4 Camera::view() const {
   const glm::vec3 e = eye();

@@ -53,6 +53,35 @@ MeshData make_sphere(glm::vec3 centre, float radius, uint32_t rings, uint32_t se
   return mesh;
 }
 
+namespace {
+
+bool usable(const glm::vec3& n) {
+  const float len2 = glm::dot(n, n);
+  return std::isfinite(len2) && len2 > 1e-12f;
+}
+
+}  // namespace
+
+std::vector<Vertex> with_usable_normals(const MeshData& data) {
+  bool all_usable = true;
+  for (const Vertex& v : data.vertices) all_usable = all_usable && usable(v.normal);
+  if (all_usable) return {};
+  // Area-weighted face normals (the unnormalised cross product) of the triangles around each vertex.
+  std::vector<glm::vec3> sum(data.vertices.size(), glm::vec3(0.0f));
+  for (std::size_t t = 0; t + 2 < data.indices.size(); t += 3) {
+    const uint32_t a = data.indices[t], b = data.indices[t + 1], c = data.indices[t + 2];
+    const glm::vec3 face = glm::cross(data.vertices[b].position - data.vertices[a].position,
+                                      data.vertices[c].position - data.vertices[a].position);
+    sum[a] += face;
+    sum[b] += face;
+    sum[c] += face;
+  }
+  std::vector<Vertex> out = data.vertices;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!usable(out[i].normal)) out[i].normal = usable(sum[i]) ? glm::normalize(sum[i]) : glm::vec3(0.0f, 1.0f, 0.0f);
+  return out;
+}
+
 GpuMesh::GpuMesh(const Context& context, const MeshData& data) {
   if (data.indices.empty() || data.indices.size() % 3 != 0)
     throw std::invalid_argument("engine::GpuMesh: the index list must hold a positive multiple of 3 indices (got " +
@@ -72,7 +101,9 @@ GpuMesh::GpuMesh(const Context& context, const MeshData& data) {
         throw std::invalid_argument("engine::GpuMesh: index " + std::to_string(i) + " is out of range (" +
                                     std::to_string(n) + " vertices)");
 
-  vertices_ = Buffer::with_data(context, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, data.vertices.data(), n * sizeof(Vertex));
+  const std::vector<Vertex> repaired = with_usable_normals(data);
+  const std::vector<Vertex>& vertices = repaired.empty() ? data.vertices : repaired;
+  vertices_ = Buffer::with_data(context, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices.data(), n * sizeof(Vertex));
   indices_ = Buffer::with_data(context, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, data.indices.data(),
                                data.indices.size() * sizeof(uint32_t));
   index_count_ = uint32_t(data.indices.size());

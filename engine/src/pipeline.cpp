@@ -35,9 +35,16 @@ Pipeline::Pipeline(const Context& context, const PipelineCreateInfo& info, VkPip
     vert = make_module(device_, info.vertex_spirv);
     frag = make_module(device_, info.fragment_spirv);
 
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < info.fragment_constants.size(); ++i)
+      entries.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
+    const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
+                                              info.fragment_constants.size() * sizeof(uint32_t),
+                                              info.fragment_constants.data()};
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main"};
     stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main"};
+    if (!entries.empty()) stages[1].pSpecializationInfo = &specialization;
 
     VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vi.vertexBindingDescriptionCount = uint32_t(info.vertex_bindings.size());

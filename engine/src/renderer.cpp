@@ -1,11 +1,10 @@
 #include "engine/renderer.hpp"
 
+#include "engine/grid.hpp"
 #include "engine/mesh.hpp"
 #include "vk_check.hpp"
 
 #include <shaders/flat_frag.h>
-#include <shaders/grid_frag.h>
-#include <shaders/grid_vert.h>
 #include <shaders/line_vert.h>
 #include <shaders/mesh_frag.h>
 #include <shaders/mesh_vert.h>
@@ -29,16 +28,12 @@ struct FrameUniforms {
   glm::vec4 light_colour;
   glm::vec4 sky_colour;
   glm::vec4 ground_colour;
-  glm::vec4 grid_minor;
-  glm::vec4 grid_major;
-  glm::vec4 grid;
-  glm::vec4 grid_centre;
-  glm::vec4 viewport;
+  glm::vec4 params;
 };
 
 /// Mirror of `Object` in shaders/object.glsl: exactly the 128 bytes every device guarantees.
 struct ObjectConstants {
-  glm::mat4 model;
+  glm::mat4 model_view_proj;
   glm::vec4 colour;
   glm::vec4 normal[3];
 };
@@ -47,7 +42,7 @@ static_assert(sizeof(ObjectConstants) == 128);
 // Fraction of the eye distance that edges and lines are pulled forward (see pull_towards_eye).
 constexpr float line_pull = 0.002f;
 
-enum Kind { MeshFill, WireEdges, WireTriangles, Grid, Lines, LinesOnTop, Points, PointsOnTop };
+enum Kind { MeshFill, MeshTextured, WireEdges, WireTriangles, Lines, LinesOnTop, Points, PointsOnTop };
 
 template <std::size_t N>
 std::span<const uint32_t> spirv(const uint32_t (&code)[N]) {
@@ -108,6 +103,8 @@ const Pipeline& Renderer::pipeline(std::optional<Pipeline>& slot, int kind) {
 
   switch (kind) {
     case MeshFill:
+    case MeshTextured:
+      pi.fragment_constants = {kind == MeshTextured ? 1u : 0u};
       pi.vertex_spirv = spirv(spirv_mesh_vert);
       pi.fragment_spirv = spirv(spirv_mesh_frag);
       pi.vertex_bindings = mesh_binding;
@@ -125,13 +122,6 @@ const Pipeline& Renderer::pipeline(std::optional<Pipeline>& slot, int kind) {
       pi.depth_write = false;
       if (kind == WireEdges) pi.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
       else pi.polygon_mode = VK_POLYGON_MODE_LINE;
-      break;
-    case Grid:
-      pi.vertex_spirv = spirv(spirv_grid_vert);
-      pi.fragment_spirv = spirv(spirv_grid_frag);
-      pi.depth_write = false;
-      pi.depth_compare = VK_COMPARE_OP_LESS;
-      pi.alpha_blend = true;
       break;
     case Lines:
     case LinesOnTop:
@@ -169,19 +159,14 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
   u.light_colour = glm::vec4(scene.lighting.light_colour, 1.0f);
   u.sky_colour = glm::vec4(scene.lighting.sky_colour, 1.0f);
   u.ground_colour = glm::vec4(scene.lighting.ground_colour, 1.0f);
-  u.grid_minor = scene.grid.minor_colour;
-  u.grid_major = scene.grid.major_colour;
-  const float grid_extent = scene.grid.extent > 0.0f ? scene.grid.extent
-                                                     : std::max(camera.distance * 3.0f, camera.scene_radius * 3.0f);
-  u.grid = glm::vec4(std::max(scene.grid.spacing, 1e-6f), float(std::max(scene.grid.major_every, 1)), grid_extent, 0.0f);
-  u.grid_centre = glm::vec4(camera.target.x, 0.0f, camera.target.z, camera.distance);
-  u.viewport = glm::vec4(float(target.extent.width), float(target.extent.height),
-                         std::clamp(scene.point_size, 1.0f, device.max_point_size), 0.0f);
+  u.params = glm::vec4(camera.distance, std::clamp(scene.point_size, 1.0f, device.max_point_size), 0.0f, 0.0f);
   std::memcpy(frame.uniforms.mapped(), &u, sizeof(u));
 
-  // --- line and point vertices ---
+  // --- grid, line and point vertices, in that order in one buffer ---
+  const std::vector<LineVertex> grid =
+      scene.grid.visible ? make_grid_lines(scene.grid, camera, float(target.extent.height)) : std::vector<LineVertex>{};
   const std::size_t line_count = scene.lines.size() & ~std::size_t(1);
-  const std::size_t vertex_count = line_count + scene.points.size();
+  const std::size_t vertex_count = grid.size() + line_count + scene.points.size();
   if (vertex_count > 0) {
     const VkDeviceSize bytes = vertex_count * sizeof(LineVertex);
     if (!frame.lines || frame.lines.size() < bytes)
@@ -189,8 +174,9 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
                                       .usage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                       .host_visible = true});
     auto* dst = static_cast<LineVertex*>(frame.lines.mapped());
-    std::copy_n(scene.lines.data(), line_count, dst);
-    std::copy(scene.points.begin(), scene.points.end(), dst + line_count);
+    dst = std::copy(grid.begin(), grid.end(), dst);
+    dst = std::copy_n(scene.lines.data(), line_count, dst);
+    std::copy(scene.points.begin(), scene.points.end(), dst);
   }
 
   // --- the pass ---
@@ -246,26 +232,30 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
     // All pipeline layouts are identical, so the pushed set stays valid across binds.
     if (!bound_texture) push_descriptors(p.layout(), nullptr);
   };
-  auto object_constants = [](const DrawItem& item, const glm::vec4& colour, bool textured) {
+  const glm::mat4 view_proj = u.view_proj;
+  auto object_constants = [&](const DrawItem& item, const glm::vec4& colour) {
     ObjectConstants oc;
-    oc.model = item.model;
+    oc.model_view_proj = view_proj * item.model;
     oc.colour = colour;
-    const glm::mat3 n = glm::inverseTranspose(glm::mat3(item.model));
-    for (int c = 0; c < 3; ++c) oc.normal[c] = glm::vec4(n[c], 0.0f);
-    oc.normal[0].w = textured ? 1.0f : 0.0f;
+    const glm::mat4 inverse_model = glm::inverse(item.model);
+    const glm::vec3 eye = camera.orthographic ? glm::vec3(inverse_model * glm::vec4(-camera.forward(), 0.0f))
+                                              : glm::vec3(inverse_model * glm::vec4(camera.eye(), 1.0f));
+    const glm::mat3 n = glm::transpose(glm::mat3(inverse_model));
+    for (int c = 0; c < 3; ++c) oc.normal[c] = glm::vec4(n[c], eye[c]);
     return oc;
   };
+
   const float line_width = device.wide_lines ? std::clamp(scene.line_width, 1.0f, device.max_line_width) : 1.0f;
 
   // Opaque meshes.
   bool any_wire = false;
   for (const DrawItem& item : scene.items) {
     if (!item.visible || !item.mesh) continue;
-    const Pipeline& p = pipeline(mesh_, MeshFill);
+    const Pipeline& p = item.texture ? pipeline(mesh_textured_, MeshTextured) : pipeline(mesh_, MeshFill);
     bind(p);
     const Texture* wanted = item.texture ? item.texture : white_.get();
     if (wanted != bound_texture) push_descriptors(p.layout(), item.texture);
-    const ObjectConstants oc = object_constants(item, item.colour, item.texture != nullptr);
+    const ObjectConstants oc = object_constants(item, item.colour);
     vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(oc), &oc);
     const VkDeviceSize offset = 0;
     const VkBuffer vb = item.mesh->vertex_buffer();
@@ -285,7 +275,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
       const Pipeline& p = edges ? pipeline(wire_edges_, WireEdges) : pipeline(wire_triangles_, WireTriangles);
       bind(p);
       if (device.wide_lines) vkCmdSetLineWidth(cmd, std::min(line_width, 1.5f));
-      const ObjectConstants oc = object_constants(item, item.wireframe_colour, false);
+      const ObjectConstants oc = object_constants(item, item.wireframe_colour);
       vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(oc), &oc);
       const VkDeviceSize offset = 0;
       const VkBuffer vb = item.mesh->vertex_buffer();
@@ -300,25 +290,24 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
     }
   }
 
-  // Ground grid after the opaque geometry: blended, hidden behind objects.
-  if (scene.grid.visible) {
-    bind(pipeline(grid_, Grid));
-    vkCmdDraw(cmd, 6, 1, 0, 0);
-  }
-
   if (vertex_count > 0) {
     const VkDeviceSize offset = 0;
     const VkBuffer vb = frame.lines.handle();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    // Ground grid after the opaque geometry: blended, hidden behind objects.
+    if (!grid.empty()) {
+      bind(pipeline(lines_, Lines));
+      if (device.wide_lines) vkCmdSetLineWidth(cmd, 1.0f);
+      vkCmdDraw(cmd, uint32_t(grid.size()), 1, 0, 0);
+    }
     if (line_count > 0) {
       bind(scene.lines_on_top ? pipeline(lines_on_top_, LinesOnTop) : pipeline(lines_, Lines));
       if (device.wide_lines) vkCmdSetLineWidth(cmd, line_width);
-      vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-      vkCmdDraw(cmd, uint32_t(line_count), 1, 0, 0);
+      vkCmdDraw(cmd, uint32_t(line_count), 1, uint32_t(grid.size()), 0);
     }
     if (!scene.points.empty()) {
       bind(scene.lines_on_top ? pipeline(points_on_top_, PointsOnTop) : pipeline(points_, Points));
-      vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-      vkCmdDraw(cmd, uint32_t(scene.points.size()), 1, uint32_t(line_count), 0);
+      vkCmdDraw(cmd, uint32_t(scene.points.size()), 1, uint32_t(grid.size() + line_count), 0);
     }
   }
 

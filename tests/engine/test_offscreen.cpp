@@ -278,7 +278,7 @@ TEST_F(Offscreen, GridIsDrawnOnTheGroundOnlyWhenEnabled) {
     return n;
   };
   RgbaImage image = render(scene, camera);
-  EXPECT_GT(differing(image, 64, 128), 300) << "grid lines below the horizon";
+  EXPECT_GT(differing(image, 64, 128), 150) << "grid lines below the horizon";
   EXPECT_EQ(differing(image, 0, 10), 0) << "nothing in the sky";
   scene.grid.visible = false;
   image = render(scene, camera);

@@ -33,7 +33,13 @@ MeshData make_box(glm::vec3 min, glm::vec3 max, glm::vec4 colour = glm::vec4(1.0
 MeshData make_sphere(glm::vec3 centre, float radius, uint32_t rings, uint32_t segments,
                      glm::vec4 colour = glm::vec4(1.0f));
 
+/// When some vertex normals are zero or not finite (imported models without normals), a
+/// copy of the vertices where those get the area-weighted normal of their triangles
+/// (or +y when all of those are degenerate); empty when every normal is usable.
+std::vector<Vertex> with_usable_normals(const MeshData& data);
+
 /// Vertex, index and (optional) edge buffers of one mesh on the GPU.
+/// Unusable normals are repaired with with_usable_normals().
 /// \throw std::invalid_argument when the mesh has no triangles, an index is out of range,
 ///        or a position is not finite (the message says which).
 class GpuMesh {

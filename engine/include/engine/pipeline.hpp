@@ -28,6 +28,8 @@ struct PipelineCreateInfo {
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   std::vector<VkDescriptorSetLayout> set_layouts;
   std::vector<VkPushConstantRange> push_constants;
+  /// 32-bit specialisation constants of the fragment shader; element i sets constant_id i.
+  std::vector<uint32_t> fragment_constants;
 };
 
 /// Move-only owner of a VkPipeline and its VkPipelineLayout.

@@ -60,7 +60,7 @@ class Renderer {
   std::unique_ptr<Texture> white_;
   std::vector<FrameData> frames_;
   // Built on first use: pipeline compilation dominates start-up on CPU devices.
-  std::optional<Pipeline> mesh_, wire_edges_, wire_triangles_, grid_, lines_, lines_on_top_, points_,
+  std::optional<Pipeline> mesh_, mesh_textured_, wire_edges_, wire_triangles_, lines_, lines_on_top_, points_,
       points_on_top_;
 };
 

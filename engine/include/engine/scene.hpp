@@ -30,11 +30,11 @@ struct LineVertex {
 
 struct GridSettings {
   bool visible = true;
-  float spacing = 1.0f;      ///< world units between minor lines
-  int major_every = 10;      ///< every n-th line is drawn stronger
-  float extent = 0.0f;       ///< half size of the grid square; 0: follows the camera distance
-  glm::vec4 minor_colour{0.35f, 0.35f, 0.38f, 0.5f};
-  glm::vec4 major_colour{0.25f, 0.25f, 0.28f, 0.8f};
+  float spacing = 1.0f;  ///< world units between minor lines (coarsened by major_every when too dense)
+  int major_every = 10;  ///< every n-th line is drawn stronger
+  float extent = 0.0f;   ///< half size of the grid square; 0: 3 camera distances (what the far plane allows)
+  glm::vec4 minor_colour{0.4f, 0.4f, 0.43f, 0.45f};
+  glm::vec4 major_colour{0.3f, 0.3f, 0.33f, 0.8f};
 };
 
 /// Directional light plus hemisphere ambient (sky colour from above, ground colour from below).
