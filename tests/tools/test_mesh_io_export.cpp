@@ -156,8 +156,8 @@ TEST_P(HouseRoundTrip, GeometryOrientationAndAttributesSurvive) {
       }
     }
   }
-  if (ext == ".obj") EXPECT_TRUE(fs::exists(dir / "house.mtl"));
-  if (ext == ".gltf") EXPECT_TRUE(fs::exists(dir / "house.bin"));
+  EXPECT_EQ(fs::exists(dir / "house.mtl"), ext == ".obj");
+  EXPECT_EQ(fs::exists(dir / "house.bin"), ext == ".gltf");
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, HouseRoundTrip, ::testing::Values(".obj", ".ply", ".stl", ".gltf", ".glb"),
