@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -281,7 +282,10 @@ void check_finite_vertices(const fs::path& path, const aiMesh& mesh, unsigned me
 }
 
 void add_instance(const fs::path& path, const aiMesh& mesh, unsigned mesh_index, const glm::dmat4& world,
-                  const std::vector<Index>& material_map, Soup& soup, ImportReport& report) {
+                  Index material, Soup& soup, ImportReport& report) {
+  if (soup.positions.size() + mesh.mNumVertices > std::numeric_limits<Index>::max())
+    throw MeshIoError(path, "too large: more than " + std::to_string(std::numeric_limits<Index>::max()) +
+                                " vertices after instancing");
   const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
   if (mirrored) ++report.mirrored_instances;
   const auto base = static_cast<Index>(soup.positions.size());
@@ -294,7 +298,6 @@ void add_instance(const fs::path& path, const aiMesh& mesh, unsigned mesh_index,
     soup.positions.push_back(q);
   }
   const aiVector3D* uv = mesh.mTextureCoords[0];
-  const Index material = mesh.mMaterialIndex < material_map.size() ? material_map[mesh.mMaterialIndex] : 0;
   for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
     const aiFace& face = mesh.mFaces[f];
     if (face.mNumIndices < 3) continue;
@@ -319,6 +322,13 @@ void add_instance(const fs::path& path, const aiMesh& mesh, unsigned mesh_index,
   }
 }
 
+bool has_three_distinct(std::span<const Index> face) {
+  const Index a = face[0];
+  const auto b = std::find_if(face.begin(), face.end(), [&](Index v) { return v != a; });
+  if (b == face.end()) return false;
+  return std::any_of(b, face.end(), [&](Index v) { return v != a && v != *b; });
+}
+
 PolygonMesh weld_soup(Soup& soup, std::vector<Material> materials, double relative_tolerance, ImportReport& report) {
   report.vertices_before_weld = soup.positions.size();
   std::vector<Vec3> welded;
@@ -340,15 +350,12 @@ PolygonMesh weld_soup(Soup& soup, std::vector<Material> materials, double relati
   for (const Vec3& p : welded) mesh.add_vertex(p);
 
   std::vector<Index> face;
-  std::vector<Index> sorted;
   std::vector<Vec2> kept_uvs;
   if (soup.has_uvs) kept_uvs.reserve(soup.uvs.size());
   for (std::size_t f = 0; f + 1 < soup.face_start.size(); ++f) {
     face.clear();
     for (Index c = soup.face_start[f]; c < soup.face_start[f + 1]; ++c) face.push_back(map[soup.corners[c]]);
-    sorted.assign(face.begin(), face.end());
-    std::sort(sorted.begin(), sorted.end());
-    if (std::unique(sorted.begin(), sorted.end()) - sorted.begin() < 3) {
+    if (!has_three_distinct(face)) {
       ++report.dropped_degenerate_faces;
       continue;
     }
@@ -360,9 +367,7 @@ PolygonMesh weld_soup(Soup& soup, std::vector<Material> materials, double relati
   return mesh;
 }
 
-}  // namespace
-
-ImportedModel import_mesh(const fs::path& path, const ImportOptions& options) {
+ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
   check_readable_file(path);
   if (!(options.weld_tolerance >= 0.0) || !std::isfinite(options.weld_tolerance))
     throw std::invalid_argument("ImportOptions::weld_tolerance must be finite and >= 0");
@@ -404,7 +409,6 @@ ImportedModel import_mesh(const fs::path& path, const ImportOptions& options) {
   for (unsigned t = 0; t < scene->mNumTextures; ++t) model.textures.push_back(convert_texture(*scene->mTextures[t]));
 
   PolygonMesh& mesh = model.mesh;
-  std::vector<Index> material_map(scene->mNumMaterials, 0);
   std::vector<Material> materials;
   for (unsigned m = 0; m < scene->mNumMaterials; ++m)
     materials.push_back(convert_material(*scene, *scene->mMaterials[m], m, model_dir, report));
@@ -426,14 +430,14 @@ ImportedModel import_mesh(const fs::path& path, const ImportOptions& options) {
   std::vector<bool> used(scene->mNumMeshes, false);
   std::vector<std::pair<const aiNode*, glm::dmat4>> stack;
   if (scene->mRootNode) stack.emplace_back(scene->mRootNode, to_dmat4(scene->mRootNode->mTransformation));
-  // Materials are added lazily so that only used ones land in the mesh.
-  std::vector<bool> material_added(scene->mNumMaterials, false);
-  auto material_index = [&](unsigned m) {
-    if (m >= scene->mNumMaterials) return;
-    if (!material_added[m]) {
-      material_map[m] = mesh.add_material(materials[m]);
-      material_added[m] = true;
-    }
+  // Materials enter the mesh when first used, so unused ones are left out.
+  constexpr Index kNotAdded = ~Index(0);
+  std::vector<Index> material_of(scene->mNumMaterials, kNotAdded);
+  auto mesh_material = [&](const aiMesh& am) -> Index {
+    const unsigned m = am.mMaterialIndex;
+    if (m >= scene->mNumMaterials) return 0;  // ValidateDataStructure rejects this; stay safe anyway
+    if (material_of[m] == kNotAdded) material_of[m] = mesh.add_material(materials[m]);
+    return material_of[m];
   };
   while (!stack.empty()) {
     auto [node, world] = stack.back();
@@ -442,8 +446,7 @@ ImportedModel import_mesh(const fs::path& path, const ImportOptions& options) {
       const unsigned m = node->mMeshes[i];
       if (m >= scene->mNumMeshes) throw MeshIoError(path, "a node refers to mesh " + std::to_string(m) + " which does not exist");
       used[m] = true;
-      material_index(scene->mMeshes[m]->mMaterialIndex);
-      add_instance(path, *scene->mMeshes[m], m, world, material_map, soup, report);
+      add_instance(path, *scene->mMeshes[m], m, world, mesh_material(*scene->mMeshes[m]), soup, report);
     }
     for (unsigned c = 0; c < node->mNumChildren; ++c)
       stack.emplace_back(node->mChildren[c], world * to_dmat4(node->mChildren[c]->mTransformation));
@@ -451,8 +454,7 @@ ImportedModel import_mesh(const fs::path& path, const ImportOptions& options) {
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     if (used[m]) continue;
     ++report.unused_meshes;
-    material_index(scene->mMeshes[m]->mMaterialIndex);
-    add_instance(path, *scene->mMeshes[m], m, glm::dmat4(1.0), material_map, soup, report);
+    add_instance(path, *scene->mMeshes[m], m, glm::dmat4(1.0), mesh_material(*scene->mMeshes[m]), soup, report);
   }
 
   if (soup.face_material.empty()) {
@@ -467,6 +469,16 @@ ImportedModel import_mesh(const fs::path& path, const ImportOptions& options) {
   if (mesh.face_count() == 0)
     throw MeshIoError(path, "every face is degenerate (fewer than 3 distinct vertices after welding)");
   return model;
+}
+
+}  // namespace
+
+ImportedModel import_mesh(const fs::path& path, const ImportOptions& options) {
+  try {
+    return read_model(path, options);
+  } catch (const std::bad_alloc&) {
+    throw MeshIoError(path, "out of memory while importing (the model is too large for this machine)");
+  }
 }
 
 // --- export -----------------------------------------------------------------------
