@@ -21,6 +21,11 @@ struct ModelCase {
   const char* file;
   std::size_t stored_faces;   // `assimp info -r` "Faces"
   std::size_t file_polygons;  // polygons after node instancing (COLLADA instances meshes)
+  // README "degen." column: degenerate triangles after triangulation and
+  // welding at 1e-6 of the diagonal. Every face our exact welding collapses
+  // yields at least one of those, so it bounds the faces we drop.
+  std::size_t degenerate_triangles;
+  std::size_t unique_positions;  // README, after welding at 1e-6 of the diagonal
   bool has_uvs;               // the format and file carry texture coordinates
 };
 
@@ -28,26 +33,26 @@ struct ModelCase {
 // drummyfish DAE has TEXCOORD inputs; Building1_Large.gltf has no TEXCOORD
 // attribute, the Quaternius FBX no UV layer, STL and this PLY none at all.
 const ModelCase kModels[] = {
-    {"kenney-city-builder/building-small-a.glb", 452, 452, true},
-    {"kenney-city-builder/building-small-c.glb", 834, 834, true},
-    {"kenney-city-builder/building-garage.glb", 196, 196, true},
-    {"kenney-castle-kit/towerSquareBase.fbx", 32, 32, true},
-    {"kenney-castle-kit/towerSquareMidWindows.fbx", 760, 760, true},
-    {"kenney-castle-kit/towerSquareRoof.fbx", 146, 146, true},
-    {"kenney-castle-kit/wall.fbx", 148, 148, true},
-    {"kenney-castle-kit/wallDoor.fbx", 888, 888, true},
-    {"quaternius-pantheon/Pantheon.fbx", 2242, 2242, false},
-    {"quaternius-japanese-temple/JapaneseTemple.fbx", 2466, 2466, false},
-    {"quaternius-house1/House1.fbx", 14188, 14188, false},
-    {"drummyfish-houses/houses.3ds", 7846, 7846, true},
-    {"drummyfish-houses/houses.dae", 5256, 7846, true},
-    {"drummyfish-house2/house2_baked.obj", 598, 598, true},
-    {"rauma-town-hall/rauma_town_hall.glb", 3908, 3908, true},
-    {"castle-village/medieval_castle_with_village.glb", 49704, 49704, true},
-    {"sauerbraten-pandora/pandora.obj", 60810, 60810, true},
-    {"quaternius-egyptian-temple-stl/EgyptianTemple.stl", 1582, 1582, false},
-    {"quaternius-mayan-temple-ply/MayanTemple.ply", 508, 508, false},
-    {"quaternius-building1-large-gltf/Building1_Large.gltf", 41788, 41788, false},
+    {"kenney-city-builder/building-small-a.glb", 452, 452, 12, 266, true},
+    {"kenney-city-builder/building-small-c.glb", 834, 834, 17, 452, true},
+    {"kenney-city-builder/building-garage.glb", 196, 196, 1, 127, true},
+    {"kenney-castle-kit/towerSquareBase.fbx", 32, 32, 0, 16, true},
+    {"kenney-castle-kit/towerSquareMidWindows.fbx", 760, 760, 16, 192, true},
+    {"kenney-castle-kit/towerSquareRoof.fbx", 146, 146, 1, 72, true},
+    {"kenney-castle-kit/wall.fbx", 148, 148, 0, 76, true},
+    {"kenney-castle-kit/wallDoor.fbx", 888, 888, 4, 228, true},
+    {"quaternius-pantheon/Pantheon.fbx", 2242, 2242, 13, 2408, false},
+    {"quaternius-japanese-temple/JapaneseTemple.fbx", 2466, 2466, 0, 2578, false},
+    {"quaternius-house1/House1.fbx", 14188, 14188, 0, 14801, false},
+    {"drummyfish-houses/houses.3ds", 7846, 7846, 0, 4850, true},
+    {"drummyfish-houses/houses.dae", 5256, 7846, 0, 4850, true},
+    {"drummyfish-house2/house2_baked.obj", 598, 598, 2, 668, true},
+    {"rauma-town-hall/rauma_town_hall.glb", 3908, 3908, 0, 2291, true},
+    {"castle-village/medieval_castle_with_village.glb", 49704, 49704, 62, 30264, true},
+    {"sauerbraten-pandora/pandora.obj", 60810, 60810, 116, 35780, true},
+    {"quaternius-egyptian-temple-stl/EgyptianTemple.stl", 1582, 1582, 17, 792, false},
+    {"quaternius-mayan-temple-ply/MayanTemple.ply", 508, 508, 0, 480, false},
+    {"quaternius-building1-large-gltf/Building1_Large.gltf", 41788, 41788, 28, 21967, false},
 };
 
 void PrintTo(const ModelCase& c, std::ostream* os) { *os << c.file; }
@@ -65,8 +70,11 @@ TEST_P(RealModel, ImportsWithStoredFaceCountAndSaneGeometry) {
   EXPECT_EQ(r.stored_faces, c.stored_faces);
   EXPECT_EQ(r.instanced_faces, c.file_polygons);
   // Faces are only ever dropped for collapsing under welding, and counted.
+  // (pandora.obj drops 116, EgyptianTemple.stl 8, Building1_Large.gltf 16:
+  // triangles with a repeated position; the mesh's face count is then the
+  // stored count minus those, and instanced_faces keeps the stored count.)
   EXPECT_EQ(mesh.face_count() + r.dropped_degenerate_faces, r.instanced_faces);
-  EXPECT_LT(r.dropped_degenerate_faces, r.instanced_faces / 10 + 1);
+  EXPECT_LE(r.dropped_degenerate_faces, c.degenerate_triangles);
 
   // Welding only merges: never more vertices than Assimp gave.
   EXPECT_LE(mesh.vertex_count(), r.vertices_before_weld);
@@ -93,6 +101,25 @@ TEST_P(RealModel, ImportsWithStoredFaceCountAndSaneGeometry) {
   // Triangulation yields valence-2 triangles per face.
   const tools::Triangulation tri = tools::triangulate(mesh);
   EXPECT_EQ(tri.triangles.size(), mesh.triangle_count());
+}
+
+TEST_P(RealModel, ToleranceWeldingMatchesTheReadmeUniquePositions) {
+  REQUIRE_MODELS();
+  const ModelCase& c = GetParam();
+  const auto path = testsupport::model_path(c.file);
+  const tools::ImportedModel exact = tools::import_mesh(path);
+  tools::ImportOptions options;
+  options.weld_tolerance = 1e-6;
+  const tools::ImportedModel welded = tools::import_mesh(path, options);
+  // Exact welding never merges more than tolerant welding.
+  EXPECT_LE(welded.mesh.vertex_count(), exact.mesh.vertex_count());
+  EXPECT_GE(exact.mesh.vertex_count(), c.unique_positions);
+  // The README's count used its own clustering; which of several nearby
+  // vertices represents a cluster may differ, so allow 2%.
+  const double diff = std::abs(double(welded.mesh.vertex_count()) - double(c.unique_positions));
+  EXPECT_LE(diff, 0.02 * double(c.unique_positions)) << welded.mesh.vertex_count() << " vs " << c.unique_positions;
+  EXPECT_LE(tools::build_edge_topology(welded.mesh).boundary_edge_count(),
+            tools::build_edge_topology(exact.mesh).boundary_edge_count());
 }
 
 std::string model_name(const ::testing::TestParamInfo<ModelCase>& info) {
