@@ -1,12 +1,15 @@
 // Import: n-gons per format, node flattening, welding, materials, uvs.
-// Every input is written by the test into its scratch folder.
+// Inputs are written by each test into its scratch folder, or are the shared
+// models (those tests skip when the folder is absent).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -345,4 +348,22 @@ TEST(MeshImportReport, AssimpWarningsAreCollected) {
   // And a clean file reports nothing.
   const auto clean = tools::import_mesh(testsupport::model_path("kenney-city-builder/building-garage.glb"));
   EXPECT_TRUE(clean.report.warnings.empty());
+}
+
+TEST(MeshImportReport, ConcurrentImportsKeepTheirWarningsApart) {
+  REQUIRE_MODELS();
+  // Assimp has one process-wide logger; each import must still see only its own messages.
+  const auto noisy = testsupport::model_path("kenney-castle-kit/wall.fbx");
+  const auto clean = testsupport::model_path("kenney-city-builder/building-garage.glb");
+  const std::size_t noisy_count = tools::import_mesh(noisy).report.warnings.size();
+  ASSERT_GT(noisy_count, 0u);
+  std::atomic<int> wrong{0};
+  auto worker = [&](const fs::path& path, std::size_t expected) {
+    for (int i = 0; i < 20; ++i)
+      if (tools::import_mesh(path).report.warnings.size() != expected) ++wrong;
+  };
+  std::thread a(worker, noisy, noisy_count), b(worker, clean, std::size_t(0));
+  a.join();
+  b.join();
+  EXPECT_EQ(wrong.load(), 0);
 }
