@@ -186,3 +186,28 @@ void BM_FanOnly_1M(benchmark::State& state) {
 BENCHMARK(BM_FanOnly_1M)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+namespace {
+
+// One non-convex n-gon (random radii around a circle): ear clipping's
+// quadratic worst case, to show how far a single big face can go.
+void BM_Triangulate_StarNgon(benchmark::State& state) {
+  const auto n = static_cast<int>(state.range(0));
+  tools::PolygonMesh m;
+  std::vector<tools::PolygonMesh::Index> face;
+  std::uint32_t x = 1;
+  for (int i = 0; i < n; ++i) {
+    x = x * 1664525u + 1013904223u;
+    const double r = 0.5 + 0.5 * (x >> 8) / double(1u << 24), a = 2 * M_PI * i / n;
+    face.push_back(m.add_vertex(tools::Vec3(r * std::cos(a), r * std::sin(a), 0)));
+  }
+  m.add_face(face);
+  for (auto _ : state) {
+    tools::Triangulation t = tools::triangulate(m);
+    benchmark::DoNotOptimize(t.triangles.data());
+  }
+  state.SetComplexityN(n);
+}
+BENCHMARK(BM_Triangulate_StarNgon)->RangeMultiplier(4)->Range(64, 4096)->Unit(benchmark::kMillisecond)->Complexity();
+
+}  // namespace

@@ -41,8 +41,10 @@ struct EarClipper {
     if (level == 0 && between(a, b, c)) return true;
     if (turn < 0.0 || (turn == 0.0 && level < 2)) return false;
     if (turn == 0.0) return true;  // nothing can be strictly inside a zero-area triangle
+    const Vec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
     for (std::uint32_t q = next[n]; q != p; q = next[q]) {
       const Vec2& x = pts[q];
+      if (x.x < lo.x || x.x > hi.x || x.y < lo.y || x.y > hi.y) continue;  // cheap reject, most corners
       if (level == 0 && (x == a || x == b || x == c)) continue;
       const double o1 = orient(a, b, x), o2 = orient(b, c, x), o3 = orient(c, a, x);
       if (level == 0 ? (o1 >= 0.0 && o2 >= 0.0 && o3 >= 0.0) : (o1 > 0.0 && o2 > 0.0 && o3 > 0.0)) return false;
