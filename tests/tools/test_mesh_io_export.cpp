@@ -234,6 +234,7 @@ TEST(MeshExport, RealModelsRoundTrip) {
       const auto back = tools::import_mesh(out);
       EXPECT_EQ(valence_histogram(back.mesh), valence_histogram(original.mesh)) << ext;
       EXPECT_EQ(back.mesh.vertex_count(), original.mesh.vertex_count()) << ext;
+      EXPECT_EQ(back.mesh.has_uvs(), original.mesh.has_uvs()) << ext;
       const tools::Aabb a = original.mesh.bounding_box(), b = back.mesh.bounding_box();
       EXPECT_LT(glm::length(a.min - b.min), 1e-6 * a.diagonal()) << ext;
       EXPECT_LT(glm::length(a.max - b.max), 1e-6 * a.diagonal()) << ext;

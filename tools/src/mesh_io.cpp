@@ -603,7 +603,9 @@ std::unique_ptr<aiScene> build_scene(const PolygonMesh& mesh, const ExportFormat
       }
       return it->second;
     };
-    // Corner index of vertex v in face f (for triangles, which name vertices).
+    // Corner index of vertex v in face f (triangles name vertices, uvs live on
+    // corners). A face that lists a vertex twice gets the first corner's uv
+    // at both; such faces are degenerate anyway.
     auto corner_of = [&](Index f, Index v) {
       const std::size_t first = mesh.first_corner(f);
       const auto verts = mesh.face(f);
@@ -709,8 +711,11 @@ void export_mesh(const PolygonMesh& mesh, const fs::path& path) {
     std::vector<std::string> log;
     LogCapture capture(log);
     Assimp::Exporter exporter;
-    if (exporter.Export(scene.get(), format->assimp_id, (staging / path.filename()).string()) != AI_SUCCESS)
-      throw MeshIoError(path, std::string("Assimp could not write it: ") + exporter.GetErrorString());
+    if (exporter.Export(scene.get(), format->assimp_id, (staging / path.filename()).string()) != AI_SUCCESS) {
+      std::string why = exporter.GetErrorString();
+      for (const std::string& line : log) why += "; " + line;
+      throw MeshIoError(path, "Assimp could not write it: " + why);
+    }
   }
 
   // Companions first, the main file last: once the main file appears, what it refers to is there.
