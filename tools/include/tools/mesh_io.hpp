@@ -41,6 +41,9 @@ struct ImportOptions {
   /// the file keeps apart; that is what UV-seam splits and STL soups need.
   /// A positive value also closes cracks between nearly coincident vertices
   /// (each vertex joins the first earlier vertex within the tolerance).
+  /// Exporters that bake large coordinates into float leave such cracks:
+  /// rauma_town_hall.glb has 1,770 boundary edges welded exactly and 694 at
+  /// 1e-6, the Kenney GLBs lose 10-20 each; 1e-6 is a good value for them.
   double weld_tolerance = 0.0;
 };
 
