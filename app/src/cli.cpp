@@ -6,8 +6,17 @@ namespace app {
 
 const std::vector<Subcommand>& subcommands() {
   static const std::vector<Subcommand> all = {
+      {view_spec, run_view},
+      {render_spec, run_render},
       {info_spec, run_info},
       {cut_spec, run_cut},
+      {library_add_spec, run_library_add},
+      {library_list_spec, run_library_list},
+      {library_show_spec, run_library_show},
+      {library_relabel_spec, run_library_relabel},
+      {library_remove_spec, run_library_remove},
+      {library_export_spec, run_library_export},
+      {library_build_builtin_spec, run_library_build_builtin},
   };
   return all;
 }
@@ -21,7 +30,7 @@ void print_overview(std::ostream& out) {
          "commands:\n";
   for (const Subcommand& c : subcommands()) {
     std::string name = "  " + c.spec().name;
-    name.resize(14, ' ');
+    name.resize(24, ' ');
     out << name << c.spec().summary << "\n";
   }
   out << "\nRun 'archcollage COMMAND --help' for the options of one command.\n";
@@ -34,7 +43,13 @@ int run_cli(std::span<const std::string> args) {
     print_overview(std::cout);
     return 0;
   }
-  const std::string name = args.empty() ? std::string("gui") : args[0];
+  // Two-word commands ("library add") are looked up by both words.
+  std::string name = args.empty() ? std::string("gui") : args[0];
+  std::size_t skip = 1;
+  if (name == "library" && args.size() > 1 && args[1].rfind("-", 0) != 0) {
+    name += " " + args[1];
+    skip = 2;
+  }
   const Subcommand* command = nullptr;
   for (const Subcommand& c : subcommands())
     if (c.spec().name == name) command = &c;
@@ -45,7 +60,7 @@ int run_cli(std::span<const std::string> args) {
   }
   const CommandSpec& spec = command->spec();
   try {
-    const ParsedArgs parsed(spec, args.empty() ? args : args.subspan(1));
+    const ParsedArgs parsed(spec, args.size() < skip ? args : args.subspan(skip));
     if (parsed.help()) {
       std::cout << help_text(spec);
       return 0;

@@ -25,6 +25,24 @@ int run_cli(std::span<const std::string> args);
 // One per cmd_*.cpp.
 const CommandSpec& info_spec();
 int run_info(const ParsedArgs& args);
+const CommandSpec& render_spec();
+int run_render(const ParsedArgs& args);
+const CommandSpec& view_spec();
+int run_view(const ParsedArgs& args);
+const CommandSpec& library_add_spec();
+int run_library_add(const ParsedArgs& args);
+const CommandSpec& library_list_spec();
+int run_library_list(const ParsedArgs& args);
+const CommandSpec& library_show_spec();
+int run_library_show(const ParsedArgs& args);
+const CommandSpec& library_remove_spec();
+int run_library_remove(const ParsedArgs& args);
+const CommandSpec& library_export_spec();
+int run_library_export(const ParsedArgs& args);
+const CommandSpec& library_relabel_spec();
+int run_library_relabel(const ParsedArgs& args);
+const CommandSpec& library_build_builtin_spec();
+int run_library_build_builtin(const ParsedArgs& args);
 const CommandSpec& cut_spec();
 int run_cut(const ParsedArgs& args);
 

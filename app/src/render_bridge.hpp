@@ -34,3 +34,19 @@ int finish_with_validation(const engine::Context& context, int code);
 [[nodiscard]] engine::ViewPreset parse_view(const std::string& option, const std::string& text);
 
 }  // namespace app
+
+namespace app {
+
+/// Renders component thumbnails offscreen (one context and target, reused).
+class ThumbnailMaker {
+ public:
+  explicit ThumbnailMaker(engine::Context& context, std::uint32_t width = 160, std::uint32_t height = 120);
+  /// The mesh from the iso view, framed, as PNG bytes.
+  [[nodiscard]] std::vector<std::uint8_t> operator()(const tools::PolygonMesh& mesh);
+
+ private:
+  engine::Context& context_;
+  engine::OffscreenTarget target_;
+};
+
+}  // namespace app

@@ -22,6 +22,11 @@ struct RgbaImage {
 
 /// \throw std::runtime_error naming the file when it cannot be written.
 void write_png(const std::filesystem::path& path, const RgbaImage& image);
+/// The image as PNG file bytes, for writing elsewhere (a database, an atomic save).
+/// \throw std::runtime_error when the image is empty or inconsistent.
+std::vector<uint8_t> encode_png(const RgbaImage& image);
+/// Decodes PNG/JPEG/... bytes held in memory. \throw std::runtime_error when they are not an image.
+RgbaImage decode_image(const std::vector<uint8_t>& bytes);
 /// Any format stb_image reads (PNG, JPEG, ...), converted to RGBA8.
 /// \throw std::runtime_error naming the file when it is missing or not a readable image.
 RgbaImage read_image(const std::filesystem::path& path);

@@ -1,0 +1,253 @@
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "component_library.hpp"
+#include "cut_spec.hpp"
+#include "library_ingest.hpp"
+#include "render_bridge.hpp"
+#include "tools/atomic_file.hpp"
+#include "tools/mesh_io.hpp"
+
+namespace app {
+
+namespace {
+
+const OptionSpec kLibraryOption{"library", "PATH", "the library file (default: $ARCHCOLLAGE_LIBRARY, else per user)"};
+const OptionSpec kJsonOption{"json", "", "print JSON"};
+
+std::int64_t parse_id(const std::string& text) {
+  return parse_int("ID", text, 1, std::numeric_limits<int>::max());
+}
+
+ComponentLibrary library_from(const ParsedArgs& args) {
+  const auto path = args.value("library");
+  return open_library(path ? std::optional<std::filesystem::path>(*path) : std::nullopt);
+}
+
+nlohmann::json summary_json(const ComponentSummary& c) {
+  return {{"id", c.id},         {"model_id", c.model_id},   {"model", c.model_name},
+          {"name", c.name},     {"label", c.label},         {"suggested_label", c.suggested_label},
+          {"vertices", c.vertices}, {"faces", c.faces},     {"triangles", c.triangles},
+          {"normals", c.normals},   {"planar_regions", c.regions}, {"mesh_hash", c.mesh_hash}};
+}
+
+}  // namespace
+
+const CommandSpec& library_add_spec() {
+  static const CommandSpec spec{
+      "library add",
+      "MODEL [--cut SPEC]... [--cuts FILE.json] [options]",
+      "segment a model by cut planes into labelled library components",
+      "Imports MODEL, cuts it by each plane in turn (every plane cuts every piece made so\n"
+      "far), caps the holes, suggests a label for each piece (top, central, bottom, side),\n"
+      "computes its normal metadata and planar regions, renders a thumbnail, and adds the\n"
+      "model with its components to the library in one transaction.\n"
+      "SPEC: px,py,pz,nx,ny,nz (an infinite plane) or px,py,pz,nx,ny,nz,hw,hh,ux,uy,uz\n"
+      "(a rectangle of half extents hw,hh with height along u). A cut file holds\n"
+      "{\"cuts\": [{\"point\": [..], \"normal\": [..], \"extent\": [hw, hh], \"up\": [..]}]}.",
+      {{"cut", "SPEC", "a cut plane", true},
+       {"cuts", "FILE.json", "cut planes from a JSON file (before any --cut)"},
+       {"name", "NAME", "the model's name (default: the file name)"},
+       {"attribution", "TEXT", "author and licence, kept with the model"},
+       {"no-thumbnails", "", "skip rendering thumbnails (no Vulkan needed)"},
+       kLibraryOption, kJsonOption},
+      1,
+      1};
+  return spec;
+}
+
+int run_library_add(const ParsedArgs& args) {
+  const std::filesystem::path path = args.positionals()[0];
+  std::vector<tools::CutPlane> cuts;
+  if (auto f = args.value("cuts")) cuts = read_cut_file(*f);
+  for (const std::string& c : args.values("cut")) cuts.push_back(parse_cut_argument("cut", c));
+  const tools::ImportedModel imported = tools::import_mesh(path);
+  IngestInput input{args.value("name").value_or(path.stem().string()), std::filesystem::absolute(path).string(),
+                    args.value("attribution").value_or(""), imported.mesh, cuts};
+  std::unique_ptr<engine::Context> context;
+  std::unique_ptr<ThumbnailMaker> thumbnails;
+  if (!args.flag("no-thumbnails")) {
+    context = make_context({});
+    thumbnails = std::make_unique<ThumbnailMaker>(*context);
+  }
+  IngestReport report;
+  NewSourceModel model = ingest(input, thumbnails ? ThumbnailRenderer(std::ref(*thumbnails)) : ThumbnailRenderer(), &report);
+  for (const tools::EmbeddedTexture& t : imported.textures)
+    if (t.compressed()) model.textures.push_back({t.name.empty() ? "embedded." + t.format_hint : t.name, t.bytes});
+  ComponentLibrary library = library_from(args);
+  const std::int64_t model_id = library.add(model);
+  const auto all = library.list();
+  if (args.flag("json")) {
+    nlohmann::json comps = nlohmann::json::array();
+    for (const auto& c : all)
+      if (c.model_id == model_id) comps.push_back(summary_json(c));
+    std::cout << nlohmann::json{{"model_id", model_id}, {"components", comps}, {"loops_cut", report.loops_cut},
+                                {"loops_skipped", report.loops_skipped}, {"open_chains", report.open_chains},
+                                {"time_ms", {{"segment", report.segment_ms}, {"metadata", report.metadata_ms},
+                                             {"thumbnails", report.thumbnail_ms}}}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << "added model " << model_id << " '" << model.name << "' with " << model.components.size()
+              << " components to " << library.path().string() << "\n";
+    for (const auto& c : all)
+      if (c.model_id == model_id) std::cout << "  " << c.id << "  " << c.label << "  " << c.name << "\n";
+    if (report.loops_skipped || report.open_chains)
+      std::cout << "note: " << report.loops_skipped << " loops crossed a rectangle's border and were not cut, "
+                << report.open_chains << " cut chains could not be closed\n";
+  }
+  return context ? finish_with_validation(*context, 0) : 0;
+}
+
+const CommandSpec& library_list_spec() {
+  static const CommandSpec spec{"library list", "[--label top|central|bottom|side] [options]",
+                                "list the components of the library, by label",
+                                "Lists the library's components, optionally only one label.",
+                                {{"label", "LABEL", "only components with this label"}, kLibraryOption, kJsonOption},
+                                0,
+                                0};
+  return spec;
+}
+
+int run_library_list(const ParsedArgs& args) {
+  const auto label = args.value("label");
+  if (label) {
+    try {
+      check_label(*label);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--label: ") + e.what());
+    }
+  }
+  ComponentLibrary library = library_from(args);
+  const auto all = library.list(label);
+  if (args.flag("json")) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& c : all) out.push_back(summary_json(c));
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  for (const std::string& l : component_labels()) {
+    if (label && *label != l) continue;
+    std::cout << l << ":\n";
+    for (const auto& c : all)
+      if (c.label == l)
+        std::cout << "  " << c.id << "  " << c.name << "  (" << c.faces << " faces, from " << c.model_name << ")\n";
+  }
+  return 0;
+}
+
+const CommandSpec& library_show_spec() {
+  static const CommandSpec spec{"library show", "ID [--thumbnail FILE.png] [options]", "show one component",
+                                "Prints a component's counts, label, placement and metadata summary.",
+                                {{"thumbnail", "FILE.png", "also write its thumbnail"}, kLibraryOption, kJsonOption},
+                                1,
+                                1};
+  return spec;
+}
+
+int run_library_show(const ParsedArgs& args) {
+  const std::int64_t id = parse_id(args.positionals()[0]);
+  ComponentLibrary library = library_from(args);
+  const ComponentSummary c = library.summary(id);
+  nlohmann::json j = summary_json(c);
+  j["placement"] = library.placement(id);
+  if (auto t = args.value("thumbnail")) {
+    const auto png = library.thumbnail(id);
+    if (png.empty()) throw std::runtime_error("component " + std::to_string(id) + " has no thumbnail");
+    tools::write_file_atomically(*t, std::span(reinterpret_cast<const char*>(png.data()), png.size()));
+  }
+  if (args.flag("json")) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << c.id << "  " << c.name << "\n  label " << c.label << " (suggested " << c.suggested_label << ")\n  from "
+              << c.model_name << " (model " << c.model_id << ")\n  " << c.vertices << " vertices, " << c.faces
+              << " faces, " << c.triangles << " triangles, " << c.normals << " distinct normals, " << c.regions
+              << " planar regions\n  made by " << j["placement"]["cuts"].size() << " cuts\n";
+  }
+  return 0;
+}
+
+const CommandSpec& library_remove_spec() {
+  static const CommandSpec spec{"library remove", "ID [--model] [options]", "remove a component (or a whole model)",
+                                "Removes component ID; with --model, ID is a model id and the model goes with all "
+                                "its components.",
+                                {{"model", "", "ID names a source model"}, kLibraryOption},
+                                1,
+                                1};
+  return spec;
+}
+
+int run_library_remove(const ParsedArgs& args) {
+  const std::int64_t id = parse_id(args.positionals()[0]);
+  ComponentLibrary library = library_from(args);
+  if (args.flag("model"))
+    library.remove_model(id);
+  else
+    library.remove_component(id);
+  std::cout << "removed " << (args.flag("model") ? "model " : "component ") << id << "\n";
+  return 0;
+}
+
+const CommandSpec& library_export_spec() {
+  static const CommandSpec spec{"library export", "ID --out FILE [options]", "write a component's mesh to a file",
+                                "Writes component ID as OBJ, PLY, STL, glTF or GLB (by the extension of FILE).",
+                                {{"out", "FILE", "the file to write"}, kLibraryOption},
+                                1,
+                                1};
+  return spec;
+}
+
+int run_library_export(const ParsedArgs& args) {
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out FILE is required");
+  ComponentLibrary library = library_from(args);
+  tools::export_mesh(library.mesh(parse_id(args.positionals()[0])), *out);
+  return 0;
+}
+
+const CommandSpec& library_relabel_spec() {
+  static const CommandSpec spec{"library relabel", "ID LABEL [options]", "change a component's label",
+                                "Sets the label of component ID to top, central, bottom or side.",
+                                {kLibraryOption},
+                                2,
+                                2};
+  return spec;
+}
+
+int run_library_relabel(const ParsedArgs& args) {
+  const std::int64_t id = parse_id(args.positionals()[0]);
+  ComponentLibrary library = library_from(args);
+  library.set_label(id, args.positionals()[1]);
+  return 0;
+}
+
+const CommandSpec& library_build_builtin_spec() {
+  static const CommandSpec spec{"library build-builtin", "--out PATH [--no-thumbnails]",
+                                "build the built-in library from the project's own buildings",
+                                "Generates every built-in building, segments it by its cut planes and writes the\n"
+                                "library the build installs next to the executable.",
+                                {{"out", "PATH", "the library file to write"},
+                                 {"no-thumbnails", "", "skip rendering thumbnails"}},
+                                0,
+                                0};
+  return spec;
+}
+
+int run_library_build_builtin(const ParsedArgs& args) {
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out PATH is required");
+  std::unique_ptr<engine::Context> context;
+  std::unique_ptr<ThumbnailMaker> thumbnails;
+  if (!args.flag("no-thumbnails")) {
+    context = make_context({});
+    thumbnails = std::make_unique<ThumbnailMaker>(*context);
+  }
+  const std::size_t n =
+      build_builtin_library(*out, thumbnails ? ThumbnailRenderer(std::ref(*thumbnails)) : ThumbnailRenderer());
+  std::cout << "built-in library: " << n << " components in " << *out << "\n";
+  return context ? finish_with_validation(*context, 0) : 0;
+}
+
+}  // namespace app
