@@ -9,3 +9,17 @@ archcollage_warnings(app_core)
 add_executable(archcollage src/main.cpp)
 target_link_libraries(archcollage PRIVATE app_core)
 archcollage_warnings(archcollage)
+
+# The built-in component library: the project's own buildings, segmented and
+# with thumbnails, written next to the executable so a fresh install has
+# full palettes. Thumbnails need a Vulkan device (lavapipe will do); without
+# one the library is built without them rather than failing the build.
+set(BUILTIN_LIBRARY ${CMAKE_CURRENT_BINARY_DIR}/builtin-library.sqlite)
+add_custom_command(
+  OUTPUT ${BUILTIN_LIBRARY}
+  COMMAND archcollage library build-builtin --out ${BUILTIN_LIBRARY}
+          || $<TARGET_FILE:archcollage> library build-builtin --no-thumbnails --out ${BUILTIN_LIBRARY}
+  DEPENDS archcollage
+  COMMENT "Building the built-in component library"
+  VERBATIM)
+add_custom_target(builtin_library ALL DEPENDS ${BUILTIN_LIBRARY})
