@@ -1,6 +1,7 @@
 #include "model_source.hpp"
 
 #include <cmath>
+#include <map>
 
 #include "composition.hpp"
 #include "render_bridge.hpp"
@@ -15,25 +16,64 @@ std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path) {
   if (is_composition_file(path)) {
     const Composition doc = load_composition(path);
     for (const Instance& i : doc.instances())
-      out.push_back({i.name, transformed(*doc.asset(i.component).mesh, i.transform)});
+      out.push_back({i.name, transformed(*doc.asset(i.component).mesh, i.transform), {}});
     if (out.empty()) throw CompositionError(path.string() + ": the composition has no instances to draw");
   } else {
-    out.push_back({path.filename().string(), tools::import_mesh(path).mesh});
+    tools::ImportedModel model = tools::import_mesh(path);
+    out.push_back({path.filename().string(), std::move(model.mesh), std::move(model.textures)});
   }
   return out;
 }
+
+namespace {
+
+/// RGBA8 pixels of a material's texture: an embedded one ("*N") or a file.
+/// \throw std::runtime_error when it cannot be read.
+engine::RgbaImage load_texture(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded) {
+  if (!path.empty() && path[0] == '*') {
+    const std::size_t n = std::stoul(path.substr(1));
+    if (n >= embedded.size()) throw std::runtime_error("embedded texture " + path + " is not in the file");
+    const tools::EmbeddedTexture& t = embedded[n];
+    if (t.compressed()) return engine::decode_image(t.bytes);
+    engine::RgbaImage image{t.width, t.height, t.bytes};
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4) std::swap(image.pixels[i], image.pixels[i + 2]);
+    return image;
+  }
+  return engine::read_image(path);
+}
+
+}  // namespace
 
 DrawableScene make_scene(const engine::Context& context, const std::vector<LoadedDrawable>& drawables, bool wireframe) {
   DrawableScene s;
   tools::Aabb box;
   for (const LoadedDrawable& d : drawables) {
     box.extend(d.mesh.bounding_box());
-    s.meshes.push_back(std::make_unique<engine::GpuMesh>(context, to_mesh_data(d.mesh)));
-    engine::DrawItem item;
-    item.mesh = s.meshes.back().get();
-    item.colour = glm::vec4(1.0f);
-    item.wireframe = wireframe;
-    s.scene.items.push_back(item);
+    std::map<std::string, const engine::Texture*> loaded;
+    for (MaterialBatch& batch : to_material_batches(d.mesh)) {
+      engine::DrawItem item;
+      const std::string& texture_path = d.mesh.materials()[batch.material].texture_path;
+      if (!texture_path.empty() && d.mesh.has_uvs()) {
+        auto it = loaded.find(texture_path);
+        if (it == loaded.end()) {
+          const engine::Texture* texture = nullptr;
+          try {
+            const engine::RgbaImage image = load_texture(texture_path, d.textures);
+            s.textures.push_back(std::make_unique<engine::Texture>(context, image.width, image.height, image.pixels));
+            texture = s.textures.back().get();
+          } catch (const std::exception& e) {
+            s.missing_textures.push_back(d.name + ": " + e.what());
+          }
+          it = loaded.emplace(texture_path, texture).first;
+        }
+        item.texture = it->second;
+      }
+      s.meshes.push_back(std::make_unique<engine::GpuMesh>(context, batch.data));
+      item.mesh = s.meshes.back().get();
+      item.colour = glm::vec4(1.0f);
+      item.wireframe = wireframe;
+      s.scene.items.push_back(item);
+    }
   }
   // Grid lines every power of ten that gives about ten lines across the model.
   const double size = std::max(box.size().x, box.size().z);

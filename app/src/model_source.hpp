@@ -8,13 +8,15 @@
 #include <vector>
 
 #include "engine/engine.hpp"
+#include "tools/mesh_io.hpp"
 #include "tools/polygon_mesh.hpp"
 
 namespace app {
 
 struct LoadedDrawable {
   std::string name;
-  tools::PolygonMesh mesh;  ///< in world space
+  tools::PolygonMesh mesh;                      ///< in world space
+  std::vector<tools::EmbeddedTexture> textures;  ///< what materials' "*N" texture paths name
 };
 
 /// True for files saved by archcollage compose (by extension: .archcollage).
@@ -28,6 +30,8 @@ struct LoadedDrawable {
 /// grid sized to the model. The meshes must outlive the scene.
 struct DrawableScene {
   std::vector<std::unique_ptr<engine::GpuMesh>> meshes;
+  std::vector<std::unique_ptr<engine::Texture>> textures;
+  std::vector<std::string> missing_textures;  ///< named by materials but not loadable (drawn in their colour)
   engine::Scene scene;
 };
 [[nodiscard]] DrawableScene make_scene(const engine::Context& context, const std::vector<LoadedDrawable>& drawables,

@@ -12,6 +12,19 @@
 
 namespace app {
 
+/// The faces of one material, triangulated and flat-shaded, ready to upload.
+struct MaterialBatch {
+  tools::PolygonMesh::Index material = 0;
+  engine::MeshData data;
+};
+
+/// One batch per material that has faces (so each can have its own texture).
+/// Flat-shaded (one normal per polygon, as architecture wants), coloured by
+/// material, polygon outlines (not triangulation diagonals) as wireframe edges.
+[[nodiscard]] std::vector<MaterialBatch> to_material_batches(
+    const tools::PolygonMesh& mesh, const std::optional<glm::vec4>& colour_override = std::nullopt);
+
+/// All batches in one mesh (for thumbnails and anything untextured).
 /// Triangulated, flat-shaded (one normal per polygon, as architecture wants),
 /// coloured by material, with polygon outlines (not triangulation diagonals)
 /// as the wireframe edges. `colour_override` replaces the material colours.

@@ -1,0 +1,22 @@
+// Runs the archcollage executable the way a user does, with Vulkan
+// validation on and a private library, and captures what it prints.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace clitest {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+/// Runs `archcollage ARGS` (ARGS is a shell-quoted string) with
+/// ARCHCOLLAGE_VALIDATION=1 and ARCHCOLLAGE_LIBRARY pointing into `scratch`.
+RunResult run(const std::string& args, const std::filesystem::path& scratch);
+
+/// Single-quotes a path for the shell.
+std::string quote(const std::filesystem::path& p);
+
+}  // namespace clitest

@@ -1,0 +1,137 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "commands.hpp"
+#include "test_support.hpp"
+
+using clitest::quote;
+using clitest::run;
+
+namespace {
+
+// A unit cube of six quads as OBJ.
+std::filesystem::path write_cube_obj(const std::filesystem::path& dir, double size = 1.0) {
+  const auto path = dir / "cube.obj";
+  std::ofstream f(path);
+  for (int i = 0; i < 8; ++i) f << "v " << size * (i & 1) << " " << size * ((i >> 1) & 1) << " " << size * ((i >> 2) & 1) << "\n";
+  f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  return path;
+}
+
+}  // namespace
+
+TEST(Cli, HelpListsEveryCommandAndEachExplainsItself) {
+  const auto dir = testsupport::scratch_dir("cli_help");
+  const auto top = run("--help", dir);
+  EXPECT_EQ(top.exit_code, 0);
+  for (const auto& c : app::subcommands()) {
+    EXPECT_NE(top.out.find(c.spec().name), std::string::npos) << c.spec().name;
+    const auto r = run(c.spec().name + " --help", dir);
+    EXPECT_EQ(r.exit_code, 0) << c.spec().name;
+    EXPECT_NE(r.out.find("usage: archcollage " + c.spec().name), std::string::npos) << r.out;
+  }
+}
+
+TEST(Cli, MistakesExitNonZeroWithAMessage) {
+  const auto dir = testsupport::scratch_dir("cli_mistakes");
+  auto r = run("frobnicate", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown command"), std::string::npos);
+  r = run("info", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("needs MODEL"), std::string::npos) << r.err;
+  r = run("render x.obj --out y.png --size 12by7", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("WxH"), std::string::npos) << r.err;
+  r = run("info " + quote(dir / "no-such-model.obj"), dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no-such-model.obj"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(Cli, InfoJsonDescribesACube) {
+  const auto dir = testsupport::scratch_dir("cli_info");
+  const auto r = run("info --json " + quote(write_cube_obj(dir, 2.0)), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["vertices"], 8);
+  EXPECT_EQ(j["faces"], 6);
+  EXPECT_EQ(j["triangles"], 12);
+  EXPECT_EQ(j["normals"], 6);
+  EXPECT_EQ(j["planar_regions"], 6);
+  EXPECT_EQ(j["boundary_edges"], 0);
+  EXPECT_EQ(j["bbox"]["min"], nlohmann::json::array({0.0, 0.0, 0.0}));
+  EXPECT_EQ(j["bbox"]["max"], nlohmann::json::array({2.0, 2.0, 2.0}));
+}
+
+TEST(Cli, CutWritesTwoClosedParts) {
+  const auto dir = testsupport::scratch_dir("cli_cut");
+  const auto cube = write_cube_obj(dir);
+  const auto r = run("cut " + quote(cube) + " --plane 0,0.25,0,0,1,0 --out-front " + quote(dir / "top.obj") +
+                         " --out-back " + quote(dir / "bottom.ply") + " --json",
+                     dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["loops_cut"], 1);
+  EXPECT_EQ(j["caps_made"], 2);
+  EXPECT_TRUE(j["open_chains"].empty());
+  EXPECT_EQ(j["boundary_edges"]["front_after"], 0);
+  for (const char* part : {"top.obj", "bottom.ply"}) {
+    const auto info = run("info --json " + quote(dir / part), dir);
+    ASSERT_EQ(info.exit_code, 0) << info.err;
+    const auto ij = nlohmann::json::parse(info.out);
+    EXPECT_EQ(ij["boundary_edges"], 0) << part;
+    EXPECT_EQ(ij["faces"], 6) << part << ": four split walls, the untouched end and the cap";
+  }
+  const auto top = nlohmann::json::parse(run("info --json " + quote(dir / "top.obj"), dir).out);
+  EXPECT_NEAR(top["bbox"]["min"][1].get<double>(), 0.25, 1e-6);
+
+  const auto bad = run("cut " + quote(cube) + " --plane 0,0,0,0,0,0 --out-front " + quote(dir / "x.obj"), dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("normal is zero"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, LibraryAddListShowRelabelExportRemove) {
+  const auto dir = testsupport::scratch_dir("cli_library");
+  const auto cube = write_cube_obj(dir, 3.0);
+  auto r = run("library add " + quote(cube) + " --cut 0,1,0,0,1,0 --cut 0,2,0,0,1,0 --name tower --no-thumbnails --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto added = nlohmann::json::parse(r.out);
+  ASSERT_EQ(added["components"].size(), 3u);
+  EXPECT_EQ(added["components"][0]["label"], "bottom");
+  EXPECT_EQ(added["components"][1]["label"], "central");
+  EXPECT_EQ(added["components"][2]["label"], "top");
+  const int top_id = added["components"][2]["id"];
+
+  // A new per-user library starts as a copy of the built-in one, so first
+  // launch has full palettes; the added model comes on top.
+  r = run("library list --label top --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int tower_tops = 0, builtin_tops = 0;
+  for (const auto& c : nlohmann::json::parse(r.out)) {
+    EXPECT_EQ(c["label"], "top");
+    (c["model"] == "tower" ? tower_tops : builtin_tops)++;
+  }
+  EXPECT_EQ(tower_tops, 1);
+  EXPECT_GE(builtin_tops, 10);
+
+  EXPECT_EQ(run("library relabel " + std::to_string(top_id) + " side", dir).exit_code, 0);
+  r = run("library show " + std::to_string(top_id) + " --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["label"], "side");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["suggested_label"], "top");
+
+  EXPECT_EQ(run("library export " + std::to_string(top_id) + " --out " + quote(dir / "top.glb"), dir).exit_code, 0);
+  const auto info = nlohmann::json::parse(run("info --json " + quote(dir / "top.glb"), dir).out);
+  EXPECT_NEAR(info["bbox"]["min"][1].get<double>(), 2.0, 1e-6);
+
+  EXPECT_EQ(run("library remove " + std::to_string(top_id), dir).exit_code, 0);
+  r = run("library show " + std::to_string(top_id), dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no component with id"), std::string::npos) << r.err;
+  EXPECT_EQ(run("library relabel 1 roof", dir).exit_code, 1);
+}
