@@ -14,6 +14,10 @@ namespace engine {
 void write_png(const std::filesystem::path& path, const RgbaImage& image) {
   if (image.width == 0 || image.height == 0 || image.pixels.size() != std::size_t(image.width) * image.height * 4)
     throw std::runtime_error("cannot write " + path.string() + ": image is empty or its pixel buffer has the wrong size");
+  // stb's default tries all five row filters at zlib level 8: three times slower than one
+  // filter at level 2, for files of about the same size on rendered images.
+  stbi_write_png_compression_level = 2;
+  stbi_write_force_png_filter = 1;
   if (!stbi_write_png(path.string().c_str(), int(image.width), int(image.height), 4, image.pixels.data(),
                       int(image.width * 4)))
     throw std::runtime_error("cannot write PNG file " + path.string() + " (folder missing or not writable?)");
