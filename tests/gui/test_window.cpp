@@ -3,6 +3,8 @@
 #include "test_support.hpp"
 
 #include <engine/engine.hpp>
+#include <engine/imgui_overlay.hpp>
+#include <imgui.h>
 #include <gtest/gtest.h>
 
 #include <GLFW/glfw3.h>
@@ -149,6 +151,46 @@ TEST(WindowWithoutPresentation, IsRejectedWithAReason) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("enable_presentation"), std::string::npos);
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(WindowTest, ImGuiOverlayDrawsOverTheScene) {
+  GpuMesh cube(context(), make_box(glm::vec3(-1), glm::vec3(1)));
+  const Scene scene = red_cube_scene(cube);
+  Window window(context(), {.width = 320, .height = 240});
+  window.camera().frame(scene.bounds(), window.aspect());
+  int builds = 0;
+  {
+    ImGuiOverlay ui(context(), window);
+    EXPECT_THROW(ImGuiOverlay(context(), window), std::logic_error);
+    ui.build = [&] {
+      ++builds;
+      ImGui::SetNextWindowPos(ImVec2(0, 0));
+      ImGui::SetNextWindowSize(ImVec2(120, 80));
+      ImGui::Begin("panel");
+      ImGui::Text("hello");
+      ImGui::End();
+    };
+    for (int i = 0; i < 3; ++i) window.render(scene);
+    window.request_capture();
+    window.render(scene);
+    if (auto shot = window.take_capture()) {
+      write_png(testsupport::scratch_dir("gui-imgui") / "capture.png", *shot);
+      // The ImGui panel's dark background covers the grey top-left corner.
+      EXPECT_LT(shot->at(60, 50)[0], 100);
+      EXPECT_GT(std::abs(int(shot->at(60, 50)[0]) - int(shot->at(300, 230)[0])), 30);
+    }
+    // Resizing rebuilds the overlay's framebuffers.
+    glfwSetWindowSize(window.glfw_window(), 400, 260);
+    render_until(window, scene, [&] { return window.extent().width == 400u; });
+    EXPECT_EQ(window.extent().width, 400u);
+  }
+  EXPECT_GE(builds, 5);
+  EXPECT_FALSE(window.overlay) << "the overlay unhooks itself";
+  EXPECT_TRUE(window.render(scene));
 }
 
 }  // namespace
