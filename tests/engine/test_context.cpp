@@ -1,6 +1,8 @@
 // Instance/device set-up, device choice by name, validation bookkeeping.
 #include "engine_test_support.hpp"
 
+#include <optional>
+
 using namespace engine;
 
 namespace {
@@ -62,6 +64,41 @@ TEST_F(ContextTest, ContextWithoutValidationRecordsNothing) {
   Context ctx;
   EXPECT_FALSE(ctx.validation_enabled());
   EXPECT_EQ(ctx.validation_message_count(), 0u);
+}
+
+}  // namespace
+
+namespace {
+
+/// Points the Vulkan loader at no driver for the lifetime of the object.
+class NoDriverEnvironment {
+ public:
+  NoDriverEnvironment() {
+    for (const char* name : {"VK_DRIVER_FILES", "VK_ICD_FILENAMES"}) {
+      const char* old = std::getenv(name);
+      saved_.push_back({name, old ? std::optional<std::string>(old) : std::nullopt});
+      setenv(name, "/nonexistent/no_driver_icd.json", 1);
+    }
+  }
+  ~NoDriverEnvironment() {
+    for (const auto& [name, value] : saved_) {
+      if (value) setenv(name.c_str(), value->c_str(), 1);
+      else unsetenv(name.c_str());
+    }
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::optional<std::string>>> saved_;
+};
+
+TEST(ContextWithoutDriver, SaysThatNoVulkanDeviceExists) {
+  NoDriverEnvironment no_driver;
+  try {
+    Context ctx;
+    ADD_FAILURE() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no Vulkan device found"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
