@@ -22,7 +22,7 @@ namespace {
 constexpr uint32_t width = 1280, height = 720;
 
 engine::Context& bench_context() {
-  static engine::Context context;  // no validation: measure what users get
+  static engine::Context context({.enable_validation = false});  // measure what users get
   return context;
 }
 
@@ -198,7 +198,7 @@ void BM_HeadlessRenderToPng(benchmark::State& state) {
   const engine::MeshData data = engine::make_sphere(glm::vec3(0, 1, 0), 1.0f, 158, 316);  // ~100k triangles
   const auto path = std::filesystem::temp_directory_path() / "archcollage_bench_headless.png";
   for (auto _ : state) {
-    engine::Context ctx;
+    engine::Context ctx({.enable_validation = false});
     engine::GpuMesh mesh(ctx, data);
     engine::Scene scene;
     scene.items.push_back({.mesh = &mesh, .colour = {0.8f, 0.5f, 0.3f, 1.0f}});

@@ -61,7 +61,7 @@ TEST_F(ContextTest, ValidationMessagesAreCountedAndCleared) {
 }
 
 TEST_F(ContextTest, ContextWithoutValidationRecordsNothing) {
-  Context ctx;
+  Context ctx({.enable_validation = false});
   EXPECT_FALSE(ctx.validation_enabled());
   EXPECT_EQ(ctx.validation_message_count(), 0u);
 }

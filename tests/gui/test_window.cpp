@@ -144,7 +144,7 @@ TEST_F(WindowTest, OverlayHookRunsEveryFrameOnTheSwapchainImage) {
 }
 
 TEST(WindowWithoutPresentation, IsRejectedWithAReason) {
-  Context context;  // no presentation: no display needed for this check
+  Context context({.enable_validation = false});  // no presentation: no display needed for this check
   try {
     Window window(context);
     ADD_FAILURE() << "expected an exception";

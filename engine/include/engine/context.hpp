@@ -11,11 +11,18 @@
 
 namespace engine {
 
+#ifdef NDEBUG
+inline constexpr bool debug_build = false;
+#else
+inline constexpr bool debug_build = true;
+#endif
+
 struct ContextCreateInfo {
   std::string application_name = "archcollage";
   /// Loads VK_LAYER_KHRONOS_validation and installs a debug-utils messenger that
-  /// records every warning and error (see validation_messages()). Tests always set it.
-  bool enable_validation = false;
+  /// records every warning and error (see validation_messages()). On by default in debug
+  /// builds of the caller; tests always set it. Off costs nothing at start-up.
+  bool enable_validation = debug_build;
   /// Case-insensitive substring of the device name to use instead of the automatic
   /// choice (discrete > integrated > virtual > CPU). The app fills it from
   /// `--device NAME` or $ARCHCOLLAGE_DEVICE.
