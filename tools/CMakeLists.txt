@@ -5,3 +5,7 @@ add_library(tools ${TOOLS_SOURCES})
 target_include_directories(tools PUBLIC include)
 target_link_libraries(tools PUBLIC glm::glm PRIVATE assimp::assimp)
 archcollage_warnings(tools)
+
+# CGAL (header-only) for exact 2D polygon booleans; only tools/src/*.cpp include it.
+find_package(CGAL REQUIRED)
+target_link_libraries(tools PRIVATE CGAL::CGAL)

@@ -1,0 +1,93 @@
+// Attachable faces of a master-slave pair (section 3.3.2 of Yang & Tsai).
+//
+// The centroid line joins the two components' vertex centroids (the average
+// of their vertices, in world space). Where it leaves the master towards the
+// slave, it crosses one of the master's polygons; where it leaves the slave
+// towards the master, one of the slave's. Each such polygon is grown across
+// edge-adjacent polygons with the same normal and plane into a planar region:
+// the attachable face, which may be non-convex and may have holes.
+//
+// "Leaves towards the other" decides between the several crossings a line
+// makes with a non-convex component: of the crossings whose face normal
+// points along the line towards the other component (exits), the one nearest
+// the other component's centroid wins. When the slave's centroid lies inside
+// the master (the exit is past it) the first exit beyond it is taken.
+//
+// When the line crosses no such face (a U-shaped component whose centroid
+// lies in the gap, or a line through a hole), the fallback seed is the face
+// nearest the centroid line among those whose normal points towards the
+// other component's centroid (ties: nearer the other centroid). That costs
+// one pass over the component's faces; the normal path costs one ray cast.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "tools/edge_topology.hpp"
+#include "tools/planar_regions.hpp"
+#include "tools/polygon_mesh.hpp"
+#include "tools/ray_cast.hpp"
+#include "tools/transform.hpp"
+
+namespace tools {
+
+/// What snapping needs of a component, built once (O(n log n)) and reused for
+/// every snap and every mouse move: the BVH, the edge adjacency (so growing a
+/// region touches only the region) and the vertex centroid. It keeps a pointer
+/// to the mesh, which must outlive it and keep its geometry (rebuild after edits).
+struct SnapComponent {
+  const PolygonMesh* mesh = nullptr;
+  Transform transform;          ///< current placement in the world; set freely
+  FaceBvh bvh;
+  EdgeTopology topology;
+  Vec3 local_centroid{0.0};     ///< vertex average, local frame
+  std::vector<Vec3> face_centroids;  ///< local frame, for the miss fallback
+};
+
+/// \throw std::invalid_argument when the mesh has no faces or a non-finite coordinate.
+[[nodiscard]] SnapComponent make_snap_component(const PolygonMesh& mesh, const Transform& transform = {});
+
+/// One side's attachable face, in world space except `region`.
+struct AttachableFace {
+  PlanarRegion region;          ///< faces and vertex loops in the component's local frame
+  Vec3 normal{0.0};             ///< unit, pointing out of the component
+  Vec3 centroid{0.0};           ///< area-weighted
+  double area = 0.0;
+  /// Boundary loops (outer first, then holes) with collinear vertices removed,
+  /// counter-clockwise seen from `normal` as the region stores them.
+  std::vector<std::vector<Vec3>> boundary;
+  double diameter = 0.0;        ///< bounding-box diagonal of the boundary
+  PolygonMesh::Index seed_face = 0;
+  Vec3 hit_point{0.0};          ///< where the centroid line crosses the seed face (its centroid on fallback)
+  bool from_fallback = false;   ///< the centroid line missed; see the header comment
+};
+
+struct AttachableFaces {
+  AttachableFace master, slave;
+  Vec3 master_centroid{0.0}, slave_centroid{0.0};  ///< the centroid line's ends, world
+};
+
+struct AttachableFaceOptions {
+  PlanarRegionOptions region;
+};
+
+/// Finds both attachable faces with the components placed at the given transforms.
+/// \throw std::invalid_argument when the two centroids coincide (no line), or a
+///        component has no face facing the other (e.g. an open surface facing away).
+[[nodiscard]] AttachableFaces find_attachable_faces(const SnapComponent& master, const Transform& master_transform,
+                                                    const SnapComponent& slave, const Transform& slave_transform,
+                                                    const AttachableFaceOptions& options = {});
+
+/// Same, at the components' own transforms.
+[[nodiscard]] inline AttachableFaces find_attachable_faces(const SnapComponent& master, const SnapComponent& slave,
+                                                           const AttachableFaceOptions& options = {}) {
+  return find_attachable_faces(master, master.transform, slave, slave.transform, options);
+}
+
+/// The attachable face of `self` towards a point `toward` (world), with `self`
+/// placed at `placement`. Building block of find_attachable_faces.
+/// \throw std::invalid_argument as find_attachable_faces.
+[[nodiscard]] AttachableFace find_attachable_face(const SnapComponent& self, const Transform& placement,
+                                                  const Vec3& toward, const AttachableFaceOptions& options = {});
+
+}  // namespace tools
