@@ -60,22 +60,35 @@ std::optional<RayHit> exit_towards(const SnapComponent& self, const Vec3& from, 
   return before ? before : beyond;
 }
 
+// Fallback 1: the first front-facing hit coming from `to` towards `from` and on past it.
+std::optional<RayHit> entry_from(const SnapComponent& self, const Vec3& from, const Vec3& to) {
+  RayCastOptions options;
+  options.both_sided = false;
+  return self.bvh.cast(to, from - to, options);
+}
+
 PolygonMesh::Index fallback_seed(const SnapComponent& self, const Transform& placement, const Vec3& from_world,
                                  const Vec3& toward_world) {
   const PolygonMesh& mesh = *self.mesh;
   const Vec3 line = toward_world - from_world;
   const double line_length2 = glm::dot(line, line);
+  const Vec3 line_dir = line / std::sqrt(line_length2);
   PolygonMesh::Index best = ~PolygonMesh::Index(0);
   double best_line = std::numeric_limits<double>::infinity(), best_other = best_line;
+  bool best_aligned = false;
   for (PolygonMesh::Index f = 0; f < mesh.face_count(); ++f) {
     const Vec3 n = placement.apply_normal(mesh.face_normal(f));
     const Vec3 c = placement.apply_point(self.face_centroids[f]);
     if (glm::dot(n, toward_world - c) <= 0.0) continue;
+    // Faces turned towards the line's direction beat faces merely facing the other centroid.
+    const bool aligned = glm::dot(n, line_dir) >= 0.5;
+    if (best_aligned && !aligned) continue;
     const double s = std::clamp(glm::dot(c - from_world, line) / line_length2, 0.0, 1.0);
     const double to_line = glm::length(c - (from_world + s * line));
     const double to_other = glm::length(c - toward_world);
-    if (to_line < best_line || (to_line == best_line && to_other < best_other)) {
+    if ((aligned && !best_aligned) || to_line < best_line || (to_line == best_line && to_other < best_other)) {
       best = f;
+      best_aligned = aligned;
       best_line = to_line;
       best_other = to_other;
     }
@@ -111,12 +124,16 @@ AttachableFace find_attachable_face(const SnapComponent& self, const Transform& 
   if (const auto hit = exit_towards(self, self.local_centroid, toward_local)) {
     face.seed_face = hit->face;
     face.hit_point = placement.apply_point(hit->point);
+  } else if (const auto entry = entry_from(self, self.local_centroid, toward_local)) {
+    face.seed_face = entry->face;
+    face.hit_point = placement.apply_point(entry->point);
+    face.source = AttachableFace::Source::entry_hit;
   } else {
     face.seed_face = fallback_seed(self, placement, from_world, toward);
     if (face.seed_face >= mesh.face_count())
       throw std::invalid_argument("no face of the component faces the other component, so there is nothing to snap");
     face.hit_point = placement.apply_point(self.face_centroids[face.seed_face]);
-    face.from_fallback = true;
+    face.source = AttachableFace::Source::nearest_facing;
   }
 
   face.region = grow_planar_region(mesh, self.topology, face.seed_face, options.region);

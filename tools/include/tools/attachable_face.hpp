@@ -13,11 +13,15 @@
 // the other component's centroid wins. When the slave's centroid lies inside
 // the master (the exit is past it) the first exit beyond it is taken.
 //
-// When the line crosses no such face (a U-shaped component whose centroid
-// lies in the gap, or a line through a hole), the fallback seed is the face
-// nearest the centroid line among those whose normal points towards the
-// other component's centroid (ties: nearer the other centroid). That costs
-// one pass over the component's faces; the normal path costs one ray cast.
+// When the line leaves through no face (a U-shaped component whose centroid
+// lies in the gap, or a line through a hole), two fallbacks follow in turn:
+//  1. the first face the line hits front-on coming from the other centroid
+//     and continuing past this component's centroid (the bottom of the U's
+//     notch: where a block slid along the line would land);
+//  2. the face nearest the centroid line among those whose normal is within
+//     60 degrees of the line's direction towards the other component (any
+//     facing it, if none is), ties to the one nearer the other centroid. That
+//     costs one pass over the faces; the other cases cost a ray cast.
 #pragma once
 
 #include <optional>
@@ -58,8 +62,9 @@ struct AttachableFace {
   std::vector<std::vector<Vec3>> boundary;
   double diameter = 0.0;        ///< bounding-box diagonal of the boundary
   PolygonMesh::Index seed_face = 0;
-  Vec3 hit_point{0.0};          ///< where the centroid line crosses the seed face (its centroid on fallback)
-  bool from_fallback = false;   ///< the centroid line missed; see the header comment
+  Vec3 hit_point{0.0};          ///< where the centroid line crosses the seed face (its centroid for nearest_facing)
+  /// How the seed face was found; see the header comment.
+  enum class Source { exit_hit, entry_hit, nearest_facing } source = Source::exit_hit;
 };
 
 struct AttachableFaces {
