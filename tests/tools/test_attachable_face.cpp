@@ -34,7 +34,7 @@ TEST(AttachableFace, BoxesFacingAlongZPickTopAndBottomRegions) {
   const auto faces = tools::find_attachable_faces(master, slave);
 
   EXPECT_EQ(faces.master.source, AttachableFace::Source::exit_hit);
-  EXPECT_EQ(faces.master.region.faces.size(), 16u);  // the whole 4x4 top grid
+  EXPECT_EQ(master.regions[faces.master.region].faces.size(), 16u);  // the whole 4x4 top grid
   EXPECT_NEAR(glm::dot(faces.master.normal, Vec3(0, 0, 1)), 1.0, 1e-12);
   EXPECT_NEAR(faces.master.area, 4.0, 1e-12);
   EXPECT_NEAR(glm::length(faces.master.centroid - Vec3(0, 0, 0.5)), 0.0, 1e-12);
@@ -44,7 +44,7 @@ TEST(AttachableFace, BoxesFacingAlongZPickTopAndBottomRegions) {
   EXPECT_NEAR(loop_area(faces.master.boundary[0], faces.master.normal), 4.0, 1e-12);
   EXPECT_NEAR(faces.master.hit_point.z, 0.5, 1e-12);
 
-  EXPECT_EQ(faces.slave.region.faces.size(), 9u);
+  EXPECT_EQ(slave.regions[faces.slave.region].faces.size(), 9u);
   EXPECT_NEAR(glm::dot(faces.slave.normal, Vec3(0, 0, -1)), 1.0, 1e-12);
   EXPECT_NEAR(faces.slave.area, 1.0, 1e-12);
   EXPECT_NEAR(glm::length(faces.slave.centroid - Vec3(0.2, -0.1, 2.5)), 0.0, 1e-12);
@@ -85,7 +85,7 @@ TEST(AttachableFace, LineThroughAHoleFallsBackToTheNearestFacingRegionWithItsHol
   const auto slave = tools::make_snap_component(cube, Transform::from_translation(Vec3(0, 0, 4)));
   const auto faces = tools::find_attachable_faces(master, slave);
   EXPECT_EQ(faces.master.source, AttachableFace::Source::nearest_facing);
-  EXPECT_EQ(faces.master.region.faces.size(), 8u);
+  EXPECT_EQ(master.regions[faces.master.region].faces.size(), 8u);
   EXPECT_NEAR(glm::dot(faces.master.normal, Vec3(0, 0, 1)), 1.0, 1e-12);
   EXPECT_NEAR(faces.master.area, 9.0 - 1.0, 1e-12);
   ASSERT_EQ(faces.master.boundary.size(), 2u);  // outer square and the hole
@@ -99,7 +99,7 @@ TEST(AttachableFace, LineThroughAHoleFallsBackToTheNearestFacingRegionWithItsHol
   const auto beside = tools::make_snap_component(cube, Transform::from_translation(Vec3(3.0, 0.3, 2.0)));
   const auto direct = tools::find_attachable_faces(master, beside);
   EXPECT_EQ(direct.master.source, AttachableFace::Source::exit_hit);
-  EXPECT_EQ(direct.master.region.faces, faces.master.region.faces);
+  EXPECT_EQ(direct.master.region, faces.master.region);
 }
 
 TEST(AttachableFace, UShapeWithCentroidInTheNotchTakesTheNotchBottom) {
@@ -141,7 +141,7 @@ TEST(AttachableFace, RealModelFacesAreGrownFromTheCentroidLine) {
     EXPECT_GT(faces.master.area, 0.0);
     EXPECT_GT(faces.master.normal[axis], 0.0) << "axis " << axis;
     EXPECT_FALSE(faces.master.boundary.empty());
-    EXPECT_FALSE(faces.master.region.faces.empty());
+    EXPECT_FALSE(wall.regions[faces.master.region].faces.empty());
     for (const auto& loop : faces.master.boundary)
       for (const Vec3& p : loop) {
         EXPECT_NEAR(glm::dot(p - faces.master.centroid, faces.master.normal), 0.0, 1e-6 * box.diagonal());

@@ -33,7 +33,7 @@ SnapOptions no_resize() {
 // The invariants of any snap, checked against the slave's new transform
 // applied to its own local face (independent of the result's world copies).
 void expect_snapped(const SnapResult& r, const tools::SnapComponent& slave, double diag) {
-  const auto& region = r.faces.slave.region;
+  const auto& region = slave.regions[r.faces.slave.region];
   const Vec3 moved_centroid = r.slave_transform.apply_point(region.centroid);
   const Vec3 moved_normal = r.slave_transform.apply_normal(region.normal);
   EXPECT_NEAR(glm::dot(moved_normal, r.master_face.normal), -1.0, 1e-9);

@@ -67,27 +67,28 @@ std::optional<RayHit> entry_from(const SnapComponent& self, const Vec3& from, co
   return self.bvh.cast(to, from - to, options);
 }
 
-PolygonMesh::Index fallback_seed(const SnapComponent& self, const Transform& placement, const Vec3& from_world,
-                                 const Vec3& toward_world) {
-  const PolygonMesh& mesh = *self.mesh;
+// Fallback 2: the region nearest the line among those turned towards it.
+PolygonMesh::Index fallback_region(const SnapComponent& self, const Transform& placement, const Vec3& from_world,
+                                   const Vec3& toward_world) {
   const Vec3 line = toward_world - from_world;
   const double line_length2 = glm::dot(line, line);
   const Vec3 line_dir = line / std::sqrt(line_length2);
-  PolygonMesh::Index best = ~PolygonMesh::Index(0);
+  PolygonMesh::Index best = SnapComponent::kNoRegion;
   double best_line = std::numeric_limits<double>::infinity(), best_other = best_line;
   bool best_aligned = false;
-  for (PolygonMesh::Index f = 0; f < mesh.face_count(); ++f) {
-    const Vec3 n = placement.apply_normal(mesh.face_normal(f));
-    const Vec3 c = placement.apply_point(self.face_centroids[f]);
+  for (PolygonMesh::Index r = 0; r < self.regions.size(); ++r) {
+    if (self.region_outlines[r].empty()) continue;
+    const Vec3 n = placement.apply_normal(self.regions[r].normal);
+    const Vec3 c = placement.apply_point(self.regions[r].centroid);
     if (glm::dot(n, toward_world - c) <= 0.0) continue;
-    // Faces turned towards the line's direction beat faces merely facing the other centroid.
+    // Regions turned towards the line's direction beat regions merely facing the other centroid.
     const bool aligned = glm::dot(n, line_dir) >= 0.5;
     if (best_aligned && !aligned) continue;
     const double s = std::clamp(glm::dot(c - from_world, line) / line_length2, 0.0, 1.0);
     const double to_line = glm::length(c - (from_world + s * line));
     const double to_other = glm::length(c - toward_world);
     if ((aligned && !best_aligned) || to_line < best_line || (to_line == best_line && to_other < best_other)) {
-      best = f;
+      best = r;
       best_aligned = aligned;
       best_line = to_line;
       best_other = to_other;
@@ -98,7 +99,8 @@ PolygonMesh::Index fallback_seed(const SnapComponent& self, const Transform& pla
 
 }  // namespace
 
-SnapComponent make_snap_component(const PolygonMesh& mesh, const Transform& transform) {
+SnapComponent make_snap_component(const PolygonMesh& mesh, const Transform& transform,
+                                  const PlanarRegionOptions& regions) {
   if (mesh.face_count() == 0) throw std::invalid_argument("cannot snap a component without faces");
   SnapComponent c;
   c.mesh = &mesh;
@@ -106,66 +108,80 @@ SnapComponent make_snap_component(const PolygonMesh& mesh, const Transform& tran
   c.bvh = FaceBvh(mesh);  // validates the coordinates
   c.topology = build_edge_topology(mesh);
   c.local_centroid = mesh.vertex_centroid();
-  c.face_centroids.resize(mesh.face_count());
-  for (PolygonMesh::Index f = 0; f < mesh.face_count(); ++f) c.face_centroids[f] = mesh.face_centroid(f);
+  c.regions = find_planar_regions(mesh, c.topology, regions);
+  c.region_of_face = region_of_faces(c.regions, mesh.face_count());
+  const double min_length = 1e-12 * mesh.bounding_box().diagonal();
+  c.region_outlines.resize(c.regions.size());
+  for (std::size_t r = 0; r < c.regions.size(); ++r) {
+    for (const auto& loop : c.regions[r].boundary_loops) {
+      std::vector<Vec3> positions;
+      positions.reserve(loop.size());
+      for (PolygonMesh::Index v : loop) positions.push_back(mesh.position(v));
+      // Collinearity survives any affine placement, so this is done once, here.
+      auto simple = simplify_loop(positions, min_length);
+      if (!simple.empty()) c.region_outlines[r].push_back(std::move(simple));
+    }
+  }
   return c;
 }
 
-AttachableFace find_attachable_face(const SnapComponent& self, const Transform& placement, const Vec3& toward,
-                                    const AttachableFaceOptions& options) {
+AttachableFace find_attachable_face(const SnapComponent& self, const Transform& placement, const Vec3& toward) {
   if (self.mesh == nullptr) throw std::invalid_argument("snap component was not built (use make_snap_component)");
-  const PolygonMesh& mesh = *self.mesh;
   const Vec3 from_world = placement.apply_point(self.local_centroid);
   if (!(glm::length(toward - from_world) > 0.0))
     throw std::invalid_argument("the two components' centroids coincide, so no centroid line picks faces to snap");
 
   AttachableFace face;
   const Vec3 toward_local = placement.apply_inverse_point(toward);
+  auto region_of = [&](PolygonMesh::Index f) { return self.region_of_face[f]; };
   if (const auto hit = exit_towards(self, self.local_centroid, toward_local)) {
     face.seed_face = hit->face;
+    face.region = region_of(hit->face);
     face.hit_point = placement.apply_point(hit->point);
   } else if (const auto entry = entry_from(self, self.local_centroid, toward_local)) {
     face.seed_face = entry->face;
+    face.region = region_of(entry->face);
     face.hit_point = placement.apply_point(entry->point);
     face.source = AttachableFace::Source::entry_hit;
   } else {
-    face.seed_face = fallback_seed(self, placement, from_world, toward);
-    if (face.seed_face >= mesh.face_count())
+    face.region = fallback_region(self, placement, from_world, toward);
+    if (face.region == SnapComponent::kNoRegion)
       throw std::invalid_argument("no face of the component faces the other component, so there is nothing to snap");
-    face.hit_point = placement.apply_point(self.face_centroids[face.seed_face]);
+    face.seed_face = self.regions[face.region].faces.front();
+    face.hit_point = placement.apply_point(self.regions[face.region].centroid);
     face.source = AttachableFace::Source::nearest_facing;
   }
+  if (face.region == SnapComponent::kNoRegion)
+    throw std::invalid_argument("the centroid line hit a degenerate face, which has no plane to snap to");
 
-  face.region = grow_planar_region(mesh, self.topology, face.seed_face, options.region);
-  face.normal = placement.apply_normal(face.region.normal);
-  face.centroid = placement.apply_point(face.region.centroid);
-  face.area = face.region.area * placement.area_factor(face.region.normal);
-
+  const PlanarRegion& region = self.regions[face.region];
+  face.normal = placement.apply_normal(region.normal);
+  face.centroid = placement.apply_point(region.centroid);
+  face.area = region.area * placement.area_factor(region.normal);
   Aabb box;
-  for (const auto& loop : face.region.boundary_loops)
-    for (PolygonMesh::Index v : loop) box.extend(placement.apply_point(mesh.position(v)));
-  face.diameter = box.diagonal();
-  const double min_length = 1e-12 * face.diameter;
-  for (const auto& loop : face.region.boundary_loops) {
+  face.boundary.reserve(self.region_outlines[face.region].size());
+  for (const auto& loop : self.region_outlines[face.region]) {
     std::vector<Vec3> world;
     world.reserve(loop.size());
-    for (PolygonMesh::Index v : loop) world.push_back(placement.apply_point(mesh.position(v)));
-    auto simple = simplify_loop(world, min_length);
-    if (!simple.empty()) face.boundary.push_back(std::move(simple));
+    for (const Vec3& p : loop) {
+      world.push_back(placement.apply_point(p));
+      box.extend(world.back());
+    }
+    face.boundary.push_back(std::move(world));
   }
+  face.diameter = box.diagonal();
   return face;
 }
 
 AttachableFaces find_attachable_faces(const SnapComponent& master, const Transform& master_transform,
-                                      const SnapComponent& slave, const Transform& slave_transform,
-                                      const AttachableFaceOptions& options) {
+                                      const SnapComponent& slave, const Transform& slave_transform) {
   if (master.mesh == nullptr || slave.mesh == nullptr)
     throw std::invalid_argument("snap component was not built (use make_snap_component)");
   AttachableFaces faces;
   faces.master_centroid = master_transform.apply_point(master.local_centroid);
   faces.slave_centroid = slave_transform.apply_point(slave.local_centroid);
-  faces.master = find_attachable_face(master, master_transform, faces.slave_centroid, options);
-  faces.slave = find_attachable_face(slave, slave_transform, faces.master_centroid, options);
+  faces.master = find_attachable_face(master, master_transform, faces.slave_centroid);
+  faces.slave = find_attachable_face(slave, slave_transform, faces.master_centroid);
   return faces;
 }
 

@@ -18,6 +18,17 @@ constexpr std::uint32_t kMaxLeafFaces = 8;
 // Cost of visiting a node relative to intersecting one face, for the SAH.
 constexpr double kTraversalCost = 1.0;
 
+// Aabb::extend lives in another translation unit; the build's inner loops
+// need it inlined.
+inline void grow(Aabb& b, const Vec3& p) {
+  b.min = glm::min(b.min, p);
+  b.max = glm::max(b.max, p);
+}
+inline void grow(Aabb& b, const Aabb& other) {
+  b.min = glm::min(b.min, other.min);
+  b.max = glm::max(b.max, other.max);
+}
+
 double half_area(const Aabb& b) {
   if (b.empty()) return 0.0;
   const Vec3 e = b.max - b.min;
@@ -39,6 +50,9 @@ bool hits_box(const Aabb& b, const Vec3& origin, const Vec3& inv_dir, double t0,
   return true;
 }
 
+constexpr double kMiss = std::numeric_limits<double>::infinity();
+
+// Entry parameter of the ray into the box within [t0, t1], or kMiss.
 double box_entry(const Aabb& b, const Vec3& origin, const Vec3& inv_dir, double t0, double t1) {
   for (int a = 0; a < 3; ++a) {
     double near = (b.min[a] - origin[a]) * inv_dir[a];
@@ -46,7 +60,7 @@ double box_entry(const Aabb& b, const Vec3& origin, const Vec3& inv_dir, double 
     if (near > far) std::swap(near, far);
     if (near > t0) t0 = near;
     if (far < t1) t1 = far;
-    if (t0 > t1) return std::numeric_limits<double>::infinity();
+    if (t0 > t1) return kMiss;
   }
   return t0;
 }
@@ -67,34 +81,41 @@ FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
   // Fill the normal cache now, so that later const queries only read it.
   (void)mesh.face_normals();
 
-  std::vector<Aabb> boxes(n);
-  std::vector<Vec3> centers(n);
+  // Primitives carry their box and centre so that the passes below read
+  // memory in order; they are partitioned in place, like face_order_.
+  struct Prim {
+    Aabb box;
+    Vec3 center;
+    Index face;
+  };
+  std::vector<Prim> prims(n);
+  Aabb root_box, root_centers;
   for (Index f = 0; f < n; ++f) {
-    for (Index v : mesh.face(f)) boxes[f].extend(mesh.position(v));
-    centers[f] = boxes[f].center();
+    Prim& p = prims[f];
+    for (Index v : mesh.face(f)) grow(p.box, mesh.position(v));
+    p.center = p.box.center();
+    p.face = f;
+    grow(root_box, p.box);
+    grow(root_centers, p.center);
   }
-  face_order_.resize(n);
-  std::iota(face_order_.begin(), face_order_.end(), Index(0));
   nodes_.reserve(n);
   nodes_.push_back({});
 
+  // Each task knows its node's box and the bounds of its face centres (from
+  // the parent's bins), so a split costs one binning and one partition pass.
   struct Task {
     std::uint32_t node, begin, end;
     int depth;
+    Aabb box, centers;
   };
-  std::vector<Task> stack{{0, 0, static_cast<std::uint32_t>(n), 1}};
+  std::vector<Task> stack{{0, 0, static_cast<std::uint32_t>(n), 1, root_box, root_centers}};
   while (!stack.empty()) {
     const Task task = stack.back();
     stack.pop_back();
     depth_ = std::max(depth_, task.depth);
-    Aabb box, center_box;
-    for (std::uint32_t i = task.begin; i < task.end; ++i) {
-      box.extend(boxes[face_order_[i]]);
-      center_box.extend(centers[face_order_[i]]);
-    }
-    nodes_[task.node].box = box;
+    nodes_[task.node].box = task.box;
     const std::uint32_t count = task.end - task.begin;
-    const Vec3 extent = center_box.size();
+    const Vec3 extent = task.centers.size();
     const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
     auto make_leaf = [&] {
       nodes_[task.node].first = task.begin;
@@ -106,24 +127,26 @@ FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
     }
 
     std::uint32_t mid = task.begin;
+    Aabb left_box, left_centers, right_box, right_centers;
     bool split = false;
     if (task.depth < kMaxSahDepth) {
       // Binned SAH along the widest axis of the face centres.
-      std::array<Aabb, kBins> bin_box;
+      std::array<Aabb, kBins> bin_box, bin_centers;
       std::array<std::uint32_t, kBins> bin_count{};
-      const double lo = center_box.min[axis];
+      const double lo = task.centers.min[axis];
       const double scale = kBins / extent[axis] * (1.0 - 1e-12);
-      auto bin_of = [&](Index f) { return std::min(kBins - 1, static_cast<int>((centers[f][axis] - lo) * scale)); };
+      auto bin_of = [&](const Prim& p) { return std::min(kBins - 1, static_cast<int>((p.center[axis] - lo) * scale)); };
       for (std::uint32_t i = task.begin; i < task.end; ++i) {
-        const int b = bin_of(face_order_[i]);
+        const int b = bin_of(prims[i]);
         ++bin_count[b];
-        bin_box[b].extend(boxes[face_order_[i]]);
+        grow(bin_box[b], prims[i].box);
+        grow(bin_centers[b], prims[i].center);
       }
       std::array<double, kBins> right_cost{};
       Aabb acc;
       std::uint32_t acc_count = 0;
       for (int b = kBins - 1; b > 0; --b) {
-        acc.extend(bin_box[b]);
+        grow(acc, bin_box[b]);
         acc_count += bin_count[b];
         right_cost[b] = half_area(acc) * acc_count;
       }
@@ -132,7 +155,7 @@ FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
       double best = std::numeric_limits<double>::infinity();
       int best_bin = -1;
       for (int b = 1; b < kBins; ++b) {
-        acc.extend(bin_box[b - 1]);
+        grow(acc, bin_box[b - 1]);
         acc_count += bin_count[b - 1];
         if (acc_count == 0 || acc_count == count) continue;
         const double cost = half_area(acc) * acc_count + right_cost[b];
@@ -141,33 +164,44 @@ FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
           best_bin = b;
         }
       }
-      const double leaf_cost = half_area(box) * count;
-      if (best_bin > 0 && count <= kMaxLeafFaces && leaf_cost <= kTraversalCost * half_area(box) + best) {
+      const double leaf_cost = half_area(task.box) * count;
+      if (best_bin > 0 && count <= kMaxLeafFaces && leaf_cost <= kTraversalCost * half_area(task.box) + best) {
         make_leaf();
         continue;
       }
       if (best_bin > 0) {
         mid = static_cast<std::uint32_t>(
-            std::partition(face_order_.begin() + task.begin, face_order_.begin() + task.end,
-                           [&](Index f) { return bin_of(f) < best_bin; }) -
-            face_order_.begin());
+            std::partition(prims.begin() + task.begin, prims.begin() + task.end,
+                           [&](const Prim& p) { return bin_of(p) < best_bin; }) -
+            prims.begin());
         split = mid != task.begin && mid != task.end;
+        for (int b = 0; b < kBins; ++b) {
+          grow(b < best_bin ? left_box : right_box, bin_box[b]);
+          grow(b < best_bin ? left_centers : right_centers, bin_centers[b]);
+        }
       }
     }
     if (!split) {
       // Median split: always halves, which bounds the depth.
       mid = task.begin + count / 2;
-      std::nth_element(face_order_.begin() + task.begin, face_order_.begin() + mid, face_order_.begin() + task.end,
-                       [&](Index a, Index b) { return centers[a][axis] < centers[b][axis]; });
+      std::nth_element(prims.begin() + task.begin, prims.begin() + mid, prims.begin() + task.end,
+                       [&](const Prim& a, const Prim& b) { return a.center[axis] < b.center[axis]; });
+      left_box = left_centers = right_box = right_centers = Aabb{};
+      for (std::uint32_t i = task.begin; i < task.end; ++i) {
+        grow(i < mid ? left_box : right_box, prims[i].box);
+        grow(i < mid ? left_centers : right_centers, prims[i].center);
+      }
     }
     const auto left = static_cast<std::uint32_t>(nodes_.size());
     nodes_.push_back({});
     nodes_.push_back({});
     nodes_[task.node].first = left;
     nodes_[task.node].count = 0;
-    stack.push_back({left + 1, mid, task.end, task.depth + 1});
-    stack.push_back({left, task.begin, mid, task.depth + 1});
+    stack.push_back({left + 1, mid, task.end, task.depth + 1, right_box, right_centers});
+    stack.push_back({left, task.begin, mid, task.depth + 1, left_box, left_centers});
   }
+  face_order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) face_order_[i] = prims[i].face;
 }
 
 bool FaceBvh::intersect_face(Index f, const Vec3& origin, const Vec3& direction, double t_min, double t_max,
@@ -235,8 +269,9 @@ void FaceBvh::traverse(const Vec3& origin, const Vec3& direction, double t_min, 
     const bool left_first = t_left <= t_right;
     const double t_near = left_first ? t_left : t_right, t_far = left_first ? t_right : t_left;
     const std::uint32_t near_child = left_first ? node.first : node.first + 1;
-    if (t_far <= t_max) stack[top++] = near_child == node.first ? node.first + 1 : node.first;
-    if (t_near <= t_max) stack[top++] = near_child;
+    // A missed box reports +inf, which must not pass for "within t_max = inf".
+    if (t_far <= t_max && t_far != kMiss) stack[top++] = near_child == node.first ? node.first + 1 : node.first;
+    if (t_near <= t_max && t_near != kMiss) stack[top++] = near_child;
   }
 }
 

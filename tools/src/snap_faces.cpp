@@ -339,7 +339,7 @@ SnapResult snap_attachable_faces(const AttachableFaces& faces, const Transform& 
 
 SnapResult snap_faces(const SnapComponent& master, const SnapComponent& slave, const SnapOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const AttachableFaces faces = find_attachable_faces(master, slave, options.faces);
+  const AttachableFaces faces = find_attachable_faces(master, slave);
   const double find_us = elapsed_us(start);
   SnapResult result = snap_attachable_faces(faces, slave.transform, options);
   result.timings.find_faces_us = find_us;
@@ -352,7 +352,7 @@ std::optional<DragSnap> snap_while_dragging(const SnapComponent& master, const S
   const auto start = std::chrono::steady_clock::now();
   AttachableFaces faces;
   try {
-    faces = find_attachable_faces(master, master.transform, slave, tentative_slave_transform, options.faces);
+    faces = find_attachable_faces(master, master.transform, slave, tentative_slave_transform);
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // no centroid line, or nothing facing: not a pose that snaps
   }

@@ -18,10 +18,11 @@
 //  1. the first face the line hits front-on coming from the other centroid
 //     and continuing past this component's centroid (the bottom of the U's
 //     notch: where a block slid along the line would land);
-//  2. the face nearest the centroid line among those whose normal is within
-//     60 degrees of the line's direction towards the other component (any
-//     facing it, if none is), ties to the one nearer the other centroid. That
-//     costs one pass over the faces; the other cases cost a ray cast.
+//  2. the planar region whose centroid is nearest the centroid line among
+//     those whose normal is within 60 degrees of the line's direction towards
+//     the other component (any facing it, if none is), ties to the one nearer
+//     the other centroid. That costs one pass over the regions; the other
+//     cases cost a ray cast.
 #pragma once
 
 #include <optional>
@@ -36,29 +37,39 @@
 namespace tools {
 
 /// What snapping needs of a component, built once (O(n log n)) and reused for
-/// every snap and every mouse move: the BVH, the edge adjacency (so growing a
-/// region touches only the region) and the vertex centroid. It keeps a pointer
+/// every snap and every mouse move: the BVH, the edge adjacency, the planar
+/// regions with their outlines, and the vertex centroid. It keeps a pointer
 /// to the mesh, which must outlive it and keep its geometry (rebuild after edits).
 struct SnapComponent {
+  using Index = PolygonMesh::Index;
+  static constexpr Index kNoRegion = ~Index(0);
+
   const PolygonMesh* mesh = nullptr;
-  Transform transform;          ///< current placement in the world; set freely
+  Transform transform;                 ///< current placement in the world; set freely
   FaceBvh bvh;
   EdgeTopology topology;
-  Vec3 local_centroid{0.0};     ///< vertex average, local frame
-  std::vector<Vec3> face_centroids;  ///< local frame, for the miss fallback
+  Vec3 local_centroid{0.0};            ///< vertex average, local frame
+  std::vector<PlanarRegion> regions;   ///< local frame
+  std::vector<Index> region_of_face;   ///< kNoRegion for degenerate faces
+  /// Per region, its boundary loops as positions with collinear vertices
+  /// removed (outer first, counter-clockwise seen from the normal; holes clockwise).
+  std::vector<std::vector<std::vector<Vec3>>> region_outlines;
 };
 
-/// \throw std::invalid_argument when the mesh has no faces or a non-finite coordinate.
-[[nodiscard]] SnapComponent make_snap_component(const PolygonMesh& mesh, const Transform& transform = {});
+/// \throw std::invalid_argument when the mesh has no faces, has a non-finite
+///        coordinate, or the region options are out of range.
+[[nodiscard]] SnapComponent make_snap_component(const PolygonMesh& mesh, const Transform& transform = {},
+                                                const PlanarRegionOptions& regions = {});
 
 /// One side's attachable face, in world space except `region`.
 struct AttachableFace {
-  PlanarRegion region;          ///< faces and vertex loops in the component's local frame
+  /// Index into the component's `regions` (faces and vertex loops, local frame).
+  PolygonMesh::Index region = 0;
   Vec3 normal{0.0};             ///< unit, pointing out of the component
   Vec3 centroid{0.0};           ///< area-weighted
   double area = 0.0;
-  /// Boundary loops (outer first, then holes) with collinear vertices removed,
-  /// counter-clockwise seen from `normal` as the region stores them.
+  /// Boundary loops (outer first, counter-clockwise seen from `normal`, then
+  /// holes, clockwise) with collinear vertices removed.
   std::vector<std::vector<Vec3>> boundary;
   double diameter = 0.0;        ///< bounding-box diagonal of the boundary
   PolygonMesh::Index seed_face = 0;
@@ -72,27 +83,21 @@ struct AttachableFaces {
   Vec3 master_centroid{0.0}, slave_centroid{0.0};  ///< the centroid line's ends, world
 };
 
-struct AttachableFaceOptions {
-  PlanarRegionOptions region;
-};
-
 /// Finds both attachable faces with the components placed at the given transforms.
 /// \throw std::invalid_argument when the two centroids coincide (no line), or a
 ///        component has no face facing the other (e.g. an open surface facing away).
 [[nodiscard]] AttachableFaces find_attachable_faces(const SnapComponent& master, const Transform& master_transform,
-                                                    const SnapComponent& slave, const Transform& slave_transform,
-                                                    const AttachableFaceOptions& options = {});
+                                                    const SnapComponent& slave, const Transform& slave_transform);
 
 /// Same, at the components' own transforms.
-[[nodiscard]] inline AttachableFaces find_attachable_faces(const SnapComponent& master, const SnapComponent& slave,
-                                                           const AttachableFaceOptions& options = {}) {
-  return find_attachable_faces(master, master.transform, slave, slave.transform, options);
+[[nodiscard]] inline AttachableFaces find_attachable_faces(const SnapComponent& master, const SnapComponent& slave) {
+  return find_attachable_faces(master, master.transform, slave, slave.transform);
 }
 
 /// The attachable face of `self` towards a point `toward` (world), with `self`
 /// placed at `placement`. Building block of find_attachable_faces.
 /// \throw std::invalid_argument as find_attachable_faces.
 [[nodiscard]] AttachableFace find_attachable_face(const SnapComponent& self, const Transform& placement,
-                                                  const Vec3& toward, const AttachableFaceOptions& options = {});
+                                                  const Vec3& toward);
 
 }  // namespace tools

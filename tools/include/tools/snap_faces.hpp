@@ -50,7 +50,6 @@ enum class AutoResize {
 };
 
 struct SnapOptions {
-  AttachableFaceOptions faces;
   bool align_edges = true;  ///< phase 2
   AutoResize auto_resize = AutoResize::fit_inside;
   bool compute_fit = true;  ///< FitScore (exact booleans; tens of microseconds for simple faces)
@@ -147,7 +146,7 @@ struct DragSnap {
 /// Called on every mouse move while the user drags the slave: whether the
 /// slave, at `tentative_slave_transform`, is held close enough to the master
 /// to snap (see SnapOptions::drag_*), and if so where it would go. Nothing is
-/// rebuilt: the cost is two ray casts, two region growths and the alignment.
+/// rebuilt: the cost is two ray casts, two region look-ups and the alignment.
 /// Returns nothing (never throws) for a pose with no usable faces, e.g.
 /// coinciding centroids.
 [[nodiscard]] std::optional<DragSnap> snap_while_dragging(const SnapComponent& master, const SnapComponent& slave,
