@@ -24,16 +24,6 @@ inline void grow(Aabb& b, const Vec3& p) {
   b.min = glm::min(b.min, p);
   b.max = glm::max(b.max, p);
 }
-inline void grow(Aabb& b, const Aabb& other) {
-  b.min = glm::min(b.min, other.min);
-  b.max = glm::max(b.max, other.max);
-}
-
-double half_area(const Aabb& b) {
-  if (b.empty()) return 0.0;
-  const Vec3 e = b.max - b.min;
-  return e.x * e.y + e.y * e.z + e.z * e.x;
-}
 
 // Ray parameter interval inside the box, clipped to [t0, t1]. IEEE infinities
 // from a zero direction component make the slab test work without branches.
@@ -70,9 +60,11 @@ double box_entry(const Aabb& b, const Vec3& origin, const Vec3& inv_dir, double 
 FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
   for (Index v = 0; v < mesh.vertex_count(); ++v) {
     const Vec3& p = mesh.position(v);
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    // The bound keeps the single-precision build boxes finite.
+    constexpr double kLimit = 1e30;
+    if (!(std::abs(p.x) < kLimit && std::abs(p.y) < kLimit && std::abs(p.z) < kLimit))
       throw std::invalid_argument("cannot build a ray-cast BVH: vertex " + std::to_string(v) +
-                                  " has a NaN or infinite coordinate");
+                                  " has a NaN, infinite or huge (beyond 1e30) coordinate");
   }
   const std::size_t n = mesh.face_count();
   if (n == 0) return;
@@ -81,24 +73,62 @@ FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
   // Fill the normal cache now, so that later const queries only read it.
   (void)mesh.face_normals();
 
-  // Primitives carry their box and centre so that the passes below read
-  // memory in order; they are partitioned in place, like face_order_.
+  // Primitives carry their box so that the passes below read memory in
+  // order; they are partitioned in place. The boxes are single precision,
+  // rounded outwards (so still conservative), to halve the memory the build
+  // streams through: it is bandwidth-bound.
   struct Prim {
-    Aabb box;
-    Vec3 center;
+    glm::vec3 lo, hi;
     Index face;
+    [[nodiscard]] float center(int axis) const { return 0.5f * (lo[axis] + hi[axis]); }
   };
+  struct Box {  // single-precision Aabb for the build
+    glm::vec3 lo{std::numeric_limits<float>::infinity()}, hi{-std::numeric_limits<float>::infinity()};
+    void grow(const Box& b) {
+      lo = glm::min(lo, b.lo);
+      hi = glm::max(hi, b.hi);
+    }
+    void grow(const Prim& p) {
+      lo = glm::min(lo, p.lo);
+      hi = glm::max(hi, p.hi);
+    }
+    void grow_center(const Prim& p) {
+      const glm::vec3 c = 0.5f * (p.lo + p.hi);
+      lo = glm::min(lo, c);
+      hi = glm::max(hi, c);
+    }
+    [[nodiscard]] bool empty() const { return lo.x > hi.x; }
+    [[nodiscard]] double half_area() const {
+      if (empty()) return 0.0;
+      const glm::dvec3 e = glm::dvec3(hi) - glm::dvec3(lo);
+      return e.x * e.y + e.y * e.z + e.z * e.x;
+    }
+    [[nodiscard]] Aabb to_aabb() const { return empty() ? Aabb{} : Aabb{glm::dvec3(lo), glm::dvec3(hi)}; }
+  };
+  auto round_down = [](double x) {
+    float f = static_cast<float>(x);
+    return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  };
+  auto round_up = [](double x) {
+    float f = static_cast<float>(x);
+    return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  };
+
   std::vector<Prim> prims(n);
-  Aabb root_box, root_centers;
+  Box root_box, root_centers;
   for (Index f = 0; f < n; ++f) {
+    Aabb b;
+    for (Index v : mesh.face(f)) grow(b, mesh.position(v));
     Prim& p = prims[f];
-    for (Index v : mesh.face(f)) grow(p.box, mesh.position(v));
-    p.center = p.box.center();
+    p.lo = glm::vec3(round_down(b.min.x), round_down(b.min.y), round_down(b.min.z));
+    p.hi = glm::vec3(round_up(b.max.x), round_up(b.max.y), round_up(b.max.z));
     p.face = f;
-    grow(root_box, p.box);
-    grow(root_centers, p.center);
+    root_box.grow(p);
+    root_centers.grow_center(p);
   }
-  nodes_.reserve(n);
+  // A binary tree with at least one face per leaf has at most 2n - 1 nodes;
+  // reserving that only claims address space.
+  nodes_.reserve(2 * n);
   nodes_.push_back({});
 
   // Each task knows its node's box and the bounds of its face centres (from
@@ -106,66 +136,68 @@ FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
   struct Task {
     std::uint32_t node, begin, end;
     int depth;
-    Aabb box, centers;
+    Box box, centers;
   };
   std::vector<Task> stack{{0, 0, static_cast<std::uint32_t>(n), 1, root_box, root_centers}};
   while (!stack.empty()) {
     const Task task = stack.back();
     stack.pop_back();
     depth_ = std::max(depth_, task.depth);
-    nodes_[task.node].box = task.box;
+    nodes_[task.node].box = task.box.to_aabb();
     const std::uint32_t count = task.end - task.begin;
-    const Vec3 extent = task.centers.size();
+    const glm::vec3 extent = task.centers.hi - task.centers.lo;
     const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
     auto make_leaf = [&] {
       nodes_[task.node].first = task.begin;
       nodes_[task.node].count = count;
     };
-    if (count <= 2 || extent[axis] <= 0.0) {
+    if (count <= 2 || !(extent[axis] > 0.0f)) {
       make_leaf();
       continue;
     }
 
     std::uint32_t mid = task.begin;
-    Aabb left_box, left_centers, right_box, right_centers;
+    Box left_box, left_centers, right_box, right_centers;
     bool split = false;
     if (task.depth < kMaxSahDepth) {
       // Binned SAH along the widest axis of the face centres.
-      std::array<Aabb, kBins> bin_box, bin_centers;
+      std::array<Box, kBins> bin_box, bin_centers;
       std::array<std::uint32_t, kBins> bin_count{};
-      const double lo = task.centers.min[axis];
-      const double scale = kBins / extent[axis] * (1.0 - 1e-12);
-      auto bin_of = [&](const Prim& p) { return std::min(kBins - 1, static_cast<int>((p.center[axis] - lo) * scale)); };
+      const float lo = task.centers.lo[axis];
+      const float scale = static_cast<float>(kBins / static_cast<double>(extent[axis]) * (1.0 - 1e-6));
+      auto bin_of = [&](const Prim& p) {
+        return std::clamp(static_cast<int>((p.center(axis) - lo) * scale), 0, kBins - 1);
+      };
       for (std::uint32_t i = task.begin; i < task.end; ++i) {
         const int b = bin_of(prims[i]);
         ++bin_count[b];
-        grow(bin_box[b], prims[i].box);
-        grow(bin_centers[b], prims[i].center);
+        bin_box[b].grow(prims[i]);
+        bin_centers[b].grow_center(prims[i]);
       }
       std::array<double, kBins> right_cost{};
-      Aabb acc;
+      Box acc;
       std::uint32_t acc_count = 0;
       for (int b = kBins - 1; b > 0; --b) {
-        grow(acc, bin_box[b]);
+        acc.grow(bin_box[b]);
         acc_count += bin_count[b];
-        right_cost[b] = half_area(acc) * acc_count;
+        right_cost[b] = acc.half_area() * acc_count;
       }
-      acc = Aabb{};
+      acc = Box{};
       acc_count = 0;
       double best = std::numeric_limits<double>::infinity();
       int best_bin = -1;
       for (int b = 1; b < kBins; ++b) {
-        grow(acc, bin_box[b - 1]);
+        acc.grow(bin_box[b - 1]);
         acc_count += bin_count[b - 1];
         if (acc_count == 0 || acc_count == count) continue;
-        const double cost = half_area(acc) * acc_count + right_cost[b];
+        const double cost = acc.half_area() * acc_count + right_cost[b];
         if (cost < best) {
           best = cost;
           best_bin = b;
         }
       }
-      const double leaf_cost = half_area(task.box) * count;
-      if (best_bin > 0 && count <= kMaxLeafFaces && leaf_cost <= kTraversalCost * half_area(task.box) + best) {
+      const double node_area = task.box.half_area();
+      if (best_bin > 0 && count <= kMaxLeafFaces && node_area * count <= kTraversalCost * node_area + best) {
         make_leaf();
         continue;
       }
@@ -176,8 +208,8 @@ FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
             prims.begin());
         split = mid != task.begin && mid != task.end;
         for (int b = 0; b < kBins; ++b) {
-          grow(b < best_bin ? left_box : right_box, bin_box[b]);
-          grow(b < best_bin ? left_centers : right_centers, bin_centers[b]);
+          (b < best_bin ? left_box : right_box).grow(bin_box[b]);
+          (b < best_bin ? left_centers : right_centers).grow(bin_centers[b]);
         }
       }
     }
@@ -185,11 +217,11 @@ FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
       // Median split: always halves, which bounds the depth.
       mid = task.begin + count / 2;
       std::nth_element(prims.begin() + task.begin, prims.begin() + mid, prims.begin() + task.end,
-                       [&](const Prim& a, const Prim& b) { return a.center[axis] < b.center[axis]; });
-      left_box = left_centers = right_box = right_centers = Aabb{};
+                       [&](const Prim& a, const Prim& b) { return a.center(axis) < b.center(axis); });
+      left_box = left_centers = right_box = right_centers = Box{};
       for (std::uint32_t i = task.begin; i < task.end; ++i) {
-        grow(i < mid ? left_box : right_box, prims[i].box);
-        grow(i < mid ? left_centers : right_centers, prims[i].center);
+        (i < mid ? left_box : right_box).grow(prims[i]);
+        (i < mid ? left_centers : right_centers).grow_center(prims[i]);
       }
     }
     const auto left = static_cast<std::uint32_t>(nodes_.size());

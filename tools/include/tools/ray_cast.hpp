@@ -47,8 +47,8 @@ class FaceBvh {
   using Index = PolygonMesh::Index;
 
   FaceBvh() = default;
-  /// \throw std::invalid_argument when a vertex coordinate is NaN or infinite
-  ///        (the message names the vertex). An empty mesh gives an empty BVH.
+  /// \throw std::invalid_argument when a vertex coordinate is NaN, infinite or
+  ///        beyond +-1e30 (the message names the vertex). An empty mesh gives an empty BVH.
   explicit FaceBvh(const PolygonMesh& mesh);
 
   /// Nearest hit with t in [t_min, t_max], if any.
