@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -368,4 +370,30 @@ TEST(SnapFaces, RealModelSnapsOntoABox) {
     EXPECT_GT(r.fit.slave_covered, 0.0);
     EXPECT_LE(r.fit.master_covered, 1.0);
   }
+}
+
+TEST(SnapFaces, BadInputsGiveClearErrors) {
+  const PolygonMesh box = snaptest::grid_box(Vec3(1.0), 1);
+  auto master = tools::make_snap_component(box);
+  auto slave = tools::make_snap_component(box, Transform::from_translation(Vec3(0, 0, 3)));
+  auto bad = slave;
+  bad.transform.translation.x = std::numeric_limits<double>::quiet_NaN();
+  try {
+    (void)tools::snap_faces(master, bad);
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("slave's transform"), std::string::npos) << e.what();
+  }
+  bad = slave;
+  bad.transform.scale = Vec3(1, 0, 1);
+  EXPECT_THROW((void)tools::snap_faces(master, bad), std::invalid_argument);
+  EXPECT_FALSE(tools::snap_while_dragging(master, slave, bad.transform).has_value());
+  // Faces without area cannot be aligned.
+  tools::AttachableFaces faces = tools::find_attachable_faces(master, slave);
+  faces.slave.area = 0.0;
+  EXPECT_THROW((void)tools::snap_attachable_faces(faces, slave.transform), std::invalid_argument);
+  // Turning the fit off leaves NaNs, not stale numbers.
+  SnapOptions fast;
+  fast.compute_fit = false;
+  EXPECT_TRUE(std::isnan(tools::snap_faces(master, slave, fast).fit.master_covered));
 }

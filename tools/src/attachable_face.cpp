@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include <glm/geometric.hpp>
 
@@ -97,6 +98,19 @@ PolygonMesh::Index fallback_region(const SnapComponent& self, const Transform& p
   return best;
 }
 
+void check_transform(const Transform& t, const char* which) {
+  const bool finite = std::isfinite(t.translation.x) && std::isfinite(t.translation.y) &&
+                      std::isfinite(t.translation.z) && std::isfinite(t.rotation.w) && std::isfinite(t.rotation.x) &&
+                      std::isfinite(t.rotation.y) && std::isfinite(t.rotation.z);
+  const bool positive = t.scale.x > 0.0 && t.scale.y > 0.0 && t.scale.z > 0.0 && std::isfinite(t.scale.x) &&
+                        std::isfinite(t.scale.y) && std::isfinite(t.scale.z);
+  const double q = glm::length(t.rotation);
+  if (!finite || !positive || !(std::abs(q - 1.0) < 1e-6))
+    throw std::invalid_argument(std::string("the ") + which +
+                                "'s transform is not a placement snapping can use (NaN or infinite values, a scale "
+                                "that is not positive, or a rotation quaternion that is not unit length)");
+}
+
 }  // namespace
 
 SnapComponent make_snap_component(const PolygonMesh& mesh, const Transform& transform,
@@ -177,6 +191,8 @@ AttachableFaces find_attachable_faces(const SnapComponent& master, const Transfo
                                       const SnapComponent& slave, const Transform& slave_transform) {
   if (master.mesh == nullptr || slave.mesh == nullptr)
     throw std::invalid_argument("snap component was not built (use make_snap_component)");
+  check_transform(master_transform, "master");
+  check_transform(slave_transform, "slave");
   AttachableFaces faces;
   faces.master_centroid = master_transform.apply_point(master.local_centroid);
   faces.slave_centroid = slave_transform.apply_point(slave.local_centroid);

@@ -52,7 +52,8 @@ enum class AutoResize {
 struct SnapOptions {
   bool align_edges = true;  ///< phase 2
   AutoResize auto_resize = AutoResize::fit_inside;
-  bool compute_fit = true;  ///< FitScore (exact booleans; tens of microseconds for simple faces)
+  /// FitScore (exact booleans: tens to hundreds of microseconds); its fields are NaN when off.
+  bool compute_fit = true;
 
   int histogram_bins = 72;
   double peak_share = 0.6;
