@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -76,7 +77,7 @@ inline PolygonMesh prism(const std::vector<Vec2>& polygon, double height) {
 inline std::vector<Vec2> regular_polygon(int n, double radius, double phase = 0.0) {
   std::vector<Vec2> p;
   for (int i = 0; i < n; ++i) {
-    const double a = phase + 2.0 * M_PI * i / n;
+    const double a = phase + 2.0 * std::numbers::pi * i / n;
     p.emplace_back(radius * std::cos(a), radius * std::sin(a));
   }
   return p;

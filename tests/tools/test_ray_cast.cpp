@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -53,7 +54,7 @@ PolygonMesh mixed_scene() {
   m.append(snaptest::prism({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, 0.7));  // L-shape
   std::vector<Vec2> star;
   for (int i = 0; i < 10; ++i) {
-    const double r = i % 2 ? 0.4 : 1.0, a = M_PI * i / 5;
+    const double r = i % 2 ? 0.4 : 1.0, a = std::numbers::pi * i / 5;
     star.emplace_back(-2.0 + r * std::cos(a), 1.0 + r * std::sin(a));
   }
   m.append(snaptest::prism(star, 1.2));

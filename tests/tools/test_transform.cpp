@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <numbers>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
@@ -26,7 +27,7 @@ void expect_near(const Vec3& a, const Vec3& b, double tol) {
 TEST(Transform, OrderIsScaleThenRotateThenTranslate) {
   Transform t;
   t.scale = Vec3(2, 3, 4);
-  t.rotation = glm::angleAxis(M_PI / 2, Vec3(0, 0, 1));  // x -> y
+  t.rotation = glm::angleAxis(std::numbers::pi / 2, Vec3(0, 0, 1));  // x -> y
   t.translation = Vec3(10, 0, 0);
   // (1,1,1) -> scale (2,3,4) -> rotate about z (-3,2,4) -> translate (7,2,4)
   expect_near(t.apply_point(Vec3(1, 1, 1)), Vec3(7, 2, 4), 1e-12);
