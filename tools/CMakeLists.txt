@@ -9,3 +9,10 @@ archcollage_warnings(tools)
 # CGAL (header-only) for exact 2D polygon booleans; only tools/src/*.cpp include it.
 find_package(CGAL REQUIRED)
 target_link_libraries(tools PRIVATE CGAL::CGAL)
+if(ARCHCOLLAGE_SANITIZE)
+  # CGAL's arrangement iterators static_cast a face to a derived face type it
+  # was not created as (CGAL/Arrangement_2/Arrangement_2_iterators.h), which
+  # UBSan's dynamic-type (vptr) check reports from inside the library. The
+  # other checks stay on for this file.
+  set_source_files_properties(src/polygon_overlap.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+endif()

@@ -66,6 +66,16 @@ void BM_EdgeTopologyBuild(benchmark::State& state) {
   }
 }
 
+// Everything a component needs before its first snap: BVH, edge topology,
+// planar regions and their outlines (once per component, not per snap).
+void BM_MakeSnapComponent(benchmark::State& state) {
+  const PolygonMesh& mesh = big_box();
+  for (auto _ : state) {
+    auto c = tools::make_snap_component(mesh);
+    benchmark::DoNotOptimize(c.regions.data());
+  }
+}
+
 void BM_RayCastBvh(benchmark::State& state) {
   const PolygonMesh& mesh = big_box();
   const tools::FaceBvh bvh(mesh);
@@ -210,6 +220,7 @@ void BM_SnapRealModelOntoBigBox(benchmark::State& state) {
 
 BENCHMARK(BM_BvhBuild)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_EdgeTopologyBuild)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_MakeSnapComponent)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RayCastBvh)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RayCastBruteForce)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_CentroidLineRayCasts)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);

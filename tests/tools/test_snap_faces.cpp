@@ -48,15 +48,6 @@ void expect_snapped(const SnapResult& r, const tools::SnapComponent& slave, doub
     }
 }
 
-// Angle of a world direction in the master face's plane about its normal,
-// measured from an arbitrary but fixed in-plane axis.
-double in_plane_angle(const Vec3& d, const Vec3& n) {
-  const Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-  const Vec3 u = glm::normalize(glm::cross(helper, n));
-  const Vec3 v = glm::cross(n, u);
-  return std::atan2(glm::dot(d, v), glm::dot(d, u));
-}
-
 // Master: a 2 x 2 x 1 box at the origin; slave above it turned by `yaw` about z.
 struct StackedPair {
   PolygonMesh master_mesh = snaptest::grid_box(Vec3(2, 2, 1), 2);
