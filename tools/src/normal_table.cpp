@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +33,20 @@ std::uint64_t mix(std::uint64_t k) {
   return k;
 }
 
+struct RecentNormal {
+  Vec3 normal;
+  PolygonMesh::Index entry;
+};
+constexpr std::size_t kRecentSlots = 256;
+
+std::size_t recent_slot(const Vec3& n) {
+  std::uint64_t bits[3];
+  std::memcpy(bits, &n.x, sizeof(double));
+  std::memcpy(bits + 1, &n.y, sizeof(double));
+  std::memcpy(bits + 2, &n.z, sizeof(double));
+  return mix(bits[0] ^ (bits[1] * 0x9e3779b97f4a7c15ULL) ^ (bits[2] * 0xc2b2ae3d27d4eb4fULL)) % kRecentSlots;
+}
+
 bool is_unit(const Vec3& n) {
   const double len2 = glm::dot(n, n);
   return std::isfinite(len2) && std::abs(len2 - 1.0) < 1e-6;
@@ -52,11 +67,14 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
     throw std::invalid_argument("normal tolerance must be in (0, pi/4] radians, got " +
                                 std::to_string(tolerance_radians));
   cos_tolerance_ = std::cos(tolerance_radians);
-  // Unit vectors within the tolerance are at most this far apart (chord). Cells
-  // twice as wide let a query see every candidate in 2x2x2 cells; the slack
-  // covers rounding, and the floor keeps cell coordinates within kAxisBits.
+  // Unit vectors within the tolerance are at most `chord` apart. With cells
+  // four chords wide, a query reaches a neighbouring cell along an axis only
+  // when it lies within a chord of that side, so it looks at 1 to 8 cells (3.4
+  // on average) and never misses a candidate. The slack covers rounding; the
+  // floor on the cell size keeps cell coordinates within kAxisBits.
   const double chord = 2.0 * std::sin(0.5 * tolerance_radians) * (1.0 + 1e-6) + 1e-12;
-  cell_size_ = std::max(2.0 * chord, 4.0 / double(kAxisOffset));
+  cell_size_ = std::max(4.0 * chord, 8.0 / double(kAxisOffset));
+  reach_ = chord / cell_size_;
 
   const std::size_t faces = mesh.face_count();
   const auto& normals = mesh.face_normals();
@@ -67,6 +85,8 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   for (Index f = 0; f < faces; ++f) face_start_[f] = static_cast<Index>(mesh.first_corner(f));
   face_start_[faces] = static_cast<Index>(mesh.corner_count());
   cells_.assign(16, Cell{kEmptyKey, kNone});
+  std::vector<RecentNormal> recent_normals(kRecentSlots, RecentNormal{Vec3(0.0), kNone});
+  std::vector<Index> faces_per_entry;
 
   for (Index f = 0; f < faces; ++f) {
     const Vec3 n = is_unit(normals[f]) ? normals[f] : metadata_face_normal(mesh, f);
@@ -75,16 +95,31 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
       ++degenerate_faces_;
       continue;
     }
-    Index e = find_unit(n);
+    // Faces of one flat part usually carry bit-identical normals; remembering
+    // recent answers skips the grid for them. Exact, not a heuristic: entries
+    // are only ever appended, so the lowest matching entry for a direction
+    // never changes once found (and a new entry is the match for its own normal).
+    RecentNormal& recent = recent_normals[recent_slot(n)];
+    Index e = recent.normal == n ? recent.entry : find_unit(n);
     if (e == kNone) {
-      e = static_cast<Index>(entries_.size());
-      entries_.push_back(Entry{n, {}});
+      e = static_cast<Index>(entry_normal_.size());
+      entry_normal_.push_back(n);
       next_in_cell_.push_back(kNone);
+      faces_per_entry.push_back(0);
       insert_into_grid(e);
     }
-    entries_[e].faces.push_back(f);
+    recent = RecentNormal{n, e};
+    ++faces_per_entry[e];
     entry_of_face_[f] = e;
   }
+
+  entries_.resize(entry_normal_.size());
+  for (std::size_t e = 0; e < entries_.size(); ++e) {
+    entries_[e].normal = entry_normal_[e];
+    entries_[e].faces.reserve(faces_per_entry[e]);
+  }
+  for (Index f = 0; f < faces; ++f)
+    if (entry_of_face_[f] != kNone) entries_[entry_of_face_[f]].faces.push_back(f);
 }
 
 const NormalTable::Cell* NormalTable::find_cell(std::uint64_t key) const {
@@ -108,7 +143,7 @@ void NormalTable::insert_into_grid(Index entry) {
       cells_[i] = c;
     }
   }
-  const Vec3 g = glm::floor(entries_[entry].normal / cell_size_);
+  const Vec3 g = glm::floor(entry_normal_[entry] / cell_size_);
   const std::uint64_t key = pack_cell(std::int64_t(g.x), std::int64_t(g.y), std::int64_t(g.z));
   const std::size_t mask = cells_.size() - 1;
   std::size_t i = mix(key) & mask;
@@ -129,20 +164,27 @@ NormalTable::Index NormalTable::find_unit(const Vec3& n) const {
   const Vec3 scaled = n / cell_size_;
   const Vec3 g = glm::floor(scaled);
   const Vec3 frac = scaled - g;
-  const std::int64_t base[3] = {std::int64_t(g.x), std::int64_t(g.y), std::int64_t(g.z)};
-  const std::int64_t side[3] = {frac.x < 0.5 ? -1 : 1, frac.y < 0.5 ? -1 : 1, frac.z < 0.5 ? -1 : 1};
-  Index best = kNone;
-  for (int corner = 0; corner < 8; ++corner) {
-    const std::uint64_t key = pack_cell(base[0] + ((corner & 1) ? side[0] : 0), base[1] + ((corner & 2) ? side[1] : 0),
-                                        base[2] + ((corner & 4) ? side[2] : 0));
-    const Cell* cell = find_cell(key);
-    if (!cell) continue;
-    for (Index e = cell->first_entry; e != kNone && e < best; e = next_in_cell_[e])
-      if (glm::dot(entries_[e].normal, n) >= cos_tolerance_) {
-        best = e;
-        break;
-      }
+  // Per axis: the own cell, plus the neighbour on a side within reach.
+  std::int64_t axis[3][2];
+  int count[3];
+  for (int a = 0; a < 3; ++a) {
+    axis[a][0] = std::int64_t(g[a]);
+    count[a] = 1;
+    if (frac[a] < reach_) axis[a][count[a]++] = axis[a][0] - 1;
+    else if (frac[a] > 1.0 - reach_) axis[a][count[a]++] = axis[a][0] + 1;
   }
+  Index best = kNone;
+  for (int i = 0; i < count[0]; ++i)
+    for (int j = 0; j < count[1]; ++j)
+      for (int k = 0; k < count[2]; ++k) {
+        const Cell* cell = find_cell(pack_cell(axis[0][i], axis[1][j], axis[2][k]));
+        if (!cell) continue;
+        for (Index e = cell->first_entry; e != kNone && e < best; e = next_in_cell_[e])
+          if (glm::dot(entry_normal_[e], n) >= cos_tolerance_) {
+            best = e;
+            break;
+          }
+      }
   return best;
 }
 

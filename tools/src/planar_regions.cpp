@@ -24,33 +24,31 @@ void check_options(const PlanarRegionOptions& options) {
                                 std::to_string(options.plane_offset_tolerance));
 }
 
-// Area, Newell vector and area-weighted centroid of a face in one pass (the
-// same fan construction as PolygonMesh::face_centroid, without recomputing
-// the Newell vector twice).
+// Area and area-weighted centroid of a face with unit normal n, in one pass:
+// fan triangles from the first vertex, weighted by their area signed along n
+// so that the reflex parts of non-convex faces count negatively (the same
+// construction as PolygonMesh::face_centroid, without a second Newell pass).
 struct FaceMoments {
-  Vec3 newell{0.0};
+  double area = 0.0;
   Vec3 centroid{0.0};
 };
 
-FaceMoments face_moments(const PolygonMesh& mesh, Index f) {
+FaceMoments face_moments(const PolygonMesh& mesh, Index f, const Vec3& n) {
   const auto verts = mesh.face(f);
   const Vec3 origin = mesh.position(verts[0]);
-  FaceMoments m;
-  // The fan's cross products about the first vertex sum to the Newell vector.
-  for (std::size_t i = 1; i + 1 < verts.size(); ++i)
-    m.newell += glm::cross(mesh.position(verts[i]) - origin, mesh.position(verts[i + 1]) - origin);
-  // Fan triangles weighted by their area signed along the face normal, so
-  // reflex parts of non-convex faces count negatively.
   Vec3 weighted(0.0);
-  double total = 0.0;
-  for (std::size_t i = 1; i + 1 < verts.size(); ++i) {
-    const Vec3 a = mesh.position(verts[i]) - origin;
-    const Vec3 b = mesh.position(verts[i + 1]) - origin;
-    const double w = glm::dot(glm::cross(a, b), m.newell);
-    weighted += w * (a + b) / 3.0;
-    total += w;
+  double twice_area = 0.0;
+  Vec3 a = mesh.position(verts[1]) - origin;
+  for (std::size_t i = 2; i < verts.size(); ++i) {
+    const Vec3 b = mesh.position(verts[i]) - origin;
+    const double w = glm::dot(glm::cross(a, b), n);
+    weighted += w * (a + b);
+    twice_area += w;
+    a = b;
   }
-  m.centroid = total > 0.0 && std::isfinite(total) ? origin + weighted / total : origin;
+  FaceMoments m;
+  m.area = 0.5 * twice_area;
+  m.centroid = twice_area > 0.0 && std::isfinite(twice_area) ? origin + weighted / (3.0 * twice_area) : origin;
   return m;
 }
 
@@ -76,19 +74,21 @@ class RegionBuilder {
 
   PlanarRegion grow(Index seed, Index id) {
     PlanarRegion region;
-    collect_faces(seed, id, region.faces);
-    std::sort(region.faces.begin(), region.faces.end());
+    // Grown in scratch space and copied once: regions are many and small.
+    face_scratch_.clear();
+    collect_faces(seed, id, face_scratch_);
+    std::sort(face_scratch_.begin(), face_scratch_.end());
+    region.faces.assign(face_scratch_.begin(), face_scratch_.end());
 
-    Vec3 newell_sum(0.0), weighted(0.0);
+    Vec3 normal_sum(0.0), weighted(0.0);
     for (Index f : region.faces) {
-      const FaceMoments m = face_moments(mesh_, f);
-      const double area = 0.5 * glm::length(m.newell);
-      newell_sum += m.newell;
-      weighted += area * m.centroid;
-      region.area += area;
+      const FaceMoments m = face_moments(mesh_, f, normals_[f]);
+      normal_sum += m.area * normals_[f];
+      weighted += m.area * m.centroid;
+      region.area += m.area;
     }
-    const double len = glm::length(newell_sum);
-    region.normal = len > 0.0 ? newell_sum / len : normals_[seed];
+    const double len = glm::length(normal_sum);
+    region.normal = len > 0.0 ? normal_sum / len : normals_[seed];
     region.centroid = region.area > 0.0 ? weighted / region.area : mesh_.face_centroid(seed);
 
     trace_boundary(region, id);
@@ -101,6 +101,9 @@ class RegionBuilder {
     const Vec3 origin = mesh_.position(mesh_.face(seed)[0]);
     auto joins = [&](Index g) {
       if (region_of_face_[g] != kNone || glm::dot(normals_[g], n) < cos_tolerance_) return false;
+      // A face with exactly the seed's normal reached across a shared edge
+      // lies in the seed's plane by induction over the faces in between.
+      if (normals_[g] == n) return true;
       for (Index v : mesh_.face(g))
         if (!(std::abs(glm::dot(mesh_.position(v) - origin, n)) <= plane_tolerance_)) return false;
       return true;
@@ -132,9 +135,18 @@ class RegionBuilder {
         const Index a = verts[i], b = verts[(i + 1) % verts.size()];
         if (a == b) continue;
         const Index e = topo_.corner_edge[base + i];
+        const auto around = topo_.faces_of(e);
+        // The common case, an edge between f and one other face: whether it
+        // bounds the region needs no counting unless both are in it.
+        if (around.size() == 2 && around[0] != around[1]) {
+          const Index g = around[0] == f ? around[1] : around[0];
+          if (region_of_face_[g] != id) {
+            half_edges_.push_back({a, b});
+            continue;
+          }
+        }
         int net = 0;
         bool first_forward_is_this = false, seen_forward = false;
-        const auto around = topo_.faces_of(e);
         for (std::size_t k = 0; k < around.size(); ++k) {
           const Index g = around[k];
           if (region_of_face_[g] != id || std::find(around.begin(), around.begin() + k, g) != around.begin() + k)
@@ -187,23 +199,19 @@ class RegionBuilder {
       return a;
     };
 
-    struct Loop {
-      std::vector<Index> vertices;
-      double signed_area;
-    };
-    std::vector<Loop> loops;
+    loop_vertices_.clear();
+    loops_.clear();
     for (Index start = 0; start < h_count; ++start) {
       if (used_[start]) continue;
-      std::vector<Index> loop;
+      const std::size_t loop_begin = loop_vertices_.size();
       Index h = start;
       bool closed = false;
       used_[h] = 1;
       for (std::size_t steps = 0; steps <= h_count; ++steps) {
-        loop.push_back(half_edges_[h].from);
+        loop_vertices_.push_back(half_edges_[h].from);
         const Index v = half_edges_[h].to;
         Index chosen = kNone;
         double best = 1e300;
-        const Vec2 back = flat(v, half_edges_[h].from);
         for (Index c = out_head_[v]; c != kNone; c = next_out_[c]) {
           if (used_[c] && c != start) continue;
           if (chosen == kNone) {
@@ -211,6 +219,7 @@ class RegionBuilder {
             continue;
           }
           // Several candidates: only a vertex where the region touches itself.
+          const Vec2 back = flat(v, half_edges_[h].from);
           if (best == 1e300) best = clockwise_angle(back, flat(v, half_edges_[chosen].to));
           const double a = clockwise_angle(back, flat(v, half_edges_[c].to));
           if (a < best) {
@@ -226,29 +235,39 @@ class RegionBuilder {
         used_[chosen] = 1;
         h = chosen;
       }
-      if (!closed || loop.size() < 3) {
+      const std::size_t loop_size = loop_vertices_.size() - loop_begin;
+      if (!closed || loop_size < 3) {
         ++region.dropped_boundary_chains;
+        loop_vertices_.resize(loop_begin);
         continue;
       }
       Vec3 newell(0.0);
+      const Index* loop = loop_vertices_.data() + loop_begin;
       const Vec3 origin = mesh_.position(loop[0]);
-      for (std::size_t i = 0; i < loop.size(); ++i)
-        newell += glm::cross(mesh_.position(loop[i]) - origin, mesh_.position(loop[(i + 1) % loop.size()]) - origin);
-      loops.push_back({std::move(loop), 0.5 * glm::dot(newell, n)});
+      for (std::size_t i = 0; i < loop_size; ++i)
+        newell += glm::cross(mesh_.position(loop[i]) - origin, mesh_.position(loop[(i + 1) % loop_size]) - origin);
+      loops_.push_back({loop_begin, loop_size, 0.5 * glm::dot(newell, n)});
     }
     for (const HalfEdge& he : half_edges_) out_head_[he.from] = kNone;
 
     // Outer loop: the largest counter-clockwise one; then holes by size.
-    auto outer = std::max_element(loops.begin(), loops.end(),
-                                  [](const Loop& a, const Loop& b) { return a.signed_area < b.signed_area; });
-    if (outer != loops.end()) std::iter_swap(loops.begin(), outer);
-    if (loops.size() > 2)
-      std::sort(loops.begin() + 1, loops.end(),
-                [](const Loop& a, const Loop& b) { return std::abs(a.signed_area) > std::abs(b.signed_area); });
-    region.boundary_loops.reserve(loops.size());
-    for (Loop& l : loops) region.boundary_loops.push_back(std::move(l.vertices));
+    auto outer = std::max_element(loops_.begin(), loops_.end(),
+                                  [](const LoopRange& a, const LoopRange& b) { return a.signed_area < b.signed_area; });
+    if (outer != loops_.end()) std::iter_swap(loops_.begin(), outer);
+    if (loops_.size() > 2)
+      std::sort(loops_.begin() + 1, loops_.end(), [](const LoopRange& a, const LoopRange& b) {
+        return std::abs(a.signed_area) > std::abs(b.signed_area);
+      });
+    region.boundary_loops.reserve(loops_.size());
+    for (const LoopRange& l : loops_)
+      region.boundary_loops.emplace_back(loop_vertices_.begin() + std::ptrdiff_t(l.begin),
+                                         loop_vertices_.begin() + std::ptrdiff_t(l.begin + l.size));
   }
 
+  struct LoopRange {
+    std::size_t begin, size;
+    double signed_area;
+  };
   struct HalfEdge {
     Index from, to;
   };
@@ -263,6 +282,9 @@ class RegionBuilder {
   std::vector<HalfEdge> half_edges_;
   std::vector<Index> next_out_;
   std::vector<char> used_;
+  std::vector<Index> face_scratch_;
+  std::vector<Index> loop_vertices_;  // loops of the current region, back to back
+  std::vector<LoopRange> loops_;
 };
 
 }  // namespace

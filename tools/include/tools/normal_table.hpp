@@ -83,6 +83,7 @@ class NormalTable {
   double tolerance_;
   double cos_tolerance_;
   double cell_size_;
+  double reach_;  // query reach in cell widths
   std::vector<Entry> entries_;
   std::vector<Index> entry_of_face_;
   std::vector<Vec3> face_normal_;
@@ -94,6 +95,7 @@ class NormalTable {
   std::vector<Cell> cells_;
   std::size_t used_cells_ = 0;
   std::vector<Index> next_in_cell_;
+  std::vector<Vec3> entry_normal_;  // representatives, packed for the grid's dot products
 };
 
 }  // namespace tools
