@@ -1,5 +1,5 @@
 // Normal metadata (normal table + planar regions) against the cost of just
-// computing the Newell normals, on generated 30k-face meshes.
+// computing the Newell normals, on generated 30k-face meshes and real models.
 // Target: metadata for a 30k-face model under 5 ms.
 #include <benchmark/benchmark.h>
 
@@ -8,7 +8,9 @@
 #include <random>
 
 #include "../tools/metadata_test_meshes.hpp"
+#include "test_support.hpp"
 #include "tools/edge_topology.hpp"
+#include "tools/mesh_io.hpp"
 #include "tools/normal_table.hpp"
 #include "tools/planar_regions.hpp"
 
@@ -67,18 +69,39 @@ const PolygonMesh& sphere_30k() {
   return m;
 }
 
+// Real models (empty mesh when the models folder is absent).
+const char* const kModels[] = {"quaternius-house1/House1.fbx", "quaternius-building1-large-gltf/Building1_Large.gltf",
+                               "castle-village/medieval_castle_with_village.glb"};
+
+const PolygonMesh& model(int which) {
+  static std::vector<PolygonMesh> loaded = [] {
+    std::vector<PolygonMesh> out;
+    for (const char* name : kModels)
+      out.push_back(testsupport::models_dir().empty() ? PolygonMesh{}
+                                                      : tools::import_mesh(testsupport::model_path(name)).mesh);
+    return out;
+  }();
+  return loaded[which];
+}
+
+// 0-2 generated, 3-5 real models.
 const PolygonMesh& mesh_for(int which) {
   switch (which) {
     case 0:
       return split_box_30k();
     case 1:
       return town_30k();
-    default:
+    case 2:
       return sphere_30k();
+    default:
+      return model(which - 3);
   }
 }
 
-const char* name_of(int which) { return which == 0 ? "split_box" : which == 1 ? "town" : "sphere"; }
+const char* name_of(int which) {
+  static const char* const names[] = {"split_box", "town", "sphere", "House1", "Building1_Large", "castle-village"};
+  return names[which];
+}
 
 // Baseline: only the Newell normals, which any metadata needs first.
 void BM_NewellNormals(benchmark::State& state) {
@@ -132,7 +155,7 @@ void BM_EdgeTopology(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_NewellNormals)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_NormalTable)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_NormalMetadata)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_EdgeTopology)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NewellNormals)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NormalTable)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NormalMetadata)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EdgeTopology)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);

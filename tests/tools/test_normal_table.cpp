@@ -36,16 +36,17 @@ TEST(NormalTable, CubeHasSixDistinctNormalsOneFaceEach) {
   const PolygonMesh cube = split_box(1, 1, 1);
   const NormalTable table(cube);
   ASSERT_EQ(table.distinct_count(), 6u);
-  for (const auto& entry : table.entries()) {
-    ASSERT_EQ(entry.faces.size(), 1u);
-    EXPECT_NEAR(glm::length(entry.normal), 1.0, 1e-12);
+  for (NormalTable::Index e = 0; e < table.distinct_count(); ++e) {
+    ASSERT_EQ(table.faces(e).size(), 1u);
+    const Vec3 n = table.normal(e);
+    EXPECT_NEAR(glm::length(n), 1.0, 1e-12);
     // Axis-aligned: one component is +-1.
-    EXPECT_NEAR(std::max({std::abs(entry.normal.x), std::abs(entry.normal.y), std::abs(entry.normal.z)}), 1.0, 1e-12);
+    EXPECT_NEAR(std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)}), 1.0, 1e-12);
   }
   for (Vec3 axis : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)}) {
     const auto e = table.find(axis * 3.0);  // any length
     ASSERT_NE(e, NormalTable::kNone);
-    EXPECT_GT(glm::dot(table.entries()[e].normal, axis), 0.9999);
+    EXPECT_GT(glm::dot(table.normal(e), axis), 0.9999);
   }
   EXPECT_EQ(table.find(glm::normalize(Vec3(1, 1, 0))), NormalTable::kNone);
   EXPECT_EQ(table.find(Vec3(0.0)), NormalTable::kNone);
@@ -59,7 +60,7 @@ TEST(NormalTable, ReferenceTableListsFacesAndTheirVertices) {
   std::size_t total_faces = 0;
   for (NormalTable::Index e = 0; e < table.distinct_count(); ++e) {
     const auto rows = table.vertex_indices(e);
-    const auto& faces = table.entries()[e].faces;
+    const auto faces = table.faces(e);
     ASSERT_EQ(rows.size(), faces.size());
     total_faces += faces.size();
     for (std::size_t i = 0; i < faces.size(); ++i) {
@@ -69,7 +70,7 @@ TEST(NormalTable, ReferenceTableListsFacesAndTheirVertices) {
     }
     // Every vertex of the entry lies on the same side plane.
     const auto verts = table.distinct_vertices(e);
-    const Vec3 n = table.entries()[e].normal;
+    const Vec3 n = table.normal(e);
     const double d = glm::dot(box.position(verts[0]), n);
     for (Index v : verts) EXPECT_NEAR(glm::dot(box.position(v), n), d, 1e-12);
   }
@@ -77,7 +78,7 @@ TEST(NormalTable, ReferenceTableListsFacesAndTheirVertices) {
   // Top (+z) of a 2x3 split box: 6 quads over 12 vertices.
   const auto top = table.find(Vec3(0, 0, 1));
   ASSERT_NE(top, NormalTable::kNone);
-  EXPECT_EQ(table.entries()[top].faces.size(), 6u);
+  EXPECT_EQ(table.faces(top).size(), 6u);
   EXPECT_EQ(table.distinct_vertices(top).size(), 12u);
 }
 
@@ -123,8 +124,8 @@ TEST(NormalTable, RepresentativesDoNotDrift) {
   for (int i = 0; i < 20; ++i) add_triangle_with_normal(m, tilted_z(0.3 * i));
   const NormalTable table(m);
   EXPECT_GT(table.distinct_count(), 5u);
-  for (const auto& entry : table.entries())
-    for (Index f : entry.faces) EXPECT_GE(glm::dot(table.face_normal(f), entry.normal), std::cos(table.tolerance()));
+  for (NormalTable::Index e = 0; e < table.distinct_count(); ++e)
+    for (Index f : table.faces(e)) EXPECT_GE(glm::dot(table.face_normal(f), table.normal(e)), std::cos(table.tolerance()));
 }
 
 TEST(NormalTable, HashGridMatchesBruteForceGreedyGrouping) {

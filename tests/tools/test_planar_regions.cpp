@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 #include <set>
 
 #include "metadata_test_meshes.hpp"
+#include "test_support.hpp"
+#include "tools/mesh_io.hpp"
 #include "tools/planar_regions.hpp"
 
 using tools::PlanarRegion;
@@ -321,4 +325,79 @@ TEST(PlanarRegions, RejectsBadOptionsAndForeignTopology) {
   const PolygonMesh other = split_box(2, 1, 1);
   EXPECT_THROW((void)tools::find_planar_regions(other, topo), std::invalid_argument);
   EXPECT_TRUE(regions_of(PolygonMesh{}).empty());
+}
+
+// --- real models ------------------------------------------------------------
+
+namespace {
+
+// Structural invariants that hold on any input, however messy: regions
+// partition the non-degenerate faces, every face of a region agrees with its
+// seed, loops run along the region's own boundary half-edges, and where the
+// region has no non-manifold edge its loops enclose exactly its area.
+/// Adds to area_checked how many regions had their loop areas checked.
+void check_regions_of_model(const std::string& relative, std::size_t& area_checked) {
+  const PolygonMesh m = tools::import_mesh(testsupport::model_path(relative)).mesh;
+  const auto topo = tools::build_edge_topology(m);
+  const auto regions = tools::find_planar_regions(m, topo);
+  const tools::NormalTable table(m);
+  const auto region_of = tools::region_of_faces(regions, m.face_count());
+  const double cos_tol = std::cos(tools::kDefaultNormalToleranceRadians);
+  const double plane_tol = PlanarRegionOptions{}.plane_offset_tolerance * m.bounding_box().diagonal();
+
+  std::vector<int> times_seen(m.face_count(), 0);
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    const auto& region = regions[r];
+    ASSERT_FALSE(region.faces.empty());
+    const Index seed = region.faces.front();
+    const Vec3 n = table.face_normal(seed);
+    const Vec3 origin = m.position(m.face(seed)[0]);
+    double area = 0.0;
+    for (Index f : region.faces) {
+      ++times_seen[f];
+      area += m.face_area(f);
+      if (f == seed) continue;  // the seed is in its region even when warped
+      ASSERT_GE(glm::dot(table.face_normal(f), n), cos_tol) << relative << " region " << r;
+      for (Index v : m.face(f)) ASSERT_LE(std::abs(glm::dot(m.position(v) - origin, n)), plane_tol);
+    }
+    ASSERT_NEAR(region.area, area, 1e-9 * std::max(1.0, area));
+
+    // Directed region half-edges, to check that loops follow them.
+    std::set<std::pair<Index, Index>> half_edges;
+    bool manifold = true;
+    for (Index f : region.faces) {
+      const auto verts = m.face(f);
+      for (std::size_t i = 0; i < verts.size(); ++i) {
+        half_edges.insert({verts[i], verts[(i + 1) % verts.size()]});
+        manifold = manifold && !topo.is_non_manifold(topo.corner_edge[m.first_corner(f) + i]);
+      }
+    }
+    double loop_sum = 0.0;
+    for (const auto& loop : region.boundary_loops) {
+      ASSERT_GE(loop.size(), 3u);
+      for (std::size_t i = 0; i < loop.size(); ++i)
+        ASSERT_TRUE(half_edges.count({loop[i], loop[(i + 1) % loop.size()]})) << relative << " region " << r;
+      loop_sum += signed_area(m, loop, region.normal);
+    }
+    if (manifold && region.dropped_boundary_chains == 0) {
+      ++area_checked;
+      // Faces may tilt by the normal tolerance against the region's mean
+      // normal, which shrinks their projected area by up to 1 - cos.
+      const double tilt = 1.0 - std::cos(2.0 * tools::kDefaultNormalToleranceRadians);
+      EXPECT_NEAR(loop_sum, region.area, (tilt + 1e-9) * region.area + 1e-12) << relative << " region " << r;
+    }
+  }
+  for (Index f = 0; f < m.face_count(); ++f)
+    ASSERT_EQ(times_seen[f], table.entry_of_face(f) == tools::NormalTable::kNone ? 0 : 1) << relative << " face " << f;
+}
+
+}  // namespace
+
+TEST(PlanarRegions, RealModelsHoldTheInvariants) {
+  REQUIRE_MODELS();
+  std::size_t area_checked = 0;
+  for (const char* model : {"quaternius-house1/House1.fbx", "castle-village/medieval_castle_with_village.glb",
+                            "drummyfish-house2/house2_baked.obj", "kenney-castle-kit/wallDoor.fbx"})
+    check_regions_of_model(model, area_checked);
+  EXPECT_GT(area_checked, 1000u);  // the loop-area check was not vacuous
 }

@@ -113,13 +113,16 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
     entry_of_face_[f] = e;
   }
 
-  entries_.resize(entry_normal_.size());
-  for (std::size_t e = 0; e < entries_.size(); ++e) {
-    entries_[e].normal = entry_normal_[e];
-    entries_[e].faces.reserve(faces_per_entry[e]);
-  }
+  // Faces per entry as compressed rows: one allocation however many normals.
+  entry_face_start_.assign(entry_normal_.size() + 1, 0);
+  for (std::size_t e = 0; e < entry_normal_.size(); ++e)
+    entry_face_start_[e + 1] = entry_face_start_[e] + faces_per_entry[e];
+  entry_faces_.resize(entry_face_start_.back());
   for (Index f = 0; f < faces; ++f)
-    if (entry_of_face_[f] != kNone) entries_[entry_of_face_[f]].faces.push_back(f);
+    if (entry_of_face_[f] != kNone) entry_faces_[entry_face_start_[entry_of_face_[f]]++] = f;
+  // The fill advanced each start to the next entry's; shift back.
+  for (std::size_t e = entry_normal_.size(); e > 0; --e) entry_face_start_[e] = entry_face_start_[e - 1];
+  entry_face_start_[0] = 0;
 }
 
 const NormalTable::Cell* NormalTable::find_cell(std::uint64_t key) const {
@@ -196,8 +199,8 @@ NormalTable::Index NormalTable::find(const Vec3& n) const {
 
 std::vector<std::vector<NormalTable::Index>> NormalTable::vertex_indices(Index e) const {
   std::vector<std::vector<Index>> rows;
-  rows.reserve(entries_[e].faces.size());
-  for (Index f : entries_[e].faces) {
+  rows.reserve(faces(e).size());
+  for (Index f : faces(e)) {
     const auto verts = face_vertices(f);
     rows.emplace_back(verts.begin(), verts.end());
   }
@@ -206,7 +209,7 @@ std::vector<std::vector<NormalTable::Index>> NormalTable::vertex_indices(Index e
 
 std::vector<NormalTable::Index> NormalTable::distinct_vertices(Index e) const {
   std::vector<Index> out;
-  for (Index f : entries_[e].faces) {
+  for (Index f : faces(e)) {
     const auto verts = face_vertices(f);
     out.insert(out.end(), verts.begin(), verts.end());
   }

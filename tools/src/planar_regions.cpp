@@ -101,9 +101,6 @@ class RegionBuilder {
     const Vec3 origin = mesh_.position(mesh_.face(seed)[0]);
     auto joins = [&](Index g) {
       if (region_of_face_[g] != kNone || glm::dot(normals_[g], n) < cos_tolerance_) return false;
-      // A face with exactly the seed's normal reached across a shared edge
-      // lies in the seed's plane by induction over the faces in between.
-      if (normals_[g] == n) return true;
       for (Index v : mesh_.face(g))
         if (!(std::abs(glm::dot(mesh_.position(v) - origin, n)) <= plane_tolerance_)) return false;
       return true;

@@ -29,12 +29,6 @@ class NormalTable {
   using Index = PolygonMesh::Index;
   static constexpr Index kNone = ~Index(0);
 
-  /// One distinct normal: its representative direction (unit) and its faces (ascending).
-  struct Entry {
-    Vec3 normal;
-    std::vector<Index> faces;
-  };
-
   /// Groups faces greedily in face order: a face joins the lowest-numbered
   /// entry whose representative normal is within the tolerance of its own,
   /// else starts a new entry with its normal as representative. Representatives
@@ -47,8 +41,13 @@ class NormalTable {
   explicit NormalTable(const PolygonMesh& mesh, double tolerance_radians = kDefaultNormalToleranceRadians);
 
   /// The paper's "total number of normals in a component".
-  [[nodiscard]] std::size_t distinct_count() const { return entries_.size(); }
-  [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
+  [[nodiscard]] std::size_t distinct_count() const { return entry_normal_.size(); }
+  /// Representative direction of entry e (unit): the normal of its first face. \pre e < distinct_count()
+  [[nodiscard]] const Vec3& normal(Index e) const { return entry_normal_[e]; }
+  /// Faces with entry e, ascending. \pre e < distinct_count()
+  [[nodiscard]] std::span<const Index> faces(Index e) const {
+    return {entry_faces_.data() + entry_face_start_[e], entry_face_start_[e + 1] - entry_face_start_[e]};
+  }
   [[nodiscard]] std::size_t face_count() const { return entry_of_face_.size(); }
   /// Number of faces left out as degenerate.
   [[nodiscard]] std::size_t degenerate_face_count() const { return degenerate_faces_; }
@@ -65,7 +64,7 @@ class NormalTable {
     return {face_vertices_.data() + face_start_[f], face_start_[f + 1] - face_start_[f]};
   }
   /// Vertex indices of every face with entry e, face by face in the order of
-  /// entries()[e].faces (the paper's reference table row). \pre e < distinct_count()
+  /// faces(e) (the paper's reference table row). \pre e < distinct_count()
   [[nodiscard]] std::vector<std::vector<Index>> vertex_indices(Index e) const;
   /// Distinct vertices of the faces with entry e, ascending. \pre e < distinct_count()
   [[nodiscard]] std::vector<Index> distinct_vertices(Index e) const;
@@ -84,7 +83,8 @@ class NormalTable {
   double cos_tolerance_;
   double cell_size_;
   double reach_;  // query reach in cell widths
-  std::vector<Entry> entries_;
+  std::vector<Index> entry_face_start_{0};  // faces of entry e: entry_faces_[start[e], start[e+1])
+  std::vector<Index> entry_faces_;
   std::vector<Index> entry_of_face_;
   std::vector<Vec3> face_normal_;
   std::size_t degenerate_faces_ = 0;
