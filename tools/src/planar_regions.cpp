@@ -91,11 +91,26 @@ class RegionBuilder {
     region.normal = len > 0.0 ? normal_sum / len : normals_[seed];
     region.centroid = region.area > 0.0 ? weighted / region.area : mesh_.face_centroid(seed);
 
-    trace_boundary(region, id);
+    if (region.faces.size() == 1 && is_simple_face(seed))
+      region.boundary_loops.emplace_back(mesh_.face(seed).begin(), mesh_.face(seed).end());
+    else
+      trace_boundary(region, id);
     return region;
   }
 
  private:
+  // A lone face is its own boundary loop unless it visits a vertex twice
+  // (keyholes, spikes), which the general tracing sorts out. Regions of one
+  // face are the common case on curved or triangulated surfaces.
+  [[nodiscard]] bool is_simple_face(Index f) const {
+    const auto verts = mesh_.face(f);
+    if (verts.size() > 16) return false;
+    for (std::size_t i = 0; i < verts.size(); ++i)
+      for (std::size_t j = i + 1; j < verts.size(); ++j)
+        if (verts[i] == verts[j]) return false;
+    return true;
+  }
+
   void collect_faces(Index seed, Index id, std::vector<Index>& faces) {
     const Vec3 n = normals_[seed];
     const Vec3 origin = mesh_.position(mesh_.face(seed)[0]);
