@@ -618,7 +618,11 @@ PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, co
   report_.resolution_v = m;
 }
 
-DeformResult PreparedBezierDeformation::apply(const ControlNet& offsets) const {
+DeformResult PreparedBezierDeformation::apply(const ControlNet& offsets) const& { return deform(mesh_, offsets); }
+
+DeformResult PreparedBezierDeformation::apply(const ControlNet& offsets) && { return deform(std::move(mesh_), offsets); }
+
+DeformResult PreparedBezierDeformation::deform(PolygonMesh mesh, const ControlNet& offsets) const {
   const auto start = Clock::now();
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
@@ -634,7 +638,7 @@ DeformResult PreparedBezierDeformation::apply(const ControlNet& offsets) const {
     }
 
   DeformResult result;
-  result.mesh = mesh_;
+  result.mesh = std::move(mesh);
   auto& positions = result.mesh.positions();
   const int n = n_, m = m_;
   for (int j = 1; j < m; ++j) {
@@ -681,8 +685,8 @@ BezierDeformation make_bezier_deformation(const PolygonMesh& base, PolygonMesh::
 
 DeformResult apply_bezier_deformation(const PolygonMesh& base, const BezierDeformation& deformation) {
   const auto start = Clock::now();
-  const PreparedBezierDeformation prepared(base, deformation);
-  DeformResult result = prepared.apply(deformation.offsets);
+  PreparedBezierDeformation prepared(base, deformation);
+  DeformResult result = std::move(prepared).apply(deformation.offsets);
   result.report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

@@ -160,7 +160,9 @@ class PreparedBezierDeformation {
 
   /// The deformed mesh for these offsets. O(output size).
   /// \throw DeformationError for a non-zero boundary offset or a non-finite one.
-  [[nodiscard]] DeformResult apply(const ControlNet& offsets) const;
+  [[nodiscard]] DeformResult apply(const ControlNet& offsets) const&;
+  /// The same, reusing this object's mesh instead of copying it.
+  [[nodiscard]] DeformResult apply(const ControlNet& offsets) &&;
 
   /// The surface S(u,v) for these offsets (see the file comment). Points of the
   /// outline come out exactly only at grid parameters; elsewhere the Coons
@@ -176,6 +178,8 @@ class PreparedBezierDeformation {
     std::vector<double> lengths;  // cumulative arc length at each point
     [[nodiscard]] Vec3 at(double t) const;  // t in [0,1] by arc length
   };
+
+  [[nodiscard]] DeformResult deform(PolygonMesh mesh, const ControlNet& offsets) const;
 
   std::array<Chain, 4> chains_;
   std::array<Vec3, 4> corner_positions_{};
