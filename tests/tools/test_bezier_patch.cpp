@@ -195,6 +195,30 @@ TEST(BezierPatch, CollinearOutlineVerticesAreMergedAndKept) {
   expect_watertight_and_fixed_outline(box, r);
 }
 
+TEST(BezierPatch, FinOnAnOutlineEdgeGetsTheNewVerticesToo) {
+  // A vertical fin standing on one edge of the top: that edge has three faces.
+  PolygonMesh box = split_box(1, 1, 1);
+  const Index a = 4, b = 5;  // (0,0,1) and (1,0,1) in the lattice order of split_box
+  ASSERT_EQ(box.position(a), Vec3(0, 0, 1));
+  ASSERT_EQ(box.position(b), Vec3(1, 0, 1));
+  const Index tip = box.add_vertex(Vec3(0.5, 0, 2));
+  box.add_face({a, b, tip});
+  ASSERT_EQ(tools::build_edge_topology(box).non_manifold_edge_count(), 1u);
+  const Index top = face_with_normal(box, Vec3(0, 0, 1));
+  const DeformResult r = tools::apply_bezier_deformation(box, lift_centre(box, top, 0.3, 6, 6));
+  EXPECT_EQ(r.report.neighbour_faces_split, 5u);  // four sides and the fin
+  const auto after = tools::build_edge_topology(r.mesh);
+  EXPECT_EQ(after.boundary_edge_count(), tools::build_edge_topology(box).boundary_edge_count());
+  // The fin's edge is now six grid segments, each still shared by three faces.
+  EXPECT_EQ(after.non_manifold_edge_count(), 6u);
+  for (Index e = 0; e < after.edge_count(); ++e)
+    if (after.is_non_manifold(e)) {
+      EXPECT_EQ(after.faces_of(e).size(), 3u);
+      EXPECT_EQ(r.mesh.position(after.edges[e].v0).y, 0.0);
+      EXPECT_EQ(r.mesh.position(after.edges[e].v1).z, 1.0);
+    }
+}
+
 TEST(BezierPatch, ChangingTheResolutionKeepsTheSurface) {
   const PolygonMesh box = split_box(2, 1, 1);
   const Index top = face_with_normal(box, Vec3(0, 0, 1));
