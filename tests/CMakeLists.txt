@@ -54,12 +54,15 @@ if(ARCHCOLLAGE_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   if(BENCH_SOURCES)
-    add_executable(archcollage_bench ${BENCH_SOURCES} support/test_support.cpp)
-    target_include_directories(archcollage_bench PRIVATE support)
+    add_executable(archcollage_bench ${BENCH_SOURCES} support/test_support.cpp tools/mesh_corpus.cpp)
+    target_include_directories(archcollage_bench PRIVATE support tools)
     target_compile_definitions(archcollage_bench PRIVATE
       ARCHCOLLAGE_MODELS_DIR="${ARCHCOLLAGE_MODELS_DIR}"
       ARCHCOLLAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       ARCHCOLLAGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
     target_link_libraries(archcollage_bench PRIVATE app_core benchmark::benchmark_main GTest::gtest)
+    # CGAL's clip is the baseline bench_cut.cpp compares the plane cut with.
+    find_package(CGAL REQUIRED)
+    target_link_libraries(archcollage_bench PRIVATE CGAL::CGAL)
   endif()
 endif()

@@ -158,10 +158,13 @@ class Cutter {
   [[nodiscard]] Vec3 position_of(Index id) const {
     if (id < vertex_count_) {
       const Vec3& p = mesh_.position(id);
-      return sign_[id] == 0 ? p - distance_[id] * frame_.n : p;  // snapped onto the plane
+      return sign_[id] == 0 ? p - distance(id) * frame_.n : p;  // snapped onto the plane
     }
     return extra_position_[id - vertex_count_];
   }
+  // Recomputed rather than stored: only the few vertices near the cut need
+  // it, and an array per vertex would double the classification's memory traffic.
+  [[nodiscard]] double distance(Index v) const { return glm::dot(mesh_.position(v) - frame_.origin, frame_.n); }
   [[nodiscard]] int sign_of(Index id) const { return id < vertex_count_ ? sign_[id] : 0; }
   [[nodiscard]] bool on_inside_curve(Index id) const {
     if (id >= curve_of_vertex_.size()) return false;
@@ -186,7 +189,6 @@ class Cutter {
   Index total_ids_ = 0;  // original vertices + cut vertices (after splitting)
   CutReport report_;
 
-  std::vector<double> distance_;
   std::vector<std::int8_t> sign_;
 
   // Per input face: kBackSide / kFrontSide, or kSplit.
@@ -222,7 +224,6 @@ void Cutter::classify_vertices() {
   if (!(options_.plane_tolerance >= 0.0) || !std::isfinite(options_.plane_tolerance))
     throw std::invalid_argument("cut plane tolerance must be finite and non-negative");
   const double eps = options_.plane_tolerance * box.diagonal();
-  distance_.resize(vertex_count_);
   sign_.resize(vertex_count_);
   const Vec3 n = frame_.n, o = frame_.origin;
   for (Index v = 0; v < vertex_count_; ++v) {
@@ -230,7 +231,6 @@ void Cutter::classify_vertices() {
     const double d = glm::dot(p - o, n);
     if (!std::isfinite(d))
       throw std::invalid_argument("cannot cut: vertex " + std::to_string(v) + " has non-finite coordinates");
-    distance_[v] = d;
     const bool on = std::abs(d) <= eps;
     sign_[v] = on ? 0 : (d > 0.0 ? 1 : -1);
     report_.snapped_vertices += on && d != 0.0;
@@ -242,7 +242,8 @@ Index Cutter::cut_vertex(Index a, Index b) {
   if (inserted) {
     // From the lower id, so both faces of the edge compute the same point.
     const Index lo = std::min(a, b), hi = std::max(a, b);
-    const double t = distance_[lo] / (distance_[lo] - distance_[hi]);
+    const double d_lo = distance(lo);
+    const double t = d_lo / (d_lo - distance(hi));
     const Vec3& p = mesh_.position(lo);
     const Vec3& q = mesh_.position(hi);
     Vec3 x = p + t * (q - p);
@@ -299,7 +300,8 @@ void Cutter::split_polygon(Index face, const AugmentedCorner* corners, std::size
     scratch_.push_back(a);
     if (a.sign * b.sign < 0) {
       const Index lo = std::min(a.vertex, b.vertex);
-      const double t_lo = distance_[lo] / (distance_[lo] - distance_[std::max(a.vertex, b.vertex)]);
+      const double d_lo = distance(lo);
+      const double t_lo = d_lo / (d_lo - distance(std::max(a.vertex, b.vertex)));
       const double t = lo == a.vertex ? t_lo : 1.0 - t_lo;
       scratch_.push_back({cut_vertex(a.vertex, b.vertex), 0, a.uv + t * (b.uv - a.uv)});
     }
@@ -463,7 +465,7 @@ void Cutter::assign_regions() {
     }
     // Untouched regions go where their vertices lie on average.
     for (Index f = 0; f < face_count; ++f)
-      for (Index v : mesh_.face(f)) distance_sum[uf.find(v)] += distance_[v];
+      for (Index v : mesh_.face(f)) distance_sum[uf.find(v)] += distance(v);
     std::vector<std::uint8_t> votes(uf.parent.size(), 0);
     for (Index v : curve_vertices_) {
       if (!on_inside_curve(v)) continue;
@@ -610,11 +612,16 @@ void Cutter::assemble(CutResult& result) {
   std::array<std::vector<Vec2>, 2> out_uv;
   const std::size_t all_ids = vertex_count_ + extra_position_.size();
   std::array<std::vector<Index>, 2> remap{std::vector<Index>(all_ids, kNone), std::vector<Index>(all_ids, kNone)};
+  // Reserve what either side could take at most: it costs address space
+  // only (untouched pages are never faulted in), and no array is ever moved.
+  const std::size_t max_faces = mesh_.face_count() + pieces_.size() + cap_faces_[0].face_loop.size();
+  const std::size_t max_corners = mesh_.corner_count() + piece_vertex_.size() + cap_faces_[0].corners.size();
   for (int side : {kBackSide, kFrontSide}) {
     out[side]->materials() = mesh_.materials();
-    const std::size_t guess = mesh_.face_count() / 2 + 16;
-    out[side]->reserve(mesh_.vertex_count() / 2 + 16, guess, mesh_.corner_count() / 2 + 16);
-    source[side]->reserve(guess);
+    out[side]->reserve(all_ids, max_faces, max_corners);
+    source[side]->reserve(max_faces);
+    is_cap[side]->reserve(max_faces);
+    if (has_uvs) out_uv[side].reserve(max_corners);
   }
 
   std::vector<Index> corner_buffer;
