@@ -89,6 +89,12 @@ void bm_cut(benchmark::State& state, const Case* c, bool report_boundaries) {
   state.counters["split"] = static_cast<double>(last.split_faces);
   state.counters["loops"] = static_cast<double>(last.loops_capped);
   state.counters["open_chains"] = static_cast<double>(last.open_chains.size());
+  // Where the time goes (last run): classification, splitting, caps, and
+  // writing the two output meshes (bound by fresh-memory page faults on VMs).
+  state.counters["classify_ms"] = last.classify_ms;
+  state.counters["split_ms"] = last.split_ms;
+  state.counters["cap_ms"] = last.cap_ms;
+  state.counters["assemble_ms"] = last.assemble_ms;
 }
 
 // Surface_mesh refuses faces that would make it non-manifold; clip then

@@ -394,3 +394,27 @@ TEST(CutByPlane, BadInputsThrowClearErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CutByPlane, DegenerateFacesDoNotBreakTheCut) {
+  PolygonMesh m = testcorpus::box({0, 0, 0}, {1, 1, 1});
+  // A zero-area sliver across the plane, a face repeating a vertex, a duplicate face,
+  // and a non-convex zero-area polygon that the plane crosses many times.
+  const auto a = m.add_vertex({2, 0, 0}), b = m.add_vertex({2, 1, 0}), c = m.add_vertex({2, 0.5, 0});
+  m.add_face({a, b, c});
+  m.add_face({a, a, b});
+  m.add_face(m.face(0));
+  std::vector<PolygonMesh::Index> zigzag;
+  for (int i = 0; i < 8; ++i) zigzag.push_back(m.add_vertex({3.0 + i, i % 2 ? 1.0 : 0.0, 0}));
+  m.add_face(zigzag);
+  const CutResult r = tools::cut_by_plane(m, infinite({0, 0.5, 0}, {0, 1, 0}));
+  for (const PolygonMesh* part : {&r.front, &r.back})
+    for (PolygonMesh::Index f = 0; f < part->face_count(); ++f) {
+      EXPECT_GE(part->valence(f), 3u);
+      for (auto v : part->face(f)) EXPECT_TRUE(std::isfinite(part->position(v).y));
+    }
+  EXPECT_EQ(r.report.caps_front, 1u);  // the box still gets its cap
+}
+
+}  // namespace

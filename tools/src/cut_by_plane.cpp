@@ -368,13 +368,20 @@ void Cutter::split_faces() {
       split_polygon(f, corners.data(), corners.size());
       continue;
     }
+    // Projected along its own normal, about its first vertex (precision far
+    // from the origin). A face with no area gets a fan: nothing to preserve.
+    std::vector<std::array<std::uint32_t, 3>> triangles;
     const Vec3 nf = newell_vector(mesh_, f);
-    const Vec3 u = glm::normalize(std::abs(nf.x) > 0.9 * glm::length(nf) ? glm::cross(nf, Vec3(0, 1, 0))
-                                                                          : glm::cross(nf, Vec3(1, 0, 0)));
-    const Vec3 w = glm::cross(glm::normalize(nf), u);
-    projected.clear();
-    for (Index v : verts) projected.emplace_back(glm::dot(mesh_.position(v), u), glm::dot(mesh_.position(v), w));
-    auto triangles = detail::triangulate_polygon(projected);
+    const double nf_len = glm::length(nf);
+    if (nf_len > 0.0 && std::isfinite(nf_len)) {
+      const Vec3 nu = nf / nf_len;
+      const Vec3 u = glm::normalize(glm::cross(nu, std::abs(nu.x) > 0.9 ? Vec3(0, 1, 0) : Vec3(1, 0, 0)));
+      const Vec3 w = glm::cross(nu, u);
+      const Vec3 o = mesh_.position(verts[0]);
+      projected.clear();
+      for (Index v : verts) projected.emplace_back(glm::dot(mesh_.position(v) - o, u), glm::dot(mesh_.position(v) - o, w));
+      triangles = detail::triangulate_polygon(projected);
+    }
     if (triangles.empty())  // not simple: a fan is the best guess
       for (std::uint32_t i = 1; i + 1 < verts.size(); ++i) triangles.push_back({0, i, i + 1});
     for (const auto& t : triangles) {
@@ -440,7 +447,8 @@ void Cutter::classify_curves_against_rectangle() {
 // doubled, one node per side, which is what severs the surface there.
 void Cutter::assign_regions() {
   const std::size_t face_count = mesh_.face_count();
-  for (int round = 0;; ++round) {
+  // Each round either settles or demotes a curve, so this ends.
+  while (true) {
     regions_ = std::make_unique<UnionFind>(total_ids_ + 2 * curve_vertices_.size());
     UnionFind& uf = *regions_;
     std::vector<double> distance_sum(uf.parent.size(), 0.0);
