@@ -26,7 +26,10 @@ nlohmann::json component_metadata_json(const tools::PolygonMesh& mesh) {
   const auto topo = tools::build_edge_topology(mesh);
   const auto regions = tools::find_planar_regions(mesh, topo);
   nlohmann::json normals = nlohmann::json::array();
-  for (const auto& e : table.entries()) normals.push_back({{"normal", vec(e.normal)}, {"faces", e.faces}});
+  for (tools::NormalTable::Index e = 0; e < table.distinct_count(); ++e) {
+    const auto faces = table.faces(e);
+    normals.push_back({{"normal", vec(table.normal(e))}, {"faces", std::vector<tools::NormalTable::Index>(faces.begin(), faces.end())}});
+  }
   nlohmann::json out_regions = nlohmann::json::array();
   for (const auto& r : regions)
     out_regions.push_back({{"normal", vec(r.normal)}, {"centroid", vec(r.centroid)}, {"area", r.area}, {"faces", r.faces}});
