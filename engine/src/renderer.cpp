@@ -14,6 +14,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace engine {
@@ -245,12 +246,20 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
     return oc;
   };
 
+  // A singular or non-finite model matrix (scale 0, NaN from upstream) has no inverse for
+  // the lighting terms: such items are skipped rather than drawn with garbage.
+  auto drawable = [](const DrawItem& item) {
+    if (!item.visible || !item.mesh) return false;
+    const float det = glm::determinant(glm::mat3(item.model));
+    return std::isfinite(det) && std::abs(det) > 1e-30f;
+  };
+
   const float line_width = device.wide_lines ? std::clamp(scene.line_width, 1.0f, device.max_line_width) : 1.0f;
 
   // Opaque meshes.
   bool any_wire = false;
   for (const DrawItem& item : scene.items) {
-    if (!item.visible || !item.mesh) continue;
+    if (!drawable(item)) continue;
     const Pipeline& p = item.texture ? pipeline(mesh_textured_, MeshTextured) : pipeline(mesh_, MeshFill);
     bind(p);
     const Texture* wanted = item.texture ? item.texture : white_.get();
@@ -269,7 +278,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
   // diagonals), else its triangles in line polygon mode.
   if (any_wire) {
     for (const DrawItem& item : scene.items) {
-      if (!item.visible || !item.mesh || !item.wireframe) continue;
+      if (!item.wireframe || !drawable(item)) continue;
       const bool edges = item.mesh->edge_index_count() > 0;
       if (!edges && !device.fill_mode_non_solid) continue;
       const Pipeline& p = edges ? pipeline(wire_edges_, WireEdges) : pipeline(wire_triangles_, WireTriangles);

@@ -178,6 +178,9 @@ TEST(Bounds, TransformedCoversTheRotatedBox) {
   EXPECT_NEAR(b.min.z, -std::sqrt(2.0f), 1e-4f);
   EXPECT_NEAR(b.max.y, 1.0f, 1e-5f);
   EXPECT_FALSE(Bounds{}.valid());
+  Bounds with_nan = unit;
+  with_nan.extend(glm::vec3(std::nanf(""), 5.0f, 5.0f));
+  EXPECT_EQ(with_nan.max, unit.max) << "non-finite points are ignored";
   EXPECT_FALSE(Bounds{}.transformed(m).valid());
 }
 

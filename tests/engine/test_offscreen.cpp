@@ -347,3 +347,26 @@ TEST_F(Offscreen, SavePngWritesAReadableFileAndNamesBadPaths) {
 }
 
 }  // namespace
+
+namespace {
+
+class OffscreenRobustness : public enginetest::EngineTest {};
+
+TEST_F(OffscreenRobustness, SingularOrNanModelMatricesAreSkippedNotDrawn) {
+  GpuMesh cube(context(), make_box(glm::vec3(-1), glm::vec3(1)));
+  Scene scene = plain_scene();
+  scene.items.push_back({.mesh = &cube, .model = glm::mat4(0.0f), .colour = {1, 0, 0, 1}, .wireframe = true});
+  glm::mat4 nan_matrix(1.0f);
+  nan_matrix[3][0] = std::nanf("");
+  scene.items.push_back({.mesh = &cube, .model = nan_matrix, .colour = {0, 1, 0, 1}});
+  scene.items.push_back({.mesh = nullptr});
+  Camera camera;
+  camera.frame(Bounds{glm::vec3(-1), glm::vec3(1)}, 1.0f);
+  OffscreenTarget target(context(), {.width = 64, .height = 64});
+  target.render(scene, camera);
+  const RgbaImage image = target.read_pixels();
+  for (uint32_t y = 0; y < 64; y += 7)
+    for (uint32_t x = 0; x < 64; x += 7) EXPECT_LE(channel_difference(image.at(x, y), bytes(grey)), 1);
+}
+
+}  // namespace

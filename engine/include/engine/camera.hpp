@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
 #include <limits>
 
 namespace engine {
@@ -13,7 +14,9 @@ struct Bounds {
   glm::vec3 max{std::numeric_limits<float>::lowest()};
 
   bool valid() const { return min.x <= max.x && min.y <= max.y && min.z <= max.z; }
+  /// Non-finite points are ignored, so one bad vertex cannot poison framing.
   void extend(glm::vec3 p) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
     min = glm::min(min, p);
     max = glm::max(max, p);
   }

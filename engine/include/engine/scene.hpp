@@ -15,7 +15,7 @@ class Texture;
 
 struct DrawItem {
   const GpuMesh* mesh = nullptr;  ///< must outlive the frames that draw it
-  glm::mat4 model{1.0f};
+  glm::mat4 model{1.0f};  ///< items with a singular or non-finite matrix are not drawn
   glm::vec4 colour{0.8f, 0.8f, 0.8f, 1.0f};  ///< multiplied with vertex colour and texture (opaque: alpha unused)
   const Texture* texture = nullptr;          ///< optional base-colour texture (vertex uv)
   bool visible = true;
