@@ -10,14 +10,21 @@
 #include <stb/stb_image_write.h>
 
 namespace engine {
+namespace {
+
+// stb's default tries all five row filters at zlib level 8: three times slower than one
+// filter at level 2, for files of about the same size on rendered images.
+void use_fast_png_settings() {
+  stbi_write_png_compression_level = 2;
+  stbi_write_force_png_filter = 1;
+}
+
+}  // namespace
 
 void write_png(const std::filesystem::path& path, const RgbaImage& image) {
   if (image.width == 0 || image.height == 0 || image.pixels.size() != std::size_t(image.width) * image.height * 4)
     throw std::runtime_error("cannot write " + path.string() + ": image is empty or its pixel buffer has the wrong size");
-  // stb's default tries all five row filters at zlib level 8: three times slower than one
-  // filter at level 2, for files of about the same size on rendered images.
-  stbi_write_png_compression_level = 2;
-  stbi_write_force_png_filter = 1;
+  use_fast_png_settings();
   if (!stbi_write_png(path.string().c_str(), int(image.width), int(image.height), 4, image.pixels.data(),
                       int(image.width * 4)))
     throw std::runtime_error("cannot write PNG file " + path.string() + " (folder missing or not writable?)");
@@ -26,6 +33,7 @@ void write_png(const std::filesystem::path& path, const RgbaImage& image) {
 std::vector<uint8_t> encode_png(const RgbaImage& image) {
   if (image.width == 0 || image.height == 0 || image.pixels.size() != std::size_t(image.width) * image.height * 4)
     throw std::runtime_error("cannot encode PNG: image is empty or its pixel buffer has the wrong size");
+  use_fast_png_settings();
   std::vector<uint8_t> out;
   const auto append = [](void* context, void* data, int size) {
     auto* bytes = static_cast<std::vector<uint8_t>*>(context);
