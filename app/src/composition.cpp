@@ -62,12 +62,6 @@ tools::PolygonMesh transformed(const tools::PolygonMesh& mesh, const tools::Tran
   return out;
 }
 
-tools::PolygonMesh Composition::merged_world_mesh() const {
-  tools::PolygonMesh out;
-  for (const Instance& i : state_.instances) out.append(transformed(*asset(i.component).mesh, i.transform));
-  return out;
-}
-
 void check_forest(const CompositionState& state) {
   std::set<InstanceId> ids;
   for (const Instance& i : state.instances) {

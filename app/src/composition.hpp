@@ -79,8 +79,6 @@ class Composition {
   [[nodiscard]] tools::Vec3 world_centroid(InstanceId id) const;
   /// The master–slave pairs, each once: (master, slave).
   [[nodiscard]] std::vector<std::pair<InstanceId, InstanceId>> master_slave_pairs() const;
-  /// All instances merged into one mesh in world space (for export and rendering).
-  [[nodiscard]] tools::PolygonMesh merged_world_mesh() const;
 
   // Used by the commands and by loading; checks the forest stays a forest.
   void replace_state(CompositionState state);

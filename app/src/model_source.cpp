@@ -4,6 +4,7 @@
 #include <map>
 
 #include "composition.hpp"
+#include "composition_geometry.hpp"
 #include "render_bridge.hpp"
 #include "tools/mesh_io.hpp"
 
@@ -16,7 +17,7 @@ std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path) {
   if (is_composition_file(path)) {
     const Composition doc = load_composition(path);
     for (const Instance& i : doc.instances())
-      out.push_back({i.name, transformed(*doc.asset(i.component).mesh, i.transform), {}});
+      out.push_back({i.name, instance_world_mesh(doc, i.id), {}});
     if (out.empty()) throw CompositionError(path.string() + ": the composition has no instances to draw");
   } else {
     tools::ImportedModel model = tools::import_mesh(path);

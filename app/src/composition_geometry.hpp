@@ -1,0 +1,37 @@
+// Geometry of a composition's instances: their meshes with deformations
+// applied, and snapping one instance onto its master.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "composition.hpp"
+#include "tools/bezier_patch.hpp"
+#include "tools/snap_faces.hpp"
+
+namespace app {
+
+/// A Bezier deformation as stored in an instance's "deformations" list:
+/// {"type": "bezier", "seed_face", "region_faces", "corners", "offsets": 16 [x,y,z]
+/// row-major by (i, j), "resolution": [N, M]}. Offsets are in the component's
+/// own frame, so moving or snapping the instance keeps the deformation.
+[[nodiscard]] nlohmann::json deformation_to_json(const tools::BezierDeformation& d);
+/// \throw CompositionError naming what is malformed.
+[[nodiscard]] tools::BezierDeformation deformation_from_json(const nlohmann::json& j);
+
+/// The instance's component mesh with its deformations applied in order (each
+/// names faces of the mesh the previous ones produced), in the component's frame.
+/// \throw tools::DeformationError / CompositionError when a deformation no longer fits the mesh.
+[[nodiscard]] tools::PolygonMesh instance_local_mesh(const Composition& doc, InstanceId id);
+
+/// The same in world space (transform applied).
+[[nodiscard]] tools::PolygonMesh instance_world_mesh(const Composition& doc, InstanceId id);
+
+/// Every instance in world space, merged (for export).
+[[nodiscard]] tools::PolygonMesh composition_world_mesh(const Composition& doc);
+
+/// Snaps `slave` onto `master` along their centroid line (paper 3.3.2).
+/// The result's slave_transform is the slave's new placement.
+[[nodiscard]] tools::SnapResult snap_instances(const Composition& doc, InstanceId master, InstanceId slave,
+                                               const tools::SnapOptions& options = {});
+
+}  // namespace app
