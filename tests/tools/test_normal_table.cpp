@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -75,6 +76,12 @@ TEST(NormalTable, ReferenceTableListsFacesAndTheirVertices) {
     for (Index v : verts) EXPECT_NEAR(glm::dot(box.position(v), n), d, 1e-12);
   }
   EXPECT_EQ(total_faces, box.face_count());
+  const auto entries = table.entries();
+  ASSERT_EQ(entries.size(), table.distinct_count());
+  for (NormalTable::Index e = 0; e < entries.size(); ++e) {
+    EXPECT_EQ(entries[e].normal, table.normal(e));
+    EXPECT_TRUE(std::equal(entries[e].faces.begin(), entries[e].faces.end(), table.faces(e).begin(), table.faces(e).end()));
+  }
   // Top (+z) of a 2x3 split box: 6 quads over 12 vertices.
   const auto top = table.find(Vec3(0, 0, 1));
   ASSERT_NE(top, NormalTable::kNone);

@@ -197,6 +197,16 @@ NormalTable::Index NormalTable::find(const Vec3& n) const {
   return find_unit(n / len);
 }
 
+std::vector<NormalTable::Entry> NormalTable::entries() const {
+  std::vector<Entry> out;
+  out.reserve(distinct_count());
+  for (Index e = 0; e < distinct_count(); ++e) {
+    const auto f = faces(e);
+    out.push_back(Entry{entry_normal_[e], std::vector<Index>(f.begin(), f.end())});
+  }
+  return out;
+}
+
 std::vector<std::vector<NormalTable::Index>> NormalTable::vertex_indices(Index e) const {
   std::vector<std::vector<Index>> rows;
   rows.reserve(faces(e).size());

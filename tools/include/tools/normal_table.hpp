@@ -59,6 +59,14 @@ class NormalTable {
   /// length), the lowest-numbered one when several are; kNone when none is or
   /// n is zero or not finite. O(1) expected: a hash grid over the unit sphere.
   [[nodiscard]] Index find(const Vec3& n) const;
+  /// One distinct normal with its faces, as a value.
+  struct Entry {
+    Vec3 normal;
+    std::vector<Index> faces;
+  };
+  /// Every entry with copies of its faces (built on each call; in loops over
+  /// a large table prefer normal(e) and faces(e), which copy nothing).
+  [[nodiscard]] std::vector<Entry> entries() const;
   /// Vertex indices of face f as they were at construction. \pre f < face_count()
   [[nodiscard]] std::span<const Index> face_vertices(Index f) const {
     return {face_vertices_.data() + face_start_[f], face_start_[f + 1] - face_start_[f]};
