@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -72,14 +73,14 @@ class RegionBuilder {
   [[nodiscard]] bool degenerate(Index f) const { return normals_[f] == Vec3(0.0); }
   [[nodiscard]] bool assigned(Index f) const { return region_of_face_[f] != kNone; }
 
-  PlanarRegion grow(Index seed, Index id) {
-    PlanarRegion region;
-    // Grown in scratch space and copied once: regions are many and small.
-    face_scratch_.clear();
-    collect_faces(seed, id, face_scratch_);
-    std::sort(face_scratch_.begin(), face_scratch_.end());
-    region.faces.assign(face_scratch_.begin(), face_scratch_.end());
+  /// Labels the faces of the region grown from `seed` with `id` and appends them to `faces` (in growth order).
+  void label(Index seed, Index id, std::vector<Index>& faces) { collect_faces(seed, id, faces); }
 
+  /// The region with label `id` whose faces (ascending) are `faces`. Every
+  /// region touching it must be labelled already.
+  PlanarRegion describe(Index seed, Index id, std::span<const Index> faces) {
+    PlanarRegion region;
+    region.faces.assign(faces.begin(), faces.end());
     Vec3 normal_sum(0.0), weighted(0.0);
     for (Index f : region.faces) {
       const FaceMoments m = face_moments(mesh_, f, normals_[f]);
@@ -294,7 +295,6 @@ class RegionBuilder {
   std::vector<HalfEdge> half_edges_;
   std::vector<Index> next_out_;
   std::vector<char> used_;
-  std::vector<Index> face_scratch_;
   std::vector<Index> loop_vertices_;  // loops of the current region, back to back
   std::vector<LoopRange> loops_;
 };
@@ -311,16 +311,41 @@ PlanarRegion grow_planar_region(const PolygonMesh& mesh, const EdgeTopology& top
     throw std::invalid_argument("face " + std::to_string(seed) +
                                 " is degenerate (zero area or non-finite coordinates): it has no normal to grow a "
                                 "planar region from");
-  return builder.grow(seed, 0);
+  std::vector<Index> faces;
+  builder.label(seed, 0, faces);
+  std::sort(faces.begin(), faces.end());
+  return builder.describe(seed, 0, faces);
 }
 
 std::vector<PlanarRegion> find_planar_regions(const PolygonMesh& mesh, const EdgeTopology& topo,
                                               const PlanarRegionOptions& options) {
   RegionBuilder builder(mesh, topo, options);
-  std::vector<PlanarRegion> regions;
+  // First label every face, then describe the regions into a vector of the
+  // right size: growing it region by region would move tens of thousands of
+  // regions around on curved models. Counting the labels in face order also
+  // lists each region's faces ascending without sorting.
+  std::vector<Index> seeds, grown, region_of(mesh.face_count(), kNone);
   for (Index f = 0; f < mesh.face_count(); ++f)
-    if (!builder.assigned(f) && !builder.degenerate(f))
-      regions.push_back(builder.grow(f, static_cast<Index>(regions.size())));
+    if (!builder.assigned(f) && !builder.degenerate(f)) {
+      const Index id = static_cast<Index>(seeds.size());
+      seeds.push_back(f);
+      grown.clear();
+      builder.label(f, id, grown);
+      for (Index g : grown) region_of[g] = id;
+    }
+  std::vector<Index> start(seeds.size() + 1, 0);
+  for (Index r : region_of)
+    if (r != kNone) ++start[r + 1];
+  for (std::size_t r = 0; r < seeds.size(); ++r) start[r + 1] += start[r];
+  std::vector<Index> faces(start.back()), fill(start.begin(), start.end() - 1);
+  for (Index f = 0; f < mesh.face_count(); ++f)
+    if (region_of[f] != kNone) faces[fill[region_of[f]]++] = f;
+
+  std::vector<PlanarRegion> regions;
+  regions.reserve(seeds.size());
+  for (std::size_t r = 0; r < seeds.size(); ++r)
+    regions.push_back(builder.describe(seeds[r], static_cast<Index>(r),
+                                       std::span<const Index>(faces.data() + start[r], start[r + 1] - start[r])));
   return regions;
 }
 
