@@ -9,9 +9,6 @@ target_include_directories(tools PUBLIC include)
 target_link_libraries(tools PUBLIC glm::glm PRIVATE assimp::assimp CGAL::CGAL)
 archcollage_warnings(tools)
 
-# CGAL (header-only) for exact 2D polygon booleans; only tools/src/*.cpp include it.
-find_package(CGAL REQUIRED)
-target_link_libraries(tools PRIVATE CGAL::CGAL)
 if(ARCHCOLLAGE_SANITIZE)
   # CGAL's arrangement iterators static_cast a face to a derived face type it
   # was not created as (CGAL/Arrangement_2/Arrangement_2_iterators.h), which
