@@ -209,11 +209,19 @@ void BM_SnapRealModelOntoBigBox(benchmark::State& state) {
   Transform t = Transform::from_uniform_scale(2.0 / diag);
   t.translation = Vec3(0.0, 0.0, 3.0);
   static const auto slave = tools::make_snap_component(model.mesh, t);
+  double find_us = 0, align_us = 0, fit_us = 0;
   for (auto _ : state) {
     const auto r = tools::snap_faces(p.master, slave);
+    find_us += r.timings.find_faces_us;
+    align_us += r.timings.align_us;
+    fit_us += r.timings.fit_us;
     benchmark::DoNotOptimize(r.slave_transform.translation);
   }
+  const double n = static_cast<double>(state.iterations());
   state.counters["faces"] = static_cast<double>(model.mesh.face_count());
+  state.counters["find_us"] = find_us / n;
+  state.counters["align_us"] = align_us / n;
+  state.counters["fit_us"] = fit_us / n;
 }
 
 }  // namespace

@@ -309,6 +309,13 @@ TEST(SnapFaces, DragSnapsOnlyWhenHeldCloseAndFacing) {
   EXPECT_EQ(near->master_outline[0].size(), 4u);
   ASSERT_EQ(near->slave_outline.size(), 1u);
   for (const Vec3& p : near->slave_outline[0]) EXPECT_NEAR(p.z, 1.0, 1e-9);
+  EXPECT_TRUE(std::isnan(near->snap.fit.master_covered));  // not on every mouse move unless asked
+  SnapOptions with_fit;
+  with_fit.fit_while_dragging = true;
+  const auto scored = tools::snap_while_dragging(master, slave, at(0.2, 0.0), with_fit);
+  ASSERT_TRUE(scored.has_value());
+  EXPECT_NEAR(scored->snap.fit.slave_covered, 1.0, 1e-9);  // fit_inside: the cube face grows to 2 x 2
+  EXPECT_NEAR(scored->snap.fit.master_covered, 1.0, 1e-9);
   EXPECT_FALSE(tools::snap_while_dragging(master, slave, at(0.5, 3.0)).has_value());
   EXPECT_FALSE(tools::snap_while_dragging(master, slave, at(2.0, 0.0)).has_value());
   // Normals: within a 10 degree cone only.

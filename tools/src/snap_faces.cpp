@@ -367,7 +367,9 @@ std::optional<DragSnap> snap_while_dragging(const SnapComponent& master, const S
     return std::nullopt;
 
   DragSnap drag;
-  drag.snap = snap_attachable_faces(faces, tentative_slave_transform, options);
+  SnapOptions drag_options = options;
+  drag_options.compute_fit = options.compute_fit && options.fit_while_dragging;
+  drag.snap = snap_attachable_faces(faces, tentative_slave_transform, drag_options);
   drag.snap.timings.find_faces_us = find_us;
   drag.snap.timings.total_us = elapsed_us(start);
   drag.master_outline = drag.snap.master_face.boundary;

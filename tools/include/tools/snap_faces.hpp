@@ -66,6 +66,9 @@ struct SnapOptions {
   double drag_distance_fraction = 0.25;
   /// ... and the slave normal is within this angle of the reversed master normal.
   double drag_max_normal_angle_radians = 1.0471975511965976;  // 60 degrees
+  /// Also compute the FitScore on every mouse move (the exact booleans can
+  /// take a millisecond on intricate real faces); off, its fields are NaN.
+  bool fit_while_dragging = false;
 };
 
 /// How a face's in-plane direction was found.
