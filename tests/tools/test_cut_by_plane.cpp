@@ -362,6 +362,33 @@ TEST(CutByPlane, OpenChainsAreReportedNotCapped) {
   EXPECT_EQ(r.report.loops_cut, 1u);
 }
 
+TEST(CutByPlane, GapsFromUnweldedVerticesAreBridgedAndCapped) {
+  // A box whose -z face does not share the vertical edge at x = z = 0 with the
+  // -x face: that edge is stored twice, as unwelded files do.
+  PolygonMesh m = testcorpus::box({0, 0, 0}, {1, 1, 1});
+  PolygonMesh unwelded;
+  for (const Vec3& p : m.positions()) unwelded.add_vertex(p);
+  const auto v0 = unwelded.add_vertex(m.position(0)), v2 = unwelded.add_vertex(m.position(2));
+  for (PolygonMesh::Index f = 0; f < m.face_count(); ++f) {
+    std::vector<PolygonMesh::Index> face(m.face(f).begin(), m.face(f).end());
+    if (f == 4)  // -z
+      for (auto& v : face) v = v == 0 ? v0 : v == 2 ? v2 : v;
+    unwelded.add_face(face);
+  }
+  const CutPlane plane = infinite({0, 0.5, 0}, {0, 1, 0});
+  tools::CutOptions no_bridging;
+  no_bridging.gap_tolerance = 0.0;
+  const CutResult open = tools::cut_by_plane(unwelded, plane, no_bridging);
+  EXPECT_EQ(open.report.open_chains.size(), 1u);
+  EXPECT_EQ(open.report.caps_front, 0u);
+  const CutResult bridged = tools::cut_by_plane(unwelded, plane);
+  EXPECT_EQ(bridged.report.gaps_bridged, 1u);
+  EXPECT_TRUE(bridged.report.open_chains.empty());
+  EXPECT_EQ(bridged.report.caps_front, 1u);
+  EXPECT_NEAR(cap_area(bridged.front, bridged.front_is_cap), 1.0, 1e-12);
+  EXPECT_NEAR(tools::mesh_volume(bridged.front) + tools::mesh_volume(bridged.back), 1.0, 1e-12);
+}
+
 TEST(CutByPlane, NonManifoldFinDoesNotStopTheBoxBeingCapped) {
   const PolygonMesh m = testcorpus::box_with_fin({0, 0, 0}, {1, 1, 1}, 0.5);
   const CutResult r = tools::cut_by_plane(m, infinite({0, 0.5, 0}, {0, 1, 0}));

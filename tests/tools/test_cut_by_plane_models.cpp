@@ -109,15 +109,16 @@ TEST_P(CutRealModel, SeveralPlanesGiveValidPartsAndAClearReport) {
     EXPECT_LE(std::abs(sum - v), 1e-9 * area * box.diagonal()) << "volume " << v << " parts " << sum;
     // Closed loops are capped without gaps, unless loops crossed each other.
     if (rep.cap_crossings == 0 && rep.cap_touching_points == 0) {
-      EXPECT_EQ(unmatched_cap_edges(r.front, r.front_is_cap, r.front_source_face), 0u);
-      EXPECT_EQ(unmatched_cap_edges(r.back, r.back_is_cap, r.back_source_face), 0u);
+      // Only the bridges across gaps in unwelded input are cap edges no wall shares.
+      EXPECT_LE(unmatched_cap_edges(r.front, r.front_is_cap, r.front_source_face), rep.gaps_bridged);
+      EXPECT_LE(unmatched_cap_edges(r.back, r.back_is_cap, r.back_source_face), rep.gaps_bridged);
     }
     EXPECT_EQ(r.front.face_count() + r.back.face_count(),
               mesh.face_count() - rep.split_faces + rep.split_pieces + rep.cap_faces_front + rep.cap_faces_back);
     std::cout << "  " << GetParam().filename().string() << " " << name << ": loops cut " << rep.loops_cut
               << ", skipped " << rep.loops_skipped << ", outside " << rep.loops_outside << ", not separating "
               << rep.loops_not_separating << ", capped " << rep.loops_capped << ", caps " << rep.caps_front << "/"
-              << rep.caps_back << ", open chains " << rep.open_chains.size() << ", crossings " << rep.cap_crossings << ", touching " << rep.cap_touching_points
+              << rep.caps_back << ", open chains " << rep.open_chains.size() << ", gaps bridged " << rep.gaps_bridged << ", crossings " << rep.cap_crossings << ", touching " << rep.cap_touching_points
               << ", boundary edges " << rep.boundary_edges_before << " -> " << rep.front_boundary_edges_after << " + "
               << rep.back_boundary_edges_after << ", " << rep.total_ms << " ms\n";
   }

@@ -186,6 +186,7 @@ class Cutter {
   const CutOptions& options_;
   Frame frame_;
   Index vertex_count_ = 0;
+  double diagonal_ = 0.0;  // of the input's bounding box
   Index total_ids_ = 0;  // original vertices + cut vertices (after splitting)
   CutReport report_;
 
@@ -223,7 +224,10 @@ void Cutter::classify_vertices() {
   const Aabb box = mesh_.bounding_box();
   if (!(options_.plane_tolerance >= 0.0) || !std::isfinite(options_.plane_tolerance))
     throw std::invalid_argument("cut plane tolerance must be finite and non-negative");
-  const double eps = options_.plane_tolerance * box.diagonal();
+  diagonal_ = box.diagonal();
+  if (!(options_.gap_tolerance >= 0.0) || !std::isfinite(options_.gap_tolerance))
+    throw std::invalid_argument("cut gap tolerance must be finite and non-negative");
+  const double eps = options_.plane_tolerance * diagonal_;
   sign_.resize(vertex_count_);
   const Vec3 n = frame_.n, o = frame_.origin;
   for (Index v = 0; v < vertex_count_; ++v) {
@@ -552,17 +556,56 @@ void Cutter::make_caps() {
     oc.gap = glm::length(oc.points.back() - oc.points.front());
     report_.open_chains.push_back(std::move(oc));
   };
+  // Unwelded input leaves chains that end where another starts (or where
+  // they began): join ends closer than the gap tolerance, bridging the gap
+  // with a cap edge, and cap the loops that closes. Quadratic in the number
+  // of open chains, so skipped when there are very many.
+  auto bridge_gaps = [&](auto& chains, auto& close_loop) {
+    const double tol = options_.gap_tolerance * diagonal_;
+    if (!(tol > 0.0) || chains.size() > 4096) return;
+    for (std::size_t i = 0; i < chains.size(); ++i) {
+      auto& c = chains[i].vertices;
+      while (!c.empty()) {
+        const Vec3 end = position_of(c.back());
+        if (c.size() >= 3 && glm::length(position_of(c.front()) - end) <= tol) {
+          ++report_.gaps_bridged;
+          close_loop(c.data(), c.size(), chains[i].material);
+          c.clear();
+          break;
+        }
+        std::size_t best = chains.size();
+        double best_d = tol;
+        for (std::size_t j = 0; j < chains.size(); ++j) {
+          if (j == i || chains[j].vertices.empty()) continue;
+          const double d = glm::length(position_of(chains[j].vertices.front()) - end);
+          if (d <= best_d) best = j, best_d = d;
+        }
+        if (best == chains.size()) break;
+        ++report_.gaps_bridged;
+        auto& next = chains[best].vertices;
+        c.insert(c.end(), next.begin() + (next.front() == c.back() ? 1 : 0), next.end());
+        next.clear();
+      }
+    }
+  };
   // Walks unused edges from `from` until stuck. Whenever the walk comes back
   // to a vertex it passed, the part in between is a closed loop and is cut
   // out, so loops touching at a vertex (or a fin on a loop) stay separate.
   std::vector<Index> chain;
   std::unordered_map<Index, std::size_t> position_in_chain;
+  struct Open {
+    std::vector<Index> vertices;
+    std::array<Index, 2> material;
+  };
+  std::vector<Open> open;
   auto walk = [&](Index from) {
     chain.assign(1, from);
     position_in_chain.clear();
     position_in_chain[from] = 0;
+    std::array<Index, 2> first_material{kNone, kNone};
     for (std::uint32_t e = next_edge(from); e != ~0u; e = next_edge(chain.back())) {
       used[e] = 1;
+      if (first_material[0] == kNone && first_material[1] == kNone) first_material = edge_material[e];
       const Index to = edges[e].second;
       auto [it, fresh] = position_in_chain.try_emplace(to, chain.size());
       if (fresh) {
@@ -574,7 +617,7 @@ void Cutter::make_caps() {
       for (std::size_t k = i + 1; k < chain.size(); ++k) position_in_chain.erase(chain[k]);
       chain.resize(i + 1);
     }
-    if (chain.size() > 1) report_open(chain);
+    if (chain.size() > 1) open.push_back({chain, first_material});
   };
   // Open chains start where more cap edges leave a vertex than arrive; start
   // there first, so what is left is balanced and falls into closed loops.
@@ -586,6 +629,9 @@ void Cutter::make_caps() {
   }
   for (std::uint32_t e = 0; e < edges.size(); ++e)
     if (!used[e]) walk(edges[e].first);
+  bridge_gaps(open, add_loop);
+  for (const Open& o : open)
+    if (!o.vertices.empty()) report_open(o.vertices);
   report_.loops_capped += loops.size();
   if (loops.empty()) return;
 

@@ -37,6 +37,11 @@ struct CutOptions {
   /// diagonal count as lying on it and are moved onto it (so no sliver faces
   /// thinner than this are made, and coplanar faces are recognised).
   double plane_tolerance = 1e-10;
+  /// Open chains whose ends lie closer than this fraction of the bounding-box
+  /// diagonal (to each other or to their own start) are joined, and the loops
+  /// that closes are capped (the bridge is a cap edge no wall shares: a gap
+  /// of at most this width stays). 0 disables joining.
+  double gap_tolerance = 1e-6;
   /// Which input faces are caps from an earlier cut (size face_count(), or
   /// null). Carried into CutResult::front_is_cap/back_is_cap, so caps stay
   /// caps when a piece is cut again.
@@ -65,6 +70,7 @@ struct CutReport {
   std::size_t caps_front = 0, caps_back = 0;            ///< cap regions (polygons, with holes where nested)
   std::size_t cap_faces_front = 0, cap_faces_back = 0;  ///< faces those caps are stored as
   std::vector<OpenChain> open_chains;                   ///< cut but could not be capped
+  std::size_t gaps_bridged = 0;  ///< chain ends joined across a gap (CutOptions::gap_tolerance)
   std::size_t cap_crossings = 0;  ///< points where cap loops cross each other (self-intersecting input)
   /// Loop points that coincide with another loop's point or lie on its edge
   /// (unwelded or self-touching input). Caps there may not share the walls'
