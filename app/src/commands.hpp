@@ -43,6 +43,12 @@ const CommandSpec& library_relabel_spec();
 int run_library_relabel(const ParsedArgs& args);
 const CommandSpec& library_build_builtin_spec();
 int run_library_build_builtin(const ParsedArgs& args);
+const CommandSpec& snap_spec();
+int run_snap(const ParsedArgs& args);
+const CommandSpec& compose_spec();
+int run_compose(const ParsedArgs& args);
+const CommandSpec& deform_spec();
+int run_deform(const ParsedArgs& args);
 const CommandSpec& cut_spec();
 int run_cut(const ParsedArgs& args);
 

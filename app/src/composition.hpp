@@ -99,6 +99,11 @@ void check_forest(const CompositionState& state);
 
 inline constexpr int kCompositionFormatVersion = 1;
 
+/// True for composition files (by extension: .archcollage).
+[[nodiscard]] inline bool is_composition_file(const std::filesystem::path& path) {
+  return path.extension() == ".archcollage";
+}
+
 /// The document as JSON (format "archcollage-composition", documented in README).
 [[nodiscard]] nlohmann::json composition_to_json(const Composition& doc);
 /// \throw CompositionError with what is wrong (missing key, bad value, unknown version, damaged mesh).

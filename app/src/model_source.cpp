@@ -10,8 +10,6 @@
 
 namespace app {
 
-bool is_composition_file(const std::filesystem::path& path) { return path.extension() == ".archcollage"; }
-
 std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path) {
   std::vector<LoadedDrawable> out;
   if (is_composition_file(path)) {

@@ -19,9 +19,6 @@ struct LoadedDrawable {
   std::vector<tools::EmbeddedTexture> textures;  ///< what materials' "*N" texture paths name
 };
 
-/// True for files saved by archcollage compose (by extension: .archcollage).
-[[nodiscard]] bool is_composition_file(const std::filesystem::path& path);
-
 /// Loads a model as one drawable, or a composition as one drawable per instance.
 /// \throw the importer's or the composition loader's error naming the file.
 [[nodiscard]] std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path);

@@ -1,0 +1,32 @@
+// Where a command's component comes from: a model file, or a library
+// component written "lib:ID". Shared by snap, compose and deform.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "component_library.hpp"
+#include "tools/polygon_mesh.hpp"
+#include "tools/transform.hpp"
+
+namespace app {
+
+struct SourcedComponent {
+  std::string name;
+  std::string label = "central";
+  std::optional<std::int64_t> library_id;
+  tools::PolygonMesh mesh;
+};
+
+/// "lib:ID" reads from the library at `library_path` (default: per-user); anything else is a model file.
+[[nodiscard]] SourcedComponent load_component(const std::string& reference,
+                                              const std::optional<std::string>& library_path);
+
+/// A transform as JSON: {"translation": [x,y,z], "rotation": [w,x,y,z], "scale": s or [sx,sy,sz]},
+/// every key optional. \throw UsageError naming what is wrong.
+[[nodiscard]] tools::Transform transform_from_json(const nlohmann::json& j, const std::string& where);
+[[nodiscard]] nlohmann::json transform_to_json(const tools::Transform& t);
+
+}  // namespace app
