@@ -11,6 +11,7 @@
 #include "composition.hpp"
 #include "composition_geometry.hpp"
 #include "face_at_point.hpp"
+#include "paints.hpp"
 #include "tools/atomic_file.hpp"
 #include "tools/mesh_io.hpp"
 #include "undo_stack.hpp"
@@ -110,6 +111,11 @@ class Composer {
       t.scale *= s;
       undo_.apply(set_transform(id, t));
     } else if (verb == "paint") {
+      if (!paint_colour(arg(2))) {
+        std::string names;
+        for (const Paint& p : paints()) names += (names.empty() ? "" : ", ") + p.name;
+        throw UsageError(where + ": unknown paint '" + arg(2) + "' (paints: " + names + ")");
+      }
       undo_.apply(set_texture(instance(1), arg(2)));
     } else if (verb == "deform") {
       // deform N x,y,z h [resolution]: lift the face at world point x,y,z by h along its normal.

@@ -5,6 +5,7 @@
 
 #include "composition.hpp"
 #include "composition_geometry.hpp"
+#include "paints.hpp"
 #include "render_bridge.hpp"
 #include "tools/mesh_io.hpp"
 
@@ -15,7 +16,7 @@ std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path) {
   if (is_composition_file(path)) {
     const Composition doc = load_composition(path);
     for (const Instance& i : doc.instances())
-      out.push_back({i.name, instance_world_mesh(doc, i.id), {}});
+      out.push_back({i.name, instance_world_mesh(doc, i.id), {}, paint_colour(i.texture)});
     if (out.empty()) throw CompositionError(path.string() + ": the composition has no instances to draw");
   } else {
     tools::ImportedModel model = tools::import_mesh(path);
@@ -49,10 +50,10 @@ DrawableScene make_scene(const engine::Context& context, const std::vector<Loade
   for (const LoadedDrawable& d : drawables) {
     box.extend(d.mesh.bounding_box());
     std::map<std::string, const engine::Texture*> loaded;
-    for (MaterialBatch& batch : to_material_batches(d.mesh)) {
+    for (MaterialBatch& batch : to_material_batches(d.mesh, d.paint)) {
       engine::DrawItem item;
       const std::string& texture_path = d.mesh.materials()[batch.material].texture_path;
-      if (!texture_path.empty() && d.mesh.has_uvs()) {
+      if (!d.paint && !texture_path.empty() && d.mesh.has_uvs()) {
         auto it = loaded.find(texture_path);
         if (it == loaded.end()) {
           const engine::Texture* texture = nullptr;

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct LoadedDrawable {
   std::string name;
   tools::PolygonMesh mesh;                      ///< in world space
   std::vector<tools::EmbeddedTexture> textures;  ///< what materials' "*N" texture paths name
+  std::optional<glm::vec4> paint;                ///< texture-mode paint: replaces the materials
 };
 
 /// Loads a model as one drawable, or a composition as one drawable per instance.
