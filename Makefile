@@ -2,11 +2,12 @@
 #   make run   - build and launch the app
 #   make test  - build and run every test (what CI runs)
 #   make bench - build and run the benchmarks
+#   make bench-peers - the cut benchmark beside CGAL clip and Blender bisect + fill
 JOBS ?= $(shell nproc)
 BUILD := build/default
 SANITIZE_BUILD := build/sanitize
 
-.PHONY: deps build run test test-sanitize bench clean
+.PHONY: deps build run test test-sanitize bench bench-peers clean
 
 deps:
 	@scripts/install-deps.sh
@@ -28,6 +29,9 @@ test-sanitize: deps
 
 bench: build
 	$(BUILD)/tests/archcollage_bench $(ARGS)
+
+bench-peers: build
+	scripts/bench-cut-peers.sh $(BUILD)
 
 clean:
 	rm -rf build

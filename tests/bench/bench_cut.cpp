@@ -9,7 +9,10 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
 #include <memory>
 #include <set>
 #include <string>
@@ -180,8 +183,25 @@ std::vector<std::unique_ptr<Case>> make_cases() {
   return cases;
 }
 
+// With ARCHCOLLAGE_BENCH_EXPORT=DIR the inputs are also written there (OBJ and
+// the plane as JSON), so that scripts/bench-cut-peers.sh can time Blender's
+// bisect + fill on exactly the same meshes and planes.
+void export_cases(const std::vector<std::unique_ptr<Case>>& cases) {
+  const char* dir = std::getenv("ARCHCOLLAGE_BENCH_EXPORT");
+  if (!dir || !*dir) return;
+  std::filesystem::create_directories(dir);
+  for (const auto& c : cases) {
+    const std::filesystem::path base = std::filesystem::path(dir) / c->name;
+    tools::export_mesh(c->mesh, base.string() + ".obj");
+    std::ofstream(base.string() + ".plane.json") << std::setprecision(17)
+        << "{\"point\": [" << c->plane.point.x << ", " << c->plane.point.y << ", " << c->plane.point.z
+        << "], \"normal\": [" << c->plane.normal.x << ", " << c->plane.normal.y << ", " << c->plane.normal.z << "]}\n";
+  }
+}
+
 const bool registered = [] {
   static const auto cases = make_cases();
+  export_cases(cases);
   for (const auto& c : cases) {
     const Case* p = c.get();
     benchmark::RegisterBenchmark(("Cut/floor/" + c->name).c_str(), bm_floor, p)->Unit(benchmark::kMillisecond);
