@@ -46,12 +46,23 @@ int run_cut(const ParsedArgs& args) {
   const auto model = tools::import_mesh(args.positionals()[0]);
   const tools::CutResult result = tools::cut_by_plane(model.mesh, plane);
   const tools::CutReport& r = result.report;
+  auto empty_part = [&](const char* side) {
+    std::string why = std::string("the ") + side + " part is empty: ";
+    if (r.loops_skipped > 0)
+      why += std::to_string(r.loops_skipped) + " cut loops cross the rectangle's border and were left uncut "
+             "(make --extent larger)";
+    else if (r.loops_outside > 0)
+      why += "the cut loops lie outside the rectangle (move or enlarge it)";
+    else
+      why += "the plane misses the model";
+    return std::runtime_error(why);
+  };
   if (front_path) {
-    if (result.front.face_count() == 0) throw std::runtime_error("the front part is empty: the plane misses the model");
+    if (result.front.face_count() == 0) throw empty_part("front");
     tools::export_mesh(result.front, *front_path);
   }
   if (back_path) {
-    if (result.back.face_count() == 0) throw std::runtime_error("the back part is empty: the plane misses the model");
+    if (result.back.face_count() == 0) throw empty_part("back");
     tools::export_mesh(result.back, *back_path);
   }
 
