@@ -1,6 +1,7 @@
 #include "library_ingest.hpp"
 
 #include <chrono>
+#include <map>
 #include <numbers>
 
 #include "cut_spec.hpp"
@@ -56,20 +57,30 @@ NewSourceModel ingest(const IngestInput& input, const ThumbnailRenderer& thumbna
   model.attribution = input.attribution;
   model.mesh = input.mesh;
   const tools::Vec3 centre = input.mesh.bounding_box().center();
-  std::size_t index = 0;
+  // Labels first, so names can number only the labels that repeat.
+  std::vector<std::string> labels;
+  std::map<std::string, int> label_count;
   for (const tools::SegmentPiece& piece : segments.pieces) {
     std::vector<tools::LabelCut> label_cuts;
+    for (const auto& [cut, side] : piece.sides)
+      label_cuts.push_back({input.cuts[cut].point, input.cuts[cut].normal, side == tools::CutSide::front});
+    labels.emplace_back(tools::to_string(tools::suggest_component_label(label_cuts, centre)));
+    ++label_count[labels.back()];
+  }
+  std::map<std::string, int> label_seen;
+  std::size_t index = 0;
+  for (const tools::SegmentPiece& piece : segments.pieces) {
+    const std::string& label = labels[index++];
     nlohmann::json made_by = nlohmann::json::array();
     for (const auto& [cut, side] : piece.sides) {
-      const tools::CutPlane& plane = input.cuts[cut];
-      label_cuts.push_back({plane.point, plane.normal, side == tools::CutSide::front});
-      nlohmann::json j = cut_to_json(plane);
+      nlohmann::json j = cut_to_json(input.cuts[cut]);
       j["side"] = side == tools::CutSide::front ? "front" : "back";
       made_by.push_back(j);
     }
-    const std::string label(tools::to_string(tools::suggest_component_label(label_cuts, centre)));
     NewComponent c;
-    c.name = input.name + " " + label + " " + std::to_string(++index);
+    c.name = input.name;
+    c.name.append(" ").append(label);
+    if (label_count[label] > 1) c.name.append(" ").append(std::to_string(++label_seen[label]));
     c.label = label;
     c.suggested_label = label;
     const auto box = piece.mesh.bounding_box();
