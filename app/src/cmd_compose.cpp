@@ -60,14 +60,24 @@ class Composer {
     };
     if (verb == "add") {
       const SourcedComponent c = load_component(arg(1), library_);
-      tools::Transform t;
+      // Parts keep the coordinates of the model they were cut from, which say
+      // nothing about where they go here. So a part is placed by the centre of
+      // its bottom: at x,y,z when given, else on top of the active master.
+      const tools::Aabb local = c.mesh.bounding_box();
+      const tools::Vec3 bottom_centre(local.center().x, local.min.y, local.center().z);
+      tools::Vec3 target(0.0);
       if (action.size() >= 4 && action[2] == "at") {
         const auto v = parse_numbers("at", action[3], 3);
-        t.translation = {v[0], v[1], v[2]};
+        target = {v[0], v[1], v[2]};
+      } else if (action.size() >= 3) {
+        throw UsageError(where + ": expected 'add REF' or 'add REF at x,y,z'");
+      } else if (doc_.state().active_master) {
+        const tools::Aabb below = instance_world_mesh(doc_, *doc_.state().active_master).bounding_box();
+        target = {below.center().x, below.max.y, below.center().z};
       }
       const std::string hash =
           doc_.add_asset({"", c.name, c.label, c.library_id, std::make_shared<const tools::PolygonMesh>(c.mesh)});
-      undo_.apply(add_instance(hash, c.name, t));
+      undo_.apply(add_instance(hash, c.name, tools::Transform::from_translation(target - bottom_centre)));
       say("added instance " + std::to_string(doc_.instances().back().id) + " (" + c.name + ")");
     } else if (verb == "make-master") {
       undo_.apply(make_master(instance(1)));
@@ -104,11 +114,15 @@ class Composer {
       t.translation = c + q * (t.translation - c);
       undo_.apply(set_transform(id, t));
     } else if (verb == "scale") {
+      // Scale about the centre of the instance's bottom, so it stays standing where it is.
       const InstanceId id = instance(1);
       const double s = parse_number("scale", arg(2));
       if (!(s > 0)) throw UsageError(where + ": the scale must be positive");
+      const tools::Aabb box = instance_world_mesh(doc_, id).bounding_box();
+      const tools::Vec3 anchor(box.center().x, box.min.y, box.center().z);
       tools::Transform t = doc_.instance(id).transform;
       t.scale *= s;
+      t.translation = anchor + s * (t.translation - anchor);
       undo_.apply(set_transform(id, t));
     } else if (verb == "paint") {
       if (!paint_colour(arg(2))) {
@@ -174,14 +188,15 @@ const CommandSpec& compose_spec() {
       "build a composition from library components in a script",
       "Runs actions in order, each as an undoable edit, and saves the composition.\n"
       "Actions (instances are numbered 1, 2, ... in load order):\n"
-      "  add REF [at x,y,z]      load a component (lib:ID or a model file); it becomes a slave\n"
-      "                          of the current master, then the master itself\n"
+      "  add REF [at x,y,z]      load a component (lib:ID or a model file) with the centre of\n"
+      "                          its bottom at x,y,z (default: on top of the current master);\n"
+      "                          it becomes a slave of the current master, then the master\n"
       "  make-master N           the next add attaches to instance N\n"
       "  snap N [no-resize]      snap instance N onto its master\n"
       "  swap N                  swap instance N with its master\n"
       "  move N x,y,z            place instance N at x,y,z\n"
       "  turn N ax,ay,az,deg     turn instance N about its centroid\n"
-      "  scale N s               scale instance N\n"
+      "  scale N s               scale instance N about the centre of its bottom\n"
       "  paint N NAME            texture-mode paint for instance N\n"
       "  deform N x,y,z h [res]  lift the face at world point x,y,z by h (Bezier patch)\n"
       "  remove N | undo | redo\n"

@@ -113,9 +113,9 @@ TEST(CliCompose, BuildsSnapsDeformsAndRendersFromTheBuiltinLibrary) {
     std::ofstream script(dir / "tower.script");
     script << "# base, shaft, roof\n"
            << "add lib:" << bottom << "\n"
-           << "add lib:" << central << " at 0,20,0\n"
+           << "add lib:" << central << "\n"
            << "snap 2\n"
-           << "add lib:" << top << " at 0,60,0\n"
+           << "add lib:" << top << "\n"
            << "snap 3\n"
            << "paint 1 brick\n";
   }
@@ -138,15 +138,17 @@ TEST(CliCompose, BuildsSnapsDeformsAndRendersFromTheBuiltinLibrary) {
   // Deform a wall of a box instance that was scaled by 2: the lift h is in world
   // units, so the wall's centre moves out by 9/16 h whatever the instance's scale.
   const auto cube = write_box_obj(dir / "cube.obj", 2, 2, 2);
-  r = run("compose --from " + quote(out) + " add " + quote(cube) + " at 30,0,0 scale 4 2 deform 4 32,2,4 1.6 undo redo --out " +
+  r = run("compose --from " + quote(out) + " add " + quote(cube) + " at 30,0,0 scale 4 2 deform 4 30,2,2 1.6 undo redo --out " +
               quote(dir / "bent.archcollage"),
           dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   doc = app::load_composition(dir / "bent.archcollage");
   ASSERT_EQ(doc.instance(4).deformations.size(), 1u);
   const auto bent = app::instance_world_mesh(doc, 4);
-  EXPECT_NEAR(bent.bounding_box().max.z, 4.0 + 1.6 * 9.0 / 16.0, 1e-9) << "the wall's centre bulges 9/16 h";
-  EXPECT_NEAR(bent.bounding_box().max.x, 34.0, 1e-9) << "the neighbouring walls stay put";
+  // The 2-unit cube stands with its bottom centre at (30,0,0), scaled 2 about that point.
+  EXPECT_NEAR(bent.bounding_box().min.y, 0.0, 1e-9);
+  EXPECT_NEAR(bent.bounding_box().max.z, 2.0 + 1.6 * 9.0 / 16.0, 1e-9) << "the wall's centre bulges 9/16 h";
+  EXPECT_NEAR(bent.bounding_box().max.x, 32.0, 1e-9) << "the neighbouring walls stay put";
   EXPECT_EQ(tools::build_edge_topology(bent).boundary_edge_count(), 0u) << "still watertight";
 
   // Export the whole composition as one model.
@@ -154,7 +156,7 @@ TEST(CliCompose, BuildsSnapsDeformsAndRendersFromTheBuiltinLibrary) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto exported = tools::import_mesh(dir / "tower.glb").mesh;
   EXPECT_NEAR(exported.bounding_box().max.y, box3.max.y, 1e-3);
-  EXPECT_NEAR(exported.bounding_box().max.x, 34.0, 1e-3);
+  EXPECT_NEAR(exported.bounding_box().max.x, 32.0, 1e-3);
 
   r = run("render " + quote(dir / "bent.archcollage") + " --out " + quote(dir / "bent.png") + " --size 240x320", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
