@@ -6,21 +6,14 @@
 
 #include <glm/geometric.hpp>
 
+#include "tools/polygon2d.hpp"
+
 namespace content {
 
 namespace {
 
 using Index = PolygonMesh::Index;
-
-double signed_area(const std::vector<Vec2>& p) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec2& u = p[i];
-    const Vec2& v = p[(i + 1) % p.size()];
-    a += u.x * v.y - v.x * u.y;
-  }
-  return 0.5 * a;
-}
+using tools::signed_area;
 
 /// The outline in the orientation that puts its normal along -axis when used
 /// as the bottom cap, whatever order the caller gave.

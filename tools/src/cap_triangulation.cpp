@@ -9,6 +9,8 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include "tools/polygon2d.hpp"
+
 namespace tools::detail {
 namespace {
 
@@ -71,16 +73,6 @@ void mark_nesting(Cdt& cdt) {
 }
 
 bool inside(const Cdt& cdt, Cdt::Face_handle f) { return !cdt.is_infinite(f) && f->info().nesting % 2 == 1; }
-
-double signed_area(const std::vector<Vec2>& p) {  // positive when counter-clockwise
-  double a = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec2& u = p[i];
-    const Vec2& v = p[(i + 1) % p.size()];
-    a += u.x * v.y - v.x * u.y;
-  }
-  return 0.5 * a;
-}
 
 bool has_repeated_vertex(std::vector<Index> v) {
   std::sort(v.begin(), v.end());

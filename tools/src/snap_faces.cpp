@@ -11,6 +11,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "tools/polygon2d.hpp"
+
 #include "polygon_overlap.hpp"
 
 namespace tools {
@@ -53,16 +55,6 @@ std::vector<Edge2> boundary_edges(const Loops2& loops) {
     }
   }
   return edges;
-}
-
-double signed_area(const std::vector<Vec2>& loop) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const Vec2& p = loop[i];
-    const Vec2& q = loop[(i + 1) % loop.size()];
-    a += p.x * q.y - q.x * p.y;
-  }
-  return 0.5 * a;
 }
 
 // Central second moments of the area (Green's theorem over the loops, the
