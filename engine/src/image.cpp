@@ -141,4 +141,22 @@ Texture::~Texture() {
   if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
 }
 
+PassAttachments make_pass_attachments(const Context& context, VkExtent2D extent, VkFormat colour_format,
+                                      VkSampleCountFlagBits samples) {
+  PassAttachments a;
+  if (samples != VK_SAMPLE_COUNT_1_BIT)
+    a.multisample = GpuImage(context, {.extent = extent,
+                                       .format = colour_format,
+                                       .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                                       .samples = samples,
+                                       .transient = true});
+  a.depth = GpuImage(context, {.extent = extent,
+                               .format = context.depth_format(),
+                               .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                               .samples = samples,
+                               .aspect = VK_IMAGE_ASPECT_DEPTH_BIT,
+                               .transient = true});
+  return a;
+}
+
 }  // namespace engine

@@ -31,18 +31,7 @@ OffscreenTarget::OffscreenTarget(const Context& context, const OffscreenTargetCr
                                .format = offscreen_format,
                                .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
   const VkSampleCountFlagBits samples = renderer_.samples();
-  if (samples != VK_SAMPLE_COUNT_1_BIT)
-    multisample_ = GpuImage(context, {.extent = extent_,
-                                      .format = offscreen_format,
-                                      .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                                      .samples = samples,
-                                      .transient = true});
-  depth_ = GpuImage(context, {.extent = extent_,
-                              .format = context.depth_format(),
-                              .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                              .samples = samples,
-                              .aspect = VK_IMAGE_ASPECT_DEPTH_BIT,
-                              .transient = true});
+  attachments_ = make_pass_attachments(context, extent_, offscreen_format, samples);
   readback_ = Buffer(context, {.size = VkDeviceSize(extent_.width) * extent_.height * 4,
                                .usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                .host_visible = true});
@@ -84,16 +73,16 @@ bool OffscreenTarget::render(const Scene& scene, const Camera& camera) {
                                   .dst_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT};
   ImageTransition final_colour = to_colour;
   final_colour.image = colour_.handle();
-  ImageTransition depth{.image = depth_.handle(),
+  ImageTransition depth{.image = attachments_.depth.handle(),
                         .aspect = VK_IMAGE_ASPECT_DEPTH_BIT,
                         .new_layout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                         .src_stage = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                         .src_access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                         .dst_stage = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                         .dst_access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
-  if (multisample_) {
+  if (attachments_.multisample) {
     ImageTransition ms = to_colour;
-    ms.image = multisample_.handle();
+    ms.image = attachments_.multisample.handle();
     transition_images(cmd_, {final_colour, ms, depth});
   } else {
     transition_images(cmd_, {final_colour, depth});
@@ -101,9 +90,9 @@ bool OffscreenTarget::render(const Scene& scene, const Camera& camera) {
 
   FrameAttachments attachments;
   attachments.extent = extent_;
-  attachments.colour = multisample_ ? multisample_.view() : colour_.view();
-  attachments.resolve = multisample_ ? colour_.view() : VK_NULL_HANDLE;
-  attachments.depth = depth_.view();
+  attachments.colour = attachments_.multisample ? attachments_.multisample.view() : colour_.view();
+  attachments.resolve = attachments_.multisample ? colour_.view() : VK_NULL_HANDLE;
+  attachments.depth = attachments_.depth.view();
   renderer_.record(cmd_, 0, attachments, scene, camera);
 
   transition_images(cmd_, {{.image = colour_.handle(),

@@ -73,8 +73,7 @@ void Window::destroy() {
     if (f.pool) vkDestroyCommandPool(device, f.pool, nullptr);
     f = Frame{};
   }
-  multisample_ = GpuImage();
-  depth_ = GpuImage();
+  attachments_ = {};
   renderer_.reset();
   swapchain_.reset();
   if (surface_) vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);
@@ -132,19 +131,7 @@ void Window::recreate_swapchain() {
 void Window::create_attachments() {
   const VkExtent2D e = swapchain_->extent();
   const VkSampleCountFlagBits samples = renderer_->samples();
-  multisample_ = GpuImage();
-  if (samples != VK_SAMPLE_COUNT_1_BIT)
-    multisample_ = GpuImage(context_, {.extent = e,
-                                       .format = swapchain_->format(),
-                                       .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                                       .samples = samples,
-                                       .transient = true});
-  depth_ = GpuImage(context_, {.extent = e,
-                               .format = context_.depth_format(),
-                               .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                               .samples = samples,
-                               .aspect = VK_IMAGE_ASPECT_DEPTH_BIT,
-                               .transient = true});
+  attachments_ = make_pass_attachments(context_, e, swapchain_->format(), samples);
 }
 
 bool Window::render(const Scene& scene, const Camera& camera) {
@@ -187,24 +174,24 @@ bool Window::render(const Scene& scene, const Camera& camera) {
   // The multisample and depth images are shared by both frames in flight: wait for the
   // previous frame's writes before discarding them.
   ImageTransition ms_to_colour = swap_to_colour;
-  ms_to_colour.image = multisample_ ? multisample_.handle() : VK_NULL_HANDLE;
+  ms_to_colour.image = attachments_.multisample ? attachments_.multisample.handle() : VK_NULL_HANDLE;
   ms_to_colour.src_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
   const ImageTransition depth_to_attachment{
-      .image = depth_.handle(),
+      .image = attachments_.depth.handle(),
       .aspect = VK_IMAGE_ASPECT_DEPTH_BIT,
       .new_layout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
       .src_stage = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
       .src_access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
       .dst_stage = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
       .dst_access = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
-  if (multisample_) transition_images(cmd, {swap_to_colour, ms_to_colour, depth_to_attachment});
+  if (attachments_.multisample) transition_images(cmd, {swap_to_colour, ms_to_colour, depth_to_attachment});
   else transition_images(cmd, {swap_to_colour, depth_to_attachment});
 
   FrameAttachments attachments;
   attachments.extent = swapchain_->extent();
-  attachments.colour = multisample_ ? multisample_.view() : swapchain_->views()[image_index];
-  attachments.resolve = multisample_ ? swapchain_->views()[image_index] : VK_NULL_HANDLE;
-  attachments.depth = depth_.view();
+  attachments.colour = attachments_.multisample ? attachments_.multisample.view() : swapchain_->views()[image_index];
+  attachments.resolve = attachments_.multisample ? swapchain_->views()[image_index] : VK_NULL_HANDLE;
+  attachments.depth = attachments_.depth.view();
   renderer_->record(cmd, frame_index_, attachments, scene, camera);
 
   if (overlay) {

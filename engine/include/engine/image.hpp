@@ -83,4 +83,14 @@ class Texture {
   VkSampler sampler_ = VK_NULL_HANDLE;
 };
 
+/// What a scene pass draws into besides its final colour image: a transient
+/// multisampled colour image (empty without MSAA, resolved into the final one)
+/// and the depth buffer, both at `samples`. Offscreen and window targets share it.
+struct PassAttachments {
+  GpuImage multisample;
+  GpuImage depth;
+};
+PassAttachments make_pass_attachments(const Context& context, VkExtent2D extent, VkFormat colour_format,
+                                      VkSampleCountFlagBits samples);
+
 }  // namespace engine

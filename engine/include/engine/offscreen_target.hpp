@@ -47,8 +47,7 @@ class OffscreenTarget final : public RenderTarget {
   VkExtent2D extent_;
   Renderer renderer_;
   GpuImage colour_;       // final single-sample image, read back
-  GpuImage multisample_;  // only with MSAA
-  GpuImage depth_;
+  PassAttachments attachments_;
   Buffer readback_;
   VkCommandPool pool_ = VK_NULL_HANDLE;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;

@@ -123,8 +123,7 @@ class Window final : public RenderTarget {
   VkSurfaceKHR surface_ = VK_NULL_HANDLE;
   std::unique_ptr<Swapchain> swapchain_;
   std::unique_ptr<Renderer> renderer_;
-  GpuImage multisample_;
-  GpuImage depth_;
+  PassAttachments attachments_;
   Frame frames_[frames_in_flight];
   std::vector<VkSemaphore> render_finished_;  // one per swapchain image
   uint32_t frame_index_ = 0;
