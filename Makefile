@@ -28,9 +28,11 @@ test-sanitize: deps
 	@scripts/run-tests.sh $(SANITIZE_BUILD) -L unit
 
 bench: build
+	@cmake --build --preset default -j $(JOBS) --target archcollage_bench
 	$(BUILD)/tests/archcollage_bench $(ARGS)
 
 bench-peers: build
+	@cmake --build --preset default -j $(JOBS) --target archcollage_bench
 	scripts/bench-cut-peers.sh $(BUILD)
 
 clean:

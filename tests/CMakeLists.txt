@@ -59,7 +59,8 @@ if(ARCHCOLLAGE_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   if(BENCH_SOURCES)
-    add_executable(archcollage_bench ${BENCH_SOURCES} support/test_support.cpp tools/mesh_corpus.cpp)
+    # Not part of "all": CI builds and runs the tests only; make bench builds this.
+    add_executable(archcollage_bench EXCLUDE_FROM_ALL ${BENCH_SOURCES} support/test_support.cpp tools/mesh_corpus.cpp)
     target_include_directories(archcollage_bench PRIVATE support tools)
     target_compile_definitions(archcollage_bench PRIVATE
       ARCHCOLLAGE_MODELS_DIR="${ARCHCOLLAGE_MODELS_DIR}"
