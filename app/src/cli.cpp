@@ -6,6 +6,7 @@ namespace app {
 
 const std::vector<Subcommand>& subcommands() {
   static const std::vector<Subcommand> all = {
+      {gui_spec, run_gui},
       {view_spec, run_view},
       {render_spec, run_render},
       {info_spec, run_info},

@@ -27,6 +27,8 @@ const CommandSpec& info_spec();
 int run_info(const ParsedArgs& args);
 const CommandSpec& render_spec();
 int run_render(const ParsedArgs& args);
+const CommandSpec& gui_spec();
+int run_gui(const ParsedArgs& args);
 const CommandSpec& view_spec();
 int run_view(const ParsedArgs& args);
 const CommandSpec& library_add_spec();

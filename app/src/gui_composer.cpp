@@ -1,0 +1,865 @@
+#include "gui_composer.hpp"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <iostream>
+
+#include "composition_geometry.hpp"
+#include "render_bridge.hpp"
+#include "tools/mesh_io.hpp"
+#include "tools/ray_cast.hpp"
+
+namespace app {
+
+const std::vector<Paint>& paints() {
+  static const std::vector<Paint> all = {
+      {"cement", {0.66f, 0.66f, 0.64f, 1.0f}}, {"brick", {0.64f, 0.32f, 0.24f, 1.0f}},
+      {"sandstone", {0.82f, 0.72f, 0.52f, 1.0f}}, {"glass", {0.55f, 0.72f, 0.82f, 1.0f}},
+      {"wood", {0.58f, 0.42f, 0.26f, 1.0f}},      {"white", {0.93f, 0.93f, 0.91f, 1.0f}},
+      {"slate", {0.30f, 0.33f, 0.38f, 1.0f}},     {"copper", {0.36f, 0.62f, 0.52f, 1.0f}},
+  };
+  return all;
+}
+
+namespace {
+
+const Paint* find_paint(const std::string& name) {
+  for (const Paint& p : paints())
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+glm::vec3 to_glm(const tools::Vec3& v) { return glm::vec3(v); }
+tools::Vec3 to_tools(const glm::vec3& v) { return tools::Vec3(v); }
+
+constexpr glm::vec4 kCentroidLine{0.15f, 0.35f, 0.95f, 1.0f};
+constexpr glm::vec4 kMasterFace{1.0f, 0.55f, 0.0f, 1.0f};
+constexpr glm::vec4 kSlaveFace{0.1f, 0.85f, 0.2f, 1.0f};
+constexpr glm::vec4 kMasterWire{1.0f, 0.5f, 0.0f, 1.0f};
+constexpr glm::vec4 kSelectedWire{0.1f, 0.45f, 1.0f, 1.0f};
+
+}  // namespace
+
+// What an instance needs for drawing, picking and snapping. Rebuilt only when
+// the mesh changes (component or deformations) or its colour does.
+struct Composer::Geometry {
+  std::string mesh_key;     // component hash + deformations
+  std::string colour_key;   // paint name or "" for the source colours
+  std::unique_ptr<tools::PolygonMesh> local;  // stable address: the snap component points at it
+  tools::SnapComponent snap;
+  std::vector<std::unique_ptr<engine::GpuMesh>> gpu;
+  std::string error;  // a deformation that no longer applies
+};
+
+Composer::Composer(engine::Context& context, engine::Window& window, ComponentLibrary library)
+    : context_(context), window_(window), library_(std::move(library)) {
+  doc_ = std::make_unique<Composition>();
+  undo_ = std::make_unique<UndoStack>(*doc_);
+  for (const std::string& label : component_labels()) palette_[label] = library_.list(label);
+  scene_.lines_on_top = true;
+  scene_.line_width = 2.0f;
+  scene_.point_size = 10.0f;
+}
+
+Composer::~Composer() { wait_gpu_idle(); }
+
+void Composer::wait_gpu_idle() { vkDeviceWaitIdle(context_.device()); }
+
+void Composer::report(const std::string& message, bool error) {
+  status_ = message;
+  status_error_ = error;
+  if (error) std::cerr << "archcollage gui: " << message << "\n";
+}
+
+void Composer::apply(const Command& command) {
+  undo_->apply(command);
+  report(command.name);
+}
+
+// --- documents --------------------------------------------------------------
+
+void Composer::replace_document(std::unique_ptr<Composition> doc, std::optional<std::filesystem::path> path) {
+  wait_gpu_idle();
+  drag_.reset();
+  deform_.reset();
+  selected_.reset();
+  geometry_.clear();
+  undo_.reset();
+  doc_ = std::move(doc);
+  undo_ = std::make_unique<UndoStack>(*doc_);
+  undo_->mark_saved();
+  path_ = std::move(path);
+  framed_once_ = false;
+}
+
+void Composer::new_document() {
+  replace_document(std::make_unique<Composition>(), std::nullopt);
+  report("New composition");
+}
+
+void Composer::open(const std::filesystem::path& path) {
+  auto doc = std::make_unique<Composition>(load_composition(path));
+  replace_document(std::move(doc), path);
+  report("Opened " + path.string());
+}
+
+void Composer::save(const std::filesystem::path& path) {
+  save_composition(*doc_, path);
+  undo_->mark_saved();
+  path_ = path;
+  report("Saved " + path.string());
+}
+
+void Composer::export_model(const std::filesystem::path& path) {
+  tools::export_mesh(composition_world_mesh(*doc_), path);
+  report("Exported " + path.string());
+}
+
+// --- editing -----------------------------------------------------------------
+
+tools::Aabb Composer::world_box(InstanceId id) {
+  const tools::Aabb local = geometry(id).local->bounding_box();
+  const tools::Transform& t = doc_->instance(id).transform;
+  tools::Aabb box;
+  if (local.empty()) return box;
+  for (int c = 0; c < 8; ++c)
+    box.extend(t.apply_point({c & 1 ? local.max.x : local.min.x, c & 2 ? local.max.y : local.min.y,
+                              c & 4 ? local.max.z : local.min.z}));
+  return box;
+}
+
+InstanceId Composer::add_component(std::int64_t component_id) {
+  const ComponentSummary summary = library_.summary(component_id);
+  ComponentAsset asset;
+  asset.name = summary.name;
+  asset.label = summary.label;
+  asset.library_id = component_id;
+  asset.mesh = std::make_shared<const tools::PolygonMesh>(library_.mesh(component_id));
+  const tools::Aabb box = asset.mesh->bounding_box();
+  const std::string hash = doc_->add_asset(std::move(asset));
+
+  // Next to the active master: above it for top and central parts, below it
+  // for bottom parts, beside it for side parts; on the ground when alone.
+  tools::Vec3 at(0.0);
+  if (doc_->state().active_master) {
+    const tools::Aabb m = world_box(*doc_->state().active_master);
+    const tools::Vec3 c = m.center();
+    const double gap = 0.05 * std::max(box.diagonal(), m.diagonal());
+    if (summary.label == "bottom")
+      at = {c.x, m.min.y - gap - box.size().y, c.z};
+    else if (summary.label == "side")
+      at = {m.max.x + gap + 0.5 * box.size().x, m.min.y, c.z};
+    else
+      at = {c.x, m.max.y + gap, c.z};
+  }
+  const tools::Vec3 local_anchor(box.center().x, box.min.y, box.center().z);
+  const tools::Transform placement = tools::Transform::from_translation(at - local_anchor);
+  const InstanceId id = doc_->state().next_id;
+  apply(add_instance(hash, summary.name, placement));
+  selected_ = id;
+  framed_once_ = false;  // show the new part too
+  return id;
+}
+
+void Composer::select(std::optional<InstanceId> id) {
+  if (id) (void)doc_->instance(*id);
+  selected_ = id;
+}
+
+void Composer::make_master(InstanceId id) { apply(app::make_master(id)); }
+
+void Composer::swap_with_master(InstanceId id) {
+  if (!doc_->instance(id).master) throw CompositionError("instance " + std::to_string(id) + " has no master");
+  apply(swap_roles(id));
+}
+
+void Composer::snap_to_master(InstanceId id) {
+  const Instance& slave = doc_->instance(id);
+  if (!slave.master) throw CompositionError("instance " + std::to_string(id) + " has no master to snap onto");
+  const tools::SnapResult r = snap_instances(*doc_, *slave.master, id, snap_options_);
+  Command c = set_transform(id, r.slave_transform);
+  c.name = "Snap " + slave.name + " onto " + doc_->instance(*slave.master).name;
+  apply(c);
+}
+
+void Composer::remove(InstanceId id) {
+  apply(remove_instance(id));
+  if (selected_ == id) selected_.reset();
+}
+
+void Composer::undo() {
+  if (!undo_->can_undo()) return;
+  const std::string name = *undo_->undo_name();
+  drag_.reset();
+  deform_.reset();
+  undo_->undo();
+  if (selected_ && !doc_->find(*selected_)) selected_.reset();
+  report("Undid " + name);
+}
+
+void Composer::redo() {
+  if (!undo_->can_redo()) return;
+  const std::string name = *undo_->redo_name();
+  drag_.reset();
+  deform_.reset();
+  undo_->redo();
+  if (selected_ && !doc_->find(*selected_)) selected_.reset();
+  report("Redid " + name);
+}
+
+void Composer::paint(InstanceId id, const std::string& paint_name) {
+  if (!paint_name.empty() && !find_paint(paint_name)) throw CompositionError("no paint named '" + paint_name + "'");
+  apply(set_texture(id, paint_name));
+}
+
+// --- dragging -----------------------------------------------------------------
+
+void Composer::begin_drag() {
+  if (!selected_) throw CompositionError("nothing is selected to drag");
+  const Instance& i = doc_->instance(*selected_);
+  drag_ = Drag{i.id, i.transform, i.transform, std::nullopt};
+}
+
+void Composer::drag_to(const tools::Vec3& offset) {
+  if (!drag_) begin_drag();
+  drag_->tentative = drag_->start;
+  drag_->tentative.translation += offset;
+  drag_->snap.reset();
+  const Instance& i = doc_->instance(drag_->id);
+  if (!i.master) return;
+  Geometry& master = geometry(*i.master);
+  Geometry& slave = geometry(i.id);
+  if (!master.error.empty() || !slave.error.empty()) return;
+  master.snap.transform = doc_->instance(*i.master).transform;
+  slave.snap.transform = drag_->tentative;
+  drag_->snap = tools::snap_while_dragging(master.snap, slave.snap, drag_->tentative, snap_options_);
+
+}
+
+void Composer::end_drag() {
+  if (!drag_) return;
+  const Drag d = std::move(*drag_);
+  drag_.reset();
+  const tools::Transform final_pose = d.snap ? d.snap->snap.slave_transform : d.tentative;
+  if (final_pose == d.start) return;
+  Command c = set_transform(d.id, final_pose);
+  const Instance& i = doc_->instance(d.id);
+  c.name = d.snap ? "Snap " + i.name + " onto " + doc_->instance(*i.master).name : "Move " + i.name;
+  apply(c);
+}
+
+// --- deformation ----------------------------------------------------------------
+
+void Composer::begin_deform(InstanceId id, tools::PolygonMesh::Index face) {
+  Geometry& g = geometry(id);
+  if (!g.error.empty()) throw CompositionError(g.error);
+  if (face >= g.local->face_count())
+    throw CompositionError("instance " + std::to_string(id) + " has no face " + std::to_string(face));
+  Deform d;
+  d.id = id;
+  d.base = *g.local;
+  d.deformation = tools::make_bezier_deformation(d.base, face);
+  d.prepared = std::make_unique<tools::PreparedBezierDeformation>(d.base, d.deformation);
+  d.normal = d.base.face_normal(face);
+  d.scale = std::max(1e-6, d.base.bounding_box().diagonal() / 400.0);
+  if (deform_) end_deform();
+  deform_ = std::move(d);
+  selected_ = id;
+}
+
+void Composer::deform_to(double height) {
+  if (!deform_) throw CompositionError("no face is being deformed");
+  deform_->height = height;
+  update_deform_preview();
+}
+
+void Composer::update_deform_preview() {
+  Deform& d = *deform_;
+  d.deformation.offsets = {};
+  for (std::size_t k = 0; k < 4; ++k)
+    if (d.picked[k]) {
+      const auto [i, j] = tools::kCentralControlPoints[k];
+      d.deformation.offsets[i][j] = d.normal * d.height;
+    }
+  const tools::DeformResult r = d.prepared->apply(d.deformation.offsets);
+  wait_gpu_idle();
+  d.preview = std::make_unique<engine::GpuMesh>(context_, to_mesh_data(r.mesh));
+}
+
+void Composer::commit_deform() {
+  if (!deform_) return;
+  Deform& d = *deform_;
+  nlohmann::json list = doc_->instance(d.id).deformations;
+  if (d.committed_index && *d.committed_index < list.size())
+    list[*d.committed_index] = deformation_to_json(d.deformation);
+  else {
+    d.committed_index = list.size();
+    list.push_back(deformation_to_json(d.deformation));
+  }
+  Command c = set_deformations(d.id, list);
+  c.name = "Deform a face of " + doc_->instance(d.id).name;
+  apply(c);
+}
+
+void Composer::end_deform() {
+  if (!deform_) return;
+  wait_gpu_idle();
+  deform_.reset();
+}
+
+void Composer::set_deform_resolution(int n) {
+  if (!deform_) return;
+  n = std::clamp(n, 1, 64);
+  deform_->deformation.resolution_u = deform_->deformation.resolution_v = n;
+  deform_->prepared = std::make_unique<tools::PreparedBezierDeformation>(deform_->base, deform_->deformation);
+  update_deform_preview();
+}
+
+// --- geometry cache and scene -------------------------------------------------------
+
+Composer::Geometry& Composer::geometry(InstanceId id) {
+  const Instance& inst = doc_->instance(id);
+  const std::string mesh_key = inst.component + "|" + inst.deformations.dump();
+  std::string colour_key = inst.texture;
+  if (colour_key.empty() && mode_ == ComposerMode::texture) colour_key = paints().front().name;
+  if (!find_paint(colour_key)) colour_key.clear();
+
+  auto& slot = geometry_[id];
+  if (!slot) slot = std::make_unique<Geometry>();
+  Geometry& g = *slot;
+  if (g.mesh_key != mesh_key || !g.local) {
+    wait_gpu_idle();
+    g.gpu.clear();
+    g.error.clear();
+    try {
+      g.local = std::make_unique<tools::PolygonMesh>(instance_local_mesh(*doc_, id));
+    } catch (const std::exception& e) {
+      g.error = inst.name + ": " + e.what();
+      g.local = std::make_unique<tools::PolygonMesh>(doc_->mesh_of(id));
+    }
+    try {
+      g.snap = tools::make_snap_component(*g.local, inst.transform);
+    } catch (const std::exception& e) {
+      g.snap = {};
+      if (g.error.empty()) g.error = inst.name + ": " + e.what();
+    }
+    g.mesh_key = mesh_key;
+    g.colour_key = "\x01";  // force the GPU upload
+  }
+  if (g.colour_key != colour_key) {
+    wait_gpu_idle();
+    g.gpu.clear();
+    const Paint* p = find_paint(colour_key);
+    if (g.local->face_count() > 0) {
+      if (p) {
+        g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, to_mesh_data(*g.local, p->colour)));
+      } else {
+        for (const MaterialBatch& b : to_material_batches(*g.local))
+          g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, b.data));
+      }
+    }
+    g.colour_key = colour_key;
+  }
+  return g;
+}
+
+void Composer::drop_stale_geometry() {
+  bool stale = false;
+  for (const auto& [id, g] : geometry_)
+    if (!doc_->find(id)) stale = true;
+  if (!stale) return;
+  wait_gpu_idle();
+  std::erase_if(geometry_, [&](const auto& entry) { return !doc_->find(entry.first); });
+}
+
+void Composer::update_scene() {
+  drop_stale_geometry();
+  scene_.items.clear();
+  scene_.lines.clear();
+  scene_.points.clear();
+  tools::Aabb all;
+  const auto& state = doc_->state();
+  for (const Instance& inst : doc_->instances()) {
+    Geometry& g = geometry(inst.id);
+    tools::Transform pose = inst.transform;
+    if (drag_ && drag_->id == inst.id) pose = drag_->snap ? drag_->snap->snap.slave_transform : drag_->tentative;
+    const glm::mat4 model(pose.matrix());
+    const bool master = state.active_master == inst.id;
+    const bool picked = selected_ == inst.id;
+    auto draw = [&](const engine::GpuMesh* mesh) {
+      engine::DrawItem item;
+      item.mesh = mesh;
+      item.model = model;
+      item.colour = picked ? glm::vec4(1.0f, 0.93f, 0.8f, 1.0f) : glm::vec4(1.0f);
+      item.wireframe = master || picked;
+      item.wireframe_colour = picked ? kSelectedWire : kMasterWire;
+      scene_.items.push_back(item);
+    };
+    if (deform_ && deform_->id == inst.id && deform_->preview)
+      draw(deform_->preview.get());
+    else
+      for (const auto& mesh : g.gpu) draw(mesh.get());
+    const tools::Aabb local = g.local->bounding_box();
+    if (!local.empty())
+      for (int c = 0; c < 8; ++c)
+        all.extend(pose.apply_point({c & 1 ? local.max.x : local.min.x, c & 2 ? local.max.y : local.min.y,
+                                     c & 4 ? local.max.z : local.min.z}));
+  }
+  // Centroid lines between each master and slave (paper Figure 8).
+  for (const auto& [m, s] : doc_->master_slave_pairs()) {
+    auto centroid = [&](InstanceId id) {
+      const Instance& i = doc_->instance(id);
+      const tools::Transform& t = drag_ && drag_->id == id
+                                      ? (drag_->snap ? drag_->snap->snap.slave_transform : drag_->tentative)
+                                      : i.transform;
+      return to_glm(t.apply_point(doc_->mesh_of(id).vertex_centroid()));
+    };
+    scene_.lines.push_back({centroid(m), kCentroidLine});
+    scene_.lines.push_back({centroid(s), kCentroidLine});
+  }
+  // The attachable faces while a drag would snap.
+  if (drag_ && drag_->snap) {
+    auto outline = [&](const std::vector<std::vector<tools::Vec3>>& loops, glm::vec4 colour) {
+      for (const auto& loop : loops)
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+          scene_.lines.push_back({to_glm(loop[k]), colour});
+          scene_.lines.push_back({to_glm(loop[(k + 1) % loop.size()]), colour});
+        }
+    };
+    outline(drag_->snap->master_outline, kMasterFace);
+    outline(drag_->snap->slave_outline, kSlaveFace);
+  }
+  // The control net of the face being deformed (paper Figure 11).
+  if (deform_) {
+    const tools::Transform& t = doc_->instance(deform_->id).transform;
+    const tools::BezierPatch& p = deform_->prepared->initial_patch();
+    auto at = [&](int i, int j) { return to_glm(t.apply_point(p.control[i][j] + deform_->deformation.offsets[i][j])); };
+    const glm::vec4 net{0.2f, 0.2f, 0.2f, 1.0f};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        if (i < 3) scene_.lines.push_back({at(i, j), net}), scene_.lines.push_back({at(i + 1, j), net});
+        if (j < 3) scene_.lines.push_back({at(i, j), net}), scene_.lines.push_back({at(i, j + 1), net});
+        bool central = false, picked = false;
+        for (std::size_t k = 0; k < 4; ++k)
+          if (tools::kCentralControlPoints[k] == tools::ControlIndex{i, j}) central = true, picked = deform_->picked[k];
+        scene_.points.push_back(
+            {at(i, j), central ? (picked ? glm::vec4(1, 0.1f, 0.1f, 1) : glm::vec4(1, 0.9f, 0.1f, 1)) : net});
+      }
+  }
+  const double size = std::max(all.size().x, all.size().z);
+  scene_.grid.spacing = size > 0 ? static_cast<float>(std::pow(10.0, std::floor(std::log10(size / 2.0)))) : 1.0f;
+  if (!framed_once_ && !all.empty()) {
+    frame_all();
+    framed_once_ = true;
+  }
+}
+
+void Composer::frame_all() {
+  const engine::Bounds b = scene_.bounds();
+  if (b.valid()) window_.camera().frame(b, viewport().x / std::max(1.0f, viewport().y));
+}
+
+glm::vec2 Composer::viewport() const {
+  int w = 0, h = 0;
+  glfwGetWindowSize(window_.glfw_window(), &w, &h);
+  return {float(w), float(h)};
+}
+
+std::optional<std::pair<InstanceId, tools::RayHit>> Composer::pick(glm::vec2 cursor) {
+  const engine::Ray ray = window_.camera().ray_from_pixel(cursor, viewport());
+  std::optional<std::pair<InstanceId, tools::RayHit>> best;
+  for (const Instance& inst : doc_->instances()) {
+    Geometry& g = geometry(inst.id);
+    if (g.snap.bvh.empty()) continue;
+    // Cast in the component's frame; t stays comparable since the direction is not renormalised.
+    const tools::Vec3 o = inst.transform.apply_inverse_point(to_tools(ray.origin));
+    const tools::Vec3 d = inst.transform.apply_inverse_vector(to_tools(ray.direction));
+    if (auto hit = g.snap.bvh.cast(o, d))
+      if (!best || hit->t < best->second.t) best = std::make_pair(inst.id, *hit);
+  }
+  return best;
+}
+
+// --- mouse and keys -------------------------------------------------------------------
+
+void Composer::mouse_button(engine::MouseButton button, bool pressed, glm::vec2 cursor, int mods) {
+  cursor_ = cursor;
+  if (button != engine::MouseButton::Left) return;
+  if (!pressed) {
+    try {
+      if (drag_) end_drag();
+      if (deform_ && deform_->dragging) {
+        deform_->dragging = false;
+        commit_deform();
+      }
+    } catch (const std::exception& e) {
+      report(e.what(), true);
+    }
+    return;
+  }
+  if (ImGui::GetIO().WantCaptureMouse) return;
+  try {
+    // In deform mode a central control point near the cursor takes the click.
+    if (deform_ && tool_ == ComposerTool::deform && mode_ == ComposerMode::normal) {
+      const tools::Transform& t = doc_->instance(deform_->id).transform;
+      const tools::BezierPatch& p = deform_->prepared->initial_patch();
+      for (std::size_t k = 0; k < 4; ++k) {
+        const auto [i, j] = tools::kCentralControlPoints[k];
+        const glm::vec3 s =
+            window_.camera().project(to_glm(t.apply_point(p.control[i][j] + deform_->deformation.offsets[i][j])),
+                                     viewport());
+        if (glm::length(glm::vec2(s) - cursor) < 12.0f) {
+          if (mods & GLFW_MOD_CONTROL) {
+            deform_->picked[k] = !deform_->picked[k];
+          } else {
+            if (!deform_->picked[k]) deform_->picked = {false, false, false, false};
+            deform_->picked[k] = true;
+            deform_->dragging = true;
+            deform_->drag_start_y = cursor.y;
+            deform_->drag_start_height = deform_->height;
+          }
+          return;
+        }
+      }
+    }
+    const auto hit = pick(cursor);
+    if (mode_ == ComposerMode::texture) {
+      if (hit) paint(hit->first, current_paint_);
+      return;
+    }
+    if (tool_ == ComposerTool::deform) {
+      if (hit) begin_deform(hit->first, hit->second.face);
+      return;
+    }
+    selected_ = hit ? std::optional(hit->first) : std::nullopt;
+    if (!hit) return;
+    begin_drag();
+    drag_->by_mouse = true;
+    drag_->vertical = (mods & GLFW_MOD_SHIFT) != 0;
+    const Instance& inst = doc_->instance(hit->first);
+    drag_->grab_point = inst.transform.apply_point(hit->second.point);
+    if (drag_->vertical) {
+      // A vertical plane facing the camera: moves up and down (and sideways).
+      tools::Vec3 f = to_tools(window_.camera().forward());
+      f.y = 0.0;
+      drag_->plane_normal = glm::length(f) > 1e-9 ? glm::normalize(f) : tools::Vec3(0, 0, 1);
+    } else {
+      drag_->plane_normal = {0.0, 1.0, 0.0};
+    }
+  } catch (const std::exception& e) {
+    report(e.what(), true);
+  }
+}
+
+void Composer::mouse_moved(glm::vec2 cursor) {
+  if (cursor == cursor_) return;
+  cursor_ = cursor;
+  try {
+    if (drag_ && drag_->by_mouse) {
+      const engine::Ray ray = window_.camera().ray_from_pixel(cursor, viewport());
+      const tools::Vec3 o = to_tools(ray.origin), d = to_tools(ray.direction);
+      const double denom = glm::dot(d, drag_->plane_normal);
+      if (std::abs(denom) < 1e-9) return;
+      const double t = glm::dot(drag_->grab_point - o, drag_->plane_normal) / denom;
+      if (t <= 0.0) return;
+      tools::Vec3 offset = o + t * d - drag_->grab_point;
+      if (drag_->vertical) offset = {0.0, offset.y, 0.0};
+      drag_to(offset);
+    } else if (deform_ && deform_->dragging) {
+      deform_to(deform_->drag_start_height + double(deform_->drag_start_y - cursor.y) * deform_->scale);
+    }
+  } catch (const std::exception& e) {
+    report(e.what(), true);
+  }
+}
+
+void Composer::key(int key, int action, int mods) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  if (ImGui::GetIO().WantCaptureKeyboard) return;
+  const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0, shift = (mods & GLFW_MOD_SHIFT) != 0;
+  try {
+    if (ctrl && key == GLFW_KEY_Z && shift) redo();
+    else if (ctrl && key == GLFW_KEY_Z) undo();
+    else if (ctrl && key == GLFW_KEY_Y) redo();
+    else if (ctrl && key == GLFW_KEY_S) {
+      if (path_) save(*path_);
+      else request(Pending::none), path_purpose_ = "save", ask_path_ = true;
+    } else if (key == GLFW_KEY_DELETE && selected_) remove(*selected_);
+    else if (key == GLFW_KEY_ESCAPE) {
+      if (drag_) drag_.reset();
+      else if (deform_) end_deform();
+      else selected_.reset();
+    }
+  } catch (const std::exception& e) {
+    report(e.what(), true);
+  }
+}
+
+// --- unsaved changes --------------------------------------------------------------------
+
+void Composer::request(Pending what) {
+  pending_ = what;
+  if (what == Pending::none) return;
+  if (undo_->modified()) ask_discard_ = true;
+  else run_pending();
+}
+
+void Composer::run_pending() {
+  const Pending what = pending_;
+  pending_ = Pending::none;
+  if (what == Pending::new_document) new_document();
+  if (what == Pending::open) {
+    path_purpose_ = "open";
+    ask_path_ = true;
+  }
+  if (what == Pending::close) {
+    close_confirmed_ = true;
+    glfwSetWindowShouldClose(window_.glfw_window(), GLFW_TRUE);
+  }
+}
+
+bool Composer::confirm_close() {
+  if (close_confirmed_ || !undo_->modified()) return true;
+  request(Pending::close);
+  return false;
+}
+
+// --- panels -------------------------------------------------------------------------------
+
+void Composer::build_ui() {
+  build_menu();
+  build_palette();
+  build_inspector();
+  build_popups();
+}
+
+void Composer::build_menu() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  try {
+    if (ImGui::BeginMenu("File")) {
+      if (ImGui::MenuItem("New")) request(Pending::new_document);
+      if (ImGui::MenuItem("Open...")) request(Pending::open);
+      if (ImGui::MenuItem("Save", "Ctrl+S")) {
+        if (path_) save(*path_);
+        else path_purpose_ = "save", ask_path_ = true;
+      }
+      if (ImGui::MenuItem("Save as...")) path_purpose_ = "save", ask_path_ = true;
+      if (ImGui::MenuItem("Export (.glb/.obj)...")) path_purpose_ = "export", ask_path_ = true;
+      ImGui::Separator();
+      if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(window_.glfw_window(), GLFW_TRUE);
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+      const std::string u = "Undo " + undo_->undo_name().value_or("");
+      const std::string r = "Redo " + undo_->redo_name().value_or("");
+      if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, undo_->can_undo())) undo();
+      if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, undo_->can_redo())) redo();
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+      if (ImGui::MenuItem("Frame all", "F")) frame_all();
+      ImGui::EndMenu();
+    }
+  } catch (const std::exception& e) {
+    report(e.what(), true);
+  }
+  const std::string title = (path_ ? path_->filename().string() : std::string("untitled")) +
+                            (undo_->modified() ? " *" : "");
+  ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 16.0f);
+  ImGui::TextUnformatted(title.c_str());
+  ImGui::EndMainMenuBar();
+}
+
+void Composer::build_palette() {
+  const float top = ImGui::GetFrameHeight();
+  ImGui::SetNextWindowPos({0.0f, top}, ImGuiCond_Always);
+  ImGui::SetNextWindowSize({250.0f, ImGui::GetIO().DisplaySize.y - top}, ImGuiCond_Always);
+  ImGui::Begin("Palette", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  try {
+    if (ImGui::BeginTabBar("labels")) {
+      for (const std::string& label : component_labels()) {
+        if (!ImGui::BeginTabItem(label.c_str())) continue;
+        const auto& list = palette_[label];
+        int& page = palette_page_[label];
+        constexpr int per_page = 5;
+        const int pages = std::max(1, int((list.size() + per_page - 1) / per_page));
+        page = std::clamp(page, 0, pages - 1);
+        for (int k = page * per_page; k < std::min<int>(int(list.size()), (page + 1) * per_page); ++k) {
+          const ComponentSummary& c = list[std::size_t(k)];
+          ImGui::PushID(int(c.id));
+          ImGui::BeginGroup();
+          ImGui::TextUnformatted(c.name.c_str());
+          ImGui::TextDisabled("%s, %lld faces", c.model_name.c_str(), static_cast<long long>(c.faces));
+          if (ImGui::Button("Add")) add_component(c.id);
+          ImGui::EndGroup();
+          ImGui::Separator();
+          ImGui::PopID();
+        }
+        if (list.empty()) ImGui::TextWrapped("No %s components in the library.", label.c_str());
+        if (ImGui::ArrowButton("prev", ImGuiDir_Left)) page = std::max(0, page - 1);
+        ImGui::SameLine();
+        ImGui::Text("page %d / %d", page + 1, pages);
+        ImGui::SameLine();
+        if (ImGui::ArrowButton("next", ImGuiDir_Right)) page = std::min(pages - 1, page + 1);
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
+  } catch (const std::exception& e) {
+    report(e.what(), true);
+  }
+  ImGui::End();
+}
+
+void Composer::build_inspector() {
+  const float top = ImGui::GetFrameHeight();
+  const float width = 280.0f;
+  ImGui::SetNextWindowPos({ImGui::GetIO().DisplaySize.x - width, top}, ImGuiCond_Always);
+  ImGui::SetNextWindowSize({width, ImGui::GetIO().DisplaySize.y - top}, ImGuiCond_Always);
+  ImGui::Begin("Composition", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  try {
+    int mode = mode_ == ComposerMode::texture ? 1 : 0;
+    ImGui::TextUnformatted("Mode");
+    ImGui::SameLine();
+    ImGui::RadioButton("normal", &mode, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("texture", &mode, 1);
+    mode_ = mode ? ComposerMode::texture : ComposerMode::normal;
+
+    if (mode_ == ComposerMode::normal) {
+      int tool = tool_ == ComposerTool::deform ? 1 : 0;
+      ImGui::TextUnformatted("Tool");
+      ImGui::SameLine();
+      ImGui::RadioButton("move", &tool, 0);
+      ImGui::SameLine();
+      ImGui::RadioButton("deform face", &tool, 1);
+      tool_ = tool ? ComposerTool::deform : ComposerTool::move;
+      if (tool_ == ComposerTool::move && deform_) end_deform();
+      bool fit = snap_options_.auto_resize != tools::AutoResize::off;
+      if (ImGui::Checkbox("Auto-resize when snapping", &fit))
+        snap_options_.auto_resize = fit ? tools::AutoResize::fit_inside : tools::AutoResize::off;
+    } else {
+      ImGui::TextUnformatted("Paint (click an instance)");
+      for (const Paint& p : paints()) {
+        ImGui::PushID(p.name.c_str());
+        ImGui::ColorButton("##c", ImVec4(p.colour.r, p.colour.g, p.colour.b, 1.0f), ImGuiColorEditFlags_NoTooltip,
+                           ImVec2(18, 18));
+        ImGui::SameLine();
+        if (ImGui::Selectable(p.name.c_str(), current_paint_ == p.name)) current_paint_ = p.name;
+        ImGui::PopID();
+      }
+      if (ImGui::Selectable("source colours", current_paint_.empty())) current_paint_.clear();
+    }
+    ImGui::Separator();
+
+    if (deform_) {
+      ImGui::TextUnformatted("Deforming a face");
+      ImGui::TextWrapped("Drag a red control point up/down; Ctrl+click adds/removes a point.");
+      if (ImGui::Button("Group all four")) deform_->picked = {true, true, true, true};
+      ImGui::SameLine();
+      if (ImGui::Button("Ungroup")) deform_->picked = {true, false, false, false};
+      int res = deform_->deformation.resolution_u;
+      if (ImGui::SliderInt("Resolution", &res, 1, 64)) set_deform_resolution(res);
+      if (ImGui::IsItemDeactivatedAfterEdit() && deform_->committed_index) commit_deform();
+      if (ImGui::Button("Done")) end_deform();
+      ImGui::Separator();
+    }
+
+    ImGui::TextUnformatted("Instances (blue: master -> slave)");
+    ImGui::BeginChild("instances", ImVec2(0, 200), true);
+    const auto& state = doc_->state();
+    for (const Instance& i : doc_->instances()) {
+      std::string line = std::to_string(i.id) + "  " + i.name;
+      if (i.master) line += "  <- " + std::to_string(*i.master);
+      if (state.active_master == i.id) line += "  [master]";
+      if (!i.texture.empty()) line += "  (" + i.texture + ")";
+      if (ImGui::Selectable(line.c_str(), selected_ == i.id)) selected_ = i.id;
+    }
+    ImGui::EndChild();
+
+    if (selected_ && doc_->find(*selected_)) {
+      const Instance& i = doc_->instance(*selected_);
+      const InstanceId id = i.id;
+      const bool has_master = i.master.has_value();
+      ImGui::Text("Selected: %s (%llu)", i.name.c_str(), static_cast<unsigned long long>(id));
+      if (ImGui::Button("Make master")) make_master(id);
+      ImGui::SameLine();
+      ImGui::BeginDisabled(!has_master);
+      if (ImGui::Button("Swap with master")) swap_with_master(id);
+      if (ImGui::Button("Snap to master")) snap_to_master(id);
+      ImGui::EndDisabled();
+      ImGui::SameLine();
+      if (ImGui::Button("Remove")) remove(id);
+      if (auto it = geometry_.find(id); it != geometry_.end() && !it->second->error.empty())
+        ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", it->second->error.c_str());
+    }
+    ImGui::Separator();
+    ImGui::TextWrapped(
+        "Left-drag moves (Shift: vertically) and snaps to the master; middle-drag orbits, right-drag pans, "
+        "wheel zooms, F frames.");
+    if (!status_.empty()) {
+      ImGui::Separator();
+      if (status_error_) ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", status_.c_str());
+      else ImGui::TextWrapped("%s", status_.c_str());
+    }
+  } catch (const std::exception& e) {
+    report(e.what(), true);
+  }
+  ImGui::End();
+}
+
+void Composer::build_popups() {
+  if (ask_discard_) {
+    ImGui::OpenPopup("Unsaved changes");
+    ask_discard_ = false;
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("The composition has unsaved changes. Discard them?");
+    if (ImGui::Button("Discard")) {
+      ImGui::CloseCurrentPopup();
+      run_pending();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      pending_ = Pending::none;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  if (ask_path_) {
+    ImGui::OpenPopup("File");
+    const std::string initial = path_ ? path_->string() : std::string();
+    std::snprintf(path_buffer_, sizeof path_buffer_, "%s", path_purpose_ == "export" ? "" : initial.c_str());
+    ask_path_ = false;
+  }
+  if (ImGui::BeginPopupModal("File", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    const char* what = path_purpose_ == "open"     ? "Open composition (.archcollage)"
+                       : path_purpose_ == "export" ? "Export as (.glb or .obj)"
+                                                   : "Save composition as (.archcollage)";
+    ImGui::TextUnformatted(what);
+    ImGui::SetNextItemWidth(420.0f);
+    const bool enter = ImGui::InputText("##path", path_buffer_, sizeof path_buffer_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::Button("OK") || enter) {
+      try {
+        const std::filesystem::path p(path_buffer_);
+        if (path_purpose_ == "open") open(p);
+        else if (path_purpose_ == "export") export_model(p);
+        else save(p);
+        ImGui::CloseCurrentPopup();
+      } catch (const std::exception& e) {
+        report(e.what(), true);
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (status_error_) ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", status_.c_str());
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace app

@@ -1,0 +1,185 @@
+// The interactive composer (paper section 3.3): palettes, placing and
+// snapping components, texture mode and face deformation, in one window.
+//
+// Every edit goes through the UndoStack as a Command. Interaction state that
+// is not yet an edit (a drag in progress, a deformation being shaped) lives
+// here and is drawn as an override of the document, then committed as ONE
+// command on release, so undo steps match what the user did.
+//
+// The same actions drive the mouse/ImGui interface and the --script lines,
+// so a scripted test exercises the code paths a user does.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "component_library.hpp"
+#include "composition.hpp"
+#include "engine/engine.hpp"
+#include "tools/attachable_face.hpp"
+#include "tools/bezier_patch.hpp"
+#include "tools/snap_faces.hpp"
+#include "undo_stack.hpp"
+
+namespace app {
+
+/// A named paint of texture mode: what Instance::texture holds.
+struct Paint {
+  std::string name;
+  glm::vec4 colour;
+};
+/// The paints offered in texture mode; the first ("cement") is the default.
+[[nodiscard]] const std::vector<Paint>& paints();
+
+enum class ComposerMode { normal, texture };
+enum class ComposerTool { move, deform };
+
+class Composer {
+ public:
+  Composer(engine::Context& context, engine::Window& window, ComponentLibrary library);
+  ~Composer();
+  Composer(const Composer&) = delete;
+  Composer& operator=(const Composer&) = delete;
+
+  // --- actions (UI and script) ; each throws with a message on failure ----
+  void new_document();
+  void open(const std::filesystem::path& path);
+  void save(const std::filesystem::path& path);
+  void export_model(const std::filesystem::path& path);
+  /// Loads library component `component_id` next to the active master. Returns the new instance.
+  InstanceId add_component(std::int64_t component_id);
+  void select(std::optional<InstanceId> id);
+  void make_master(InstanceId id);
+  void swap_with_master(InstanceId id);
+  /// Snaps `id` onto its master (snap_instances), one set_transform.
+  void snap_to_master(InstanceId id);
+  void remove(InstanceId id);
+  void undo();
+  void redo();
+  void set_mode(ComposerMode mode) { mode_ = mode; }
+  void paint(InstanceId id, const std::string& paint_name);
+
+  /// Starts moving the selected instance (no edit yet).
+  void begin_drag();
+  /// Tentative translation offset from where the drag began; snaps onto the master when close.
+  void drag_to(const tools::Vec3& offset);
+  /// Commits the drag (snapped pose when it snapped) as one set_transform.
+  void end_drag();
+  [[nodiscard]] bool dragging() const { return drag_.has_value(); }
+  [[nodiscard]] bool drag_snapped() const { return drag_ && drag_->snap.has_value(); }
+
+  /// Starts shaping a Bezier deformation of `face` of the instance's current local mesh.
+  void begin_deform(InstanceId id, tools::PolygonMesh::Index face);
+  /// Sets the offset (along the face normal, component units) of the selected central control points.
+  void deform_to(double height);
+  /// Commits the current offsets (appending the deformation, or replacing the one this session appended).
+  void commit_deform();
+  void end_deform();
+  void set_deform_resolution(int n);
+
+  [[nodiscard]] const Composition& document() const { return *doc_; }
+  [[nodiscard]] UndoStack& undo_stack() { return *undo_; }
+  [[nodiscard]] std::optional<InstanceId> selected() const { return selected_; }
+  [[nodiscard]] engine::Scene& scene() { return scene_; }
+  [[nodiscard]] const std::optional<std::filesystem::path>& path() const { return path_; }
+  tools::SnapOptions& snap_options() { return snap_options_; }
+
+  /// Per frame, before rendering: rebuilds changed GPU meshes and the scene.
+  void update_scene();
+  /// The ImGui panels (ImGuiOverlay::build).
+  void build_ui();
+  /// Mouse input over the viewport (Window::on_mouse_button) and its motion (per frame).
+  void mouse_button(engine::MouseButton button, bool pressed, glm::vec2 cursor, int mods);
+  void mouse_moved(glm::vec2 cursor);
+  void key(int key, int action, int mods);
+  /// Frames the whole composition.
+  void frame_all();
+  /// True when the window may close now (asks first when there are unsaved changes).
+  bool confirm_close();
+
+ private:
+  struct Geometry;  // per instance: local mesh, snap component (BVH), GPU batches
+  struct Drag {
+    InstanceId id;
+    tools::Transform start;
+    tools::Transform tentative;
+    std::optional<tools::DragSnap> snap;
+    // mouse dragging: plane through the grab point
+    bool by_mouse = false;
+    bool vertical = false;
+    tools::Vec3 grab_point{0.0};
+    tools::Vec3 plane_normal{0.0, 1.0, 0.0};
+  };
+  struct Deform {
+    InstanceId id;
+    tools::PolygonMesh base;  // the instance's local mesh before this deformation
+    tools::BezierDeformation deformation;
+    std::unique_ptr<tools::PreparedBezierDeformation> prepared;
+    tools::Vec3 normal{0.0};  // seed face normal, local frame
+    double scale = 1.0;       // component units per pixel of vertical mouse motion
+    std::array<bool, 4> picked{true, true, true, true};  // central points moved together
+    double height = 0.0;
+    std::optional<std::size_t> committed_index;  // where this session's deformation sits
+    std::unique_ptr<engine::GpuMesh> preview;
+    bool dragging = false;
+    float drag_start_y = 0.0f;
+    double drag_start_height = 0.0;
+  };
+  enum class Pending { none, new_document, open, close };
+
+  Geometry& geometry(InstanceId id);
+  void drop_stale_geometry();
+  [[nodiscard]] tools::Aabb world_box(InstanceId id);
+  [[nodiscard]] std::optional<std::pair<InstanceId, tools::RayHit>> pick(glm::vec2 cursor);
+  [[nodiscard]] glm::vec2 viewport() const;
+  void replace_document(std::unique_ptr<Composition> doc, std::optional<std::filesystem::path> path);
+  void update_deform_preview();
+  void apply(const Command& command);
+  void wait_gpu_idle();
+  void build_menu();
+  void build_palette();
+  void build_inspector();
+  void build_popups();
+  void request(Pending what);
+  void run_pending();
+  void report(const std::string& message, bool error = false);
+
+  engine::Context& context_;
+  engine::Window& window_;
+  ComponentLibrary library_;
+  std::unique_ptr<Composition> doc_;
+  std::unique_ptr<UndoStack> undo_;
+  std::optional<std::filesystem::path> path_;
+  std::map<InstanceId, std::unique_ptr<Geometry>> geometry_;
+  engine::Scene scene_;
+  std::optional<InstanceId> selected_;
+  std::optional<Drag> drag_;
+  std::optional<Deform> deform_;
+  ComposerMode mode_ = ComposerMode::normal;
+  ComposerTool tool_ = ComposerTool::move;
+  std::string current_paint_ = "cement";
+  tools::SnapOptions snap_options_;
+  glm::vec2 cursor_{0.0f};
+  bool framed_once_ = false;
+
+  // palette
+  std::map<std::string, std::vector<ComponentSummary>> palette_;
+  std::map<std::string, int> palette_page_;
+  std::optional<std::int64_t> palette_choice_;
+
+  // file dialogs and messages
+  Pending pending_ = Pending::none;
+  bool ask_discard_ = false;
+  bool ask_path_ = false;
+  std::string path_purpose_;  // "open", "save", "export"
+  char path_buffer_[1024] = {};
+  bool close_confirmed_ = false;
+  std::string status_;
+  bool status_error_ = false;
+};
+
+}  // namespace app

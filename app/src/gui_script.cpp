@@ -1,0 +1,127 @@
+#include "gui_script.hpp"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace app {
+
+namespace {
+
+// Action -> (min, max) argument count.
+const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
+  static const std::map<std::string, std::pair<std::size_t, std::size_t>> all = {
+      {"add", {1, 1}},     {"select", {1, 1}}, {"drag", {3, 3}},       {"release", {0, 0}},
+      {"make-master", {0, 1}}, {"swap", {0, 1}}, {"snap", {0, 1}},     {"remove", {0, 1}},
+      {"undo", {0, 0}},    {"redo", {0, 0}},   {"mode", {1, 1}},       {"paint", {2, 2}},
+      {"deform", {3, 4}},  {"auto-resize", {1, 1}}, {"save", {1, 1}},  {"open", {1, 1}},
+      {"export", {1, 1}},  {"screenshot", {1, 1}}, {"frame", {0, 0}},  {"wait", {1, 1}},
+      {"quit", {0, 0}},
+  };
+  return all;
+}
+
+double number(const ScriptLine& line, std::size_t k) {
+  const std::string& w = line.words.at(k);
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(w, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != w.size() || !std::isfinite(v))
+    throw std::runtime_error("'" + w + "' is not a number");
+  return v;
+}
+
+std::uint64_t id_at(const ScriptLine& line, std::size_t k, const Composer& composer) {
+  if (line.words.size() <= k) {
+    if (!composer.selected()) throw std::runtime_error("no instance given and none selected");
+    return *composer.selected();
+  }
+  const double v = number(line, k);
+  if (v < 0 || v != std::floor(v)) throw std::runtime_error("'" + line.words[k] + "' is not an id");
+  return static_cast<std::uint64_t>(v);
+}
+
+}  // namespace
+
+std::vector<ScriptLine> read_gui_script(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read script " + path.string());
+  std::vector<ScriptLine> out;
+  std::string text;
+  for (int n = 1; std::getline(in, text); ++n) {
+    std::istringstream words(text);
+    ScriptLine line{n, {}};
+    for (std::string w; words >> w;) line.words.push_back(w);
+    if (line.words.empty() || line.words[0][0] == '#') continue;
+    const auto it = actions().find(line.words[0]);
+    const std::string where = path.string() + ":" + std::to_string(n) + ": ";
+    if (it == actions().end()) throw std::runtime_error(where + "unknown action '" + line.words[0] + "'");
+    const std::size_t args = line.words.size() - 1;
+    if (args < it->second.first || args > it->second.second)
+      throw std::runtime_error(where + "wrong number of arguments for '" + line.words[0] + "'");
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
+bool ScriptRunner::step(Composer& composer, engine::Window& window) {
+  if (capture_) {
+    if (auto image = window.take_capture()) {
+      engine::write_png(*capture_, *image);
+      capture_.reset();
+    } else {
+      window.request_capture();
+    }
+    return true;
+  }
+  if (wait_ > 0) {
+    --wait_;
+    return true;
+  }
+  if (next_ >= lines_.size()) return false;
+  const ScriptLine& line = lines_[next_++];
+  const auto& w = line.words;
+  const std::string& a = w[0];
+  try {
+    if (a == "add") composer.add_component(static_cast<std::int64_t>(number(line, 1)));
+    else if (a == "select") composer.select(id_at(line, 1, composer));
+    else if (a == "drag") composer.drag_to({number(line, 1), number(line, 2), number(line, 3)});
+    else if (a == "release") composer.end_drag();
+    else if (a == "make-master") composer.make_master(id_at(line, 1, composer));
+    else if (a == "swap") composer.swap_with_master(id_at(line, 1, composer));
+    else if (a == "snap") composer.snap_to_master(id_at(line, 1, composer));
+    else if (a == "remove") composer.remove(id_at(line, 1, composer));
+    else if (a == "undo") composer.undo();
+    else if (a == "redo") composer.redo();
+    else if (a == "mode") {
+      if (w[1] != "normal" && w[1] != "texture") throw std::runtime_error("mode is 'normal' or 'texture'");
+      composer.set_mode(w[1] == "texture" ? ComposerMode::texture : ComposerMode::normal);
+    } else if (a == "paint") composer.paint(id_at(line, 1, composer), w[2]);
+    else if (a == "deform") {
+      composer.begin_deform(id_at(line, 1, composer), static_cast<tools::PolygonMesh::Index>(number(line, 2)));
+      if (w.size() > 4) composer.set_deform_resolution(static_cast<int>(number(line, 4)));
+      composer.deform_to(number(line, 3));
+      composer.commit_deform();
+    } else if (a == "auto-resize") {
+      composer.snap_options().auto_resize = w[1] == "off" ? tools::AutoResize::off : tools::AutoResize::fit_inside;
+    } else if (a == "save") composer.save(w[1]);
+    else if (a == "open") composer.open(w[1]);
+    else if (a == "export") composer.export_model(w[1]);
+    else if (a == "screenshot") {
+      capture_ = w[1];
+      window.request_capture();
+    } else if (a == "frame") composer.frame_all();
+    else if (a == "wait") wait_ = static_cast<int>(number(line, 1));
+    else if (a == "quit") quit_ = true;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("script line " + std::to_string(line.number) + " (" + a + "): " + e.what());
+  }
+  return true;
+}
+
+}  // namespace app

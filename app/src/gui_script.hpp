@@ -1,0 +1,52 @@
+// Scripted sessions of the composer (archcollage gui --script FILE): one
+// action per line, run one per frame through the same Composer actions the
+// mouse and panels use, so tests and screenshots exercise the real paths.
+//
+//   add COMPONENT_ID          select INSTANCE_ID       drag DX DY DZ
+//   release                   make-master ID           swap [ID]
+//   snap [ID]                 remove [ID]              undo / redo
+//   mode normal|texture       paint ID PAINT           deform ID FACE HEIGHT
+//   auto-resize on|off        save PATH                open PATH
+//   export PATH               screenshot PATH          frame
+//   wait FRAMES               quit
+//
+// Blank lines and lines starting with '#' are ignored. IDs without a value
+// default to the selected instance.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/engine.hpp"
+#include "gui_composer.hpp"
+
+namespace app {
+
+struct ScriptLine {
+  int number = 0;  ///< in the file, from 1
+  std::vector<std::string> words;
+};
+
+/// \throw std::runtime_error naming the file and line for an unknown action or a wrong argument count.
+[[nodiscard]] std::vector<ScriptLine> read_gui_script(const std::filesystem::path& path);
+
+class ScriptRunner {
+ public:
+  explicit ScriptRunner(std::vector<ScriptLine> lines) : lines_(std::move(lines)) {}
+  /// Runs the next action (or waits for a capture). Returns false when the script is over.
+  /// \throw std::runtime_error naming the line when an action fails.
+  bool step(Composer& composer, engine::Window& window);
+  [[nodiscard]] bool finished() const { return next_ >= lines_.size() && !capture_; }
+  [[nodiscard]] bool quit_requested() const { return quit_; }
+
+ private:
+  std::vector<ScriptLine> lines_;
+  std::size_t next_ = 0;
+  int wait_ = 0;
+  std::optional<std::filesystem::path> capture_;
+  bool quit_ = false;
+};
+
+}  // namespace app
