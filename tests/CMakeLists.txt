@@ -46,7 +46,8 @@ if(TARGET cli_tests)
   add_dependencies(cli_tests archcollage)
 endif()
 
-set(ARCHCOLLAGE_TEST_LIBS engine)
+# The composer tests read back what the GUI saved, so they need the app's document code.
+set(ARCHCOLLAGE_TEST_LIBS app_core)
 archcollage_test_binary(gui_tests gui ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
 if(TARGET gui_tests)
   target_sources(gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_runner.cpp)

@@ -36,6 +36,9 @@ const Paint* find_paint(const std::string& name) {
 glm::vec3 to_glm(const tools::Vec3& v) { return glm::vec3(v); }
 tools::Vec3 to_tools(const glm::vec3& v) { return tools::Vec3(v); }
 
+constexpr float kPaletteWidth = 250.0f;
+constexpr float kInspectorWidth = 280.0f;
+
 constexpr glm::vec4 kCentroidLine{0.15f, 0.35f, 0.95f, 1.0f};
 constexpr glm::vec4 kMasterFace{1.0f, 0.55f, 0.0f, 1.0f};
 constexpr glm::vec4 kSlaveFace{0.1f, 0.85f, 0.2f, 1.0f};
@@ -65,9 +68,30 @@ Composer::Composer(engine::Context& context, engine::Window& window, ComponentLi
   scene_.point_size = 10.0f;
 }
 
-Composer::~Composer() { wait_gpu_idle(); }
+Composer::~Composer() { vkDeviceWaitIdle(context_.device()); }
 
-void Composer::wait_gpu_idle() { vkDeviceWaitIdle(context_.device()); }
+// Panel buttons run while the frame's commands are being recorded, so a GPU
+// mesh that an edit replaces may already be bound: it is kept until the next
+// frame begins and the device is idle.
+void Composer::retire(std::unique_ptr<engine::GpuMesh> mesh) {
+  if (mesh) retired_.push_back(std::move(mesh));
+}
+
+void Composer::retire(Geometry& g) {
+  for (auto& mesh : g.gpu) retire(std::move(mesh));
+  g.gpu.clear();
+}
+
+void Composer::drop_deform() {
+  if (deform_) retire(std::move(deform_->preview));
+  deform_.reset();
+}
+
+void Composer::release_retired() {
+  if (retired_.empty()) return;
+  vkDeviceWaitIdle(context_.device());
+  retired_.clear();
+}
 
 void Composer::report(const std::string& message, bool error) {
   status_ = message;
@@ -83,10 +107,10 @@ void Composer::apply(const Command& command) {
 // --- documents --------------------------------------------------------------
 
 void Composer::replace_document(std::unique_ptr<Composition> doc, std::optional<std::filesystem::path> path) {
-  wait_gpu_idle();
   drag_.reset();
-  deform_.reset();
+  drop_deform();
   selected_.reset();
+  for (auto& [id, g] : geometry_) retire(*g);
   geometry_.clear();
   undo_.reset();
   doc_ = std::move(doc);
@@ -195,7 +219,7 @@ void Composer::undo() {
   if (!undo_->can_undo()) return;
   const std::string name = *undo_->undo_name();
   drag_.reset();
-  deform_.reset();
+  drop_deform();
   undo_->undo();
   if (selected_ && !doc_->find(*selected_)) selected_.reset();
   report("Undid " + name);
@@ -205,7 +229,7 @@ void Composer::redo() {
   if (!undo_->can_redo()) return;
   const std::string name = *undo_->redo_name();
   drag_.reset();
-  deform_.reset();
+  drop_deform();
   undo_->redo();
   if (selected_ && !doc_->find(*selected_)) selected_.reset();
   report("Redid " + name);
@@ -268,6 +292,8 @@ void Composer::begin_deform(InstanceId id, tools::PolygonMesh::Index face) {
   d.scale = std::max(1e-6, d.base.bounding_box().diagonal() / 400.0);
   if (deform_) end_deform();
   deform_ = std::move(d);
+  tool_ = ComposerTool::deform;
+  mode_ = ComposerMode::normal;
   selected_ = id;
 }
 
@@ -286,7 +312,7 @@ void Composer::update_deform_preview() {
       d.deformation.offsets[i][j] = d.normal * d.height;
     }
   const tools::DeformResult r = d.prepared->apply(d.deformation.offsets);
-  wait_gpu_idle();
+  retire(std::move(d.preview));
   d.preview = std::make_unique<engine::GpuMesh>(context_, to_mesh_data(r.mesh));
 }
 
@@ -306,9 +332,7 @@ void Composer::commit_deform() {
 }
 
 void Composer::end_deform() {
-  if (!deform_) return;
-  wait_gpu_idle();
-  deform_.reset();
+  drop_deform();
 }
 
 void Composer::set_deform_resolution(int n) {
@@ -332,8 +356,7 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
   if (!slot) slot = std::make_unique<Geometry>();
   Geometry& g = *slot;
   if (g.mesh_key != mesh_key || !g.local) {
-    wait_gpu_idle();
-    g.gpu.clear();
+    retire(g);
     g.error.clear();
     try {
       g.local = std::make_unique<tools::PolygonMesh>(instance_local_mesh(*doc_, id));
@@ -351,8 +374,7 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
     g.colour_key = "\x01";  // force the GPU upload
   }
   if (g.colour_key != colour_key) {
-    wait_gpu_idle();
-    g.gpu.clear();
+    retire(g);
     const Paint* p = find_paint(colour_key);
     if (g.local->face_count() > 0) {
       if (p) {
@@ -372,11 +394,13 @@ void Composer::drop_stale_geometry() {
   for (const auto& [id, g] : geometry_)
     if (!doc_->find(id)) stale = true;
   if (!stale) return;
-  wait_gpu_idle();
+  for (auto& [id, g] : geometry_)
+    if (!doc_->find(id)) retire(*g);
   std::erase_if(geometry_, [&](const auto& entry) { return !doc_->find(entry.first); });
 }
 
 void Composer::update_scene() {
+  release_retired();
   drop_stale_geometry();
   scene_.items.clear();
   scene_.lines.clear();
@@ -394,7 +418,7 @@ void Composer::update_scene() {
       engine::DrawItem item;
       item.mesh = mesh;
       item.model = model;
-      item.colour = picked ? glm::vec4(1.0f, 0.93f, 0.8f, 1.0f) : glm::vec4(1.0f);
+      item.colour = glm::vec4(1.0f);  // no tint: it would falsify the paints of texture mode
       item.wireframe = master || picked;
       item.wireframe_colour = picked ? kSelectedWire : kMasterWire;
       scene_.items.push_back(item);
@@ -458,9 +482,15 @@ void Composer::update_scene() {
   }
 }
 
+// The panels cover the window's sides: frame into the part between them.
 void Composer::frame_all() {
   const engine::Bounds b = scene_.bounds();
-  if (b.valid()) window_.camera().frame(b, viewport().x / std::max(1.0f, viewport().y));
+  const glm::vec2 size = viewport();
+  if (!b.valid() || size.y < 1.0f) return;
+  const float left = std::min(kPaletteWidth, size.x / 3), right = std::min(kInspectorWidth, size.x / 3);
+  const float free = std::max(1.0f, size.x - left - right);
+  window_.camera().frame(b, free / size.y);
+  window_.camera().pan({(left - right) * 0.5f, 0.0f}, size);
 }
 
 glm::vec2 Composer::viewport() const {
@@ -677,7 +707,7 @@ void Composer::build_menu() {
 void Composer::build_palette() {
   const float top = ImGui::GetFrameHeight();
   ImGui::SetNextWindowPos({0.0f, top}, ImGuiCond_Always);
-  ImGui::SetNextWindowSize({250.0f, ImGui::GetIO().DisplaySize.y - top}, ImGuiCond_Always);
+  ImGui::SetNextWindowSize({kPaletteWidth, ImGui::GetIO().DisplaySize.y - top}, ImGuiCond_Always);
   ImGui::Begin("Palette", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   try {
     if (ImGui::BeginTabBar("labels")) {
@@ -717,7 +747,7 @@ void Composer::build_palette() {
 
 void Composer::build_inspector() {
   const float top = ImGui::GetFrameHeight();
-  const float width = 280.0f;
+  const float width = kInspectorWidth;
   ImGui::SetNextWindowPos({ImGui::GetIO().DisplaySize.x - width, top}, ImGuiCond_Always);
   ImGui::SetNextWindowSize({width, ImGui::GetIO().DisplaySize.y - top}, ImGuiCond_Always);
   ImGui::Begin("Composition", nullptr,

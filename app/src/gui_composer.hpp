@@ -139,7 +139,10 @@ class Composer {
   void replace_document(std::unique_ptr<Composition> doc, std::optional<std::filesystem::path> path);
   void update_deform_preview();
   void apply(const Command& command);
-  void wait_gpu_idle();
+  void retire(std::unique_ptr<engine::GpuMesh> mesh);
+  void retire(Geometry& g);
+  void release_retired();
+  void drop_deform();
   void build_menu();
   void build_palette();
   void build_inspector();
@@ -155,6 +158,7 @@ class Composer {
   std::unique_ptr<UndoStack> undo_;
   std::optional<std::filesystem::path> path_;
   std::map<InstanceId, std::unique_ptr<Geometry>> geometry_;
+  std::vector<std::unique_ptr<engine::GpuMesh>> retired_;  // freed when the next frame begins
   engine::Scene scene_;
   std::optional<InstanceId> selected_;
   std::optional<Drag> drag_;

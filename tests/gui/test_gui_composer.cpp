@@ -1,0 +1,215 @@
+// The composer window (archcollage gui), driven by --script under Xvfb: the
+// script actions go through the same code as the mouse and the panels, and
+// the tests check what the GUI saved and what the window showed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "cli_runner.hpp"
+#include "component_library.hpp"
+#include "composition.hpp"
+#include "composition_geometry.hpp"
+#include "engine/png.hpp"
+#include "test_support.hpp"
+
+using clitest::quote;
+using clitest::run;
+
+namespace {
+
+#define REQUIRE_DISPLAY() \
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run, as scripts/run-tests.sh does)"
+
+// A bottom and a central component of the same source building (so they are
+// meant to stack), from the test's private copy of the built-in library.
+struct Parts {
+  std::int64_t bottom = 0, central = 0;
+  tools::PolygonMesh bottom_mesh, central_mesh;
+};
+
+Parts stacking_parts(const std::filesystem::path& dir) {
+  // Any command creates the private library as a copy of the built-in one.
+  const auto r = run("library list", dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  app::ComponentLibrary library(dir / "library.sqlite");
+  const auto bottoms = library.list("bottom");
+  const auto centrals = library.list("central");
+  Parts p;
+  for (const auto& b : bottoms)
+    for (const auto& c : centrals)
+      if (!p.bottom && b.model_id == c.model_id) p.bottom = b.id, p.central = c.id;
+  if (p.bottom) p.bottom_mesh = library.mesh(p.bottom), p.central_mesh = library.mesh(p.central);
+  return p;
+}
+
+void write(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+}
+
+std::string gui(const std::filesystem::path& script, const std::filesystem::path& png) {
+  return "gui --size 900x600 --script " + quote(script) + " --screenshot " + quote(png);
+}
+
+// Pixels whose colour is clearly the paint's hue (the shading scales all channels alike).
+std::size_t pixels_like(const engine::RgbaImage& image, double r, double g, double b) {
+  std::size_t n = 0;
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const auto p = image.at(x, y);
+      const double sum = double(p[0]) + p[1] + p[2];
+      if (sum < 60) continue;
+      const double want = r + g + b;
+      const double err = std::abs(p[0] / sum - r / want) + std::abs(p[1] / sum - g / want) +
+                         std::abs(p[2] / sum - b / want);
+      if (err < 0.03) ++n;
+    }
+  return n;
+}
+
+}  // namespace
+
+// The paper's loop: load a base, load the next part (it lands next to the
+// master and becomes its slave), drag it close and let go: it snaps, in one
+// undoable step. Snapping the saved result again must change nothing.
+TEST(GuiComposer, DraggedPartSnapsOntoItsMaster) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_snap");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0) << "the built-in library has no bottom and central part of one building";
+
+  const auto saved = dir / "snapped.archcollage", unsnapped = dir / "placed.archcollage";
+  write(dir / "snap.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                              "\nsave " + unsnapped.string() + "\ndrag 0.01 0 0.01\nrelease\nsave " +
+                              saved.string() + "\n");
+  const auto png = dir / "snap.png";
+  const auto r = run(gui(dir / "snap.txt", png), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+
+  // Before the drag the part sat next to its master with a gap: not snapped.
+  const app::Composition before = app::load_composition(unsnapped);
+  ASSERT_EQ(before.instances().size(), 2u);
+  const app::InstanceId base = before.instances()[0].id, part = before.instances()[1].id;
+  EXPECT_EQ(before.instance(part).master, base);
+  const double size = parts.bottom_mesh.bounding_box().diagonal();
+  EXPECT_GT(glm::length(app::snap_instances(before, base, part).translation), 1e-3 * size);
+
+  const app::Composition after = app::load_composition(saved);
+  ASSERT_EQ(after.instances().size(), 2u);
+  EXPECT_NE(after.instance(part).transform, before.instance(part).transform);
+  const tools::SnapResult again = app::snap_instances(after, base, part);
+  EXPECT_LT(glm::length(again.translation), 1e-6 * size) << "the part was left where it was dragged, not snapped";
+  EXPECT_NEAR(again.scale, 1.0, 1e-9);
+  EXPECT_NEAR(glm::dot(again.master_face.normal, again.slave_face.normal), -1.0, 1e-9) << "faces not opposed";
+  EXPECT_LT(glm::length(again.master_face.centroid - again.slave_face.centroid), 1e-6 * size);
+  // The two faces lie in one plane.
+  for (const auto& loop : again.slave_face.boundary)
+    for (const auto& p : loop)
+      EXPECT_NEAR(glm::dot(p - again.master_face.centroid, again.master_face.normal), 0.0, 1e-6 * size);
+
+  const auto image = engine::read_image(png);
+  EXPECT_EQ(image.width, 900u);
+  EXPECT_EQ(image.height, 600u);
+}
+
+// Texture mode draws every part in its paint (cement when it has none); the
+// paints are stored in the instances and both parts show in the window.
+TEST(GuiComposer, TextureModePaintsBothParts) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_paint");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const auto saved = dir / "painted.archcollage";
+  write(dir / "paint.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                               "\nsnap\nmode texture\npaint 1 brick\npaint 2 copper\nsave " + saved.string() + "\n");
+  const auto png = dir / "paint.png";
+  const auto r = run(gui(dir / "paint.txt", png), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+
+  const app::Composition doc = app::load_composition(saved);
+  ASSERT_EQ(doc.instances().size(), 2u);
+  EXPECT_EQ(doc.instances()[0].texture, "brick");
+  EXPECT_EQ(doc.instances()[1].texture, "copper");
+
+  const auto image = engine::read_image(png);
+  EXPECT_GT(pixels_like(image, 0.64, 0.32, 0.24), 500u) << "no brick-coloured part in the window";
+  EXPECT_GT(pixels_like(image, 0.36, 0.62, 0.52), 500u) << "no copper-coloured part in the window";
+}
+
+// Deforming the top face pushes its four central control points along the
+// face normal; the saved deformation reproduces the bulge: a bicubic patch
+// with the central offsets h peaks at (3/4)^2 h in the middle of the face.
+TEST(GuiComposer, DeformedFaceBulgesAlongItsNormal) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_deform");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const tools::PolygonMesh& mesh = parts.central_mesh;
+  // The highest upward-facing face.
+  tools::PolygonMesh::Index top = 0;
+  double top_y = -1e300;
+  for (tools::PolygonMesh::Index f = 0; f < mesh.face_count(); ++f)
+    if (mesh.face_normal(f).y > 0.999 && mesh.face_centroid(f).y > top_y) top = f, top_y = mesh.face_centroid(f).y;
+  ASSERT_GT(top_y, -1e300) << "central part has no horizontal top face";
+  const double h = 0.2 * mesh.bounding_box().diagonal();
+
+  const auto saved = dir / "deformed.archcollage";
+  write(dir / "deform.txt", "add " + std::to_string(parts.central) + "\ndeform 1 " + std::to_string(top) + " " +
+                                std::to_string(h) + " 10\nsave " + saved.string() + "\n");
+  const auto png = dir / "deform.png";
+  const auto r = run(gui(dir / "deform.txt", png), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+
+  const app::Composition doc = app::load_composition(saved);
+  ASSERT_EQ(doc.instances().size(), 1u);
+  ASSERT_EQ(doc.instances()[0].deformations.size(), 1u);
+  const tools::PolygonMesh deformed = app::instance_local_mesh(doc, doc.instances()[0].id);
+  EXPECT_GT(deformed.face_count(), mesh.face_count());
+  EXPECT_NEAR(deformed.bounding_box().max.y, top_y + 0.5625 * h, 1e-6 * h);
+}
+
+// Undo and redo in the script restore the document exactly as the Edit menu does.
+TEST(GuiComposer, UndoAndRedoAddingAPart) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_undo");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const auto undone = dir / "undone.archcollage", redone = dir / "redone.archcollage";
+  write(dir / "undo.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                              "\nundo\nsave " + undone.string() + "\nredo\nsave " + redone.string() + "\n");
+  const auto r = run(gui(dir / "undo.txt", dir / "undo.png"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const app::Composition a = app::load_composition(undone);
+  ASSERT_EQ(a.instances().size(), 1u);
+  EXPECT_EQ(a.state().active_master, a.instances()[0].id);
+  const app::Composition b = app::load_composition(redone);
+  ASSERT_EQ(b.instances().size(), 2u);
+  EXPECT_EQ(b.state().active_master, b.instances()[1].id);
+  EXPECT_EQ(b.instances()[1].master, b.instances()[0].id);
+}
+
+// A script mistake is reported with its file and line before any window opens;
+// a failing action stops the session with exit code 1.
+TEST(GuiComposer, ScriptErrorsNameTheLine) {
+  const auto dir = testsupport::scratch_dir("gui_script_errors");
+  write(dir / "bad.txt", "# comment\n\nfly 1 2\n");
+  auto r = run("gui --script " + quote(dir / "bad.txt"), dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.txt:3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fly"), std::string::npos) << r.err;
+  r = run("gui --script " + quote(dir / "missing.txt"), dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("missing.txt"), std::string::npos) << r.err;
+
+  REQUIRE_DISPLAY();
+  write(dir / "unknown_id.txt", "select 42\n");
+  r = run("gui --size 400x300 --script " + quote(dir / "unknown_id.txt"), dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("line 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("42"), std::string::npos) << r.err;
+}
