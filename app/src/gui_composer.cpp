@@ -794,7 +794,8 @@ void Composer::build_inspector() {
       ImGui::SameLine();
       if (ImGui::Button("Ungroup")) deform_->picked = {true, false, false, false};
       int res = deform_->deformation.resolution_u;
-      if (ImGui::SliderInt("Resolution", &res, 1, 64)) set_deform_resolution(res);
+      ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
+      if (ImGui::SliderInt("resolution", &res, 1, 64)) set_deform_resolution(res);
       if (ImGui::IsItemDeactivatedAfterEdit() && deform_->committed_index) commit_deform();
       if (ImGui::Button("Done")) end_deform();
       ImGui::Separator();
