@@ -483,8 +483,16 @@ void Composer::update_scene() {
 }
 
 // The panels cover the window's sides: frame into the part between them.
-void Composer::frame_all() {
-  const engine::Bounds b = scene_.bounds();
+void Composer::frame_all() { frame(scene_.bounds()); }
+
+void Composer::frame_instance(InstanceId id) {
+  const tools::Aabb box = world_box(id);
+  engine::Bounds b;
+  if (!box.empty()) b.extend(to_glm(box.min)), b.extend(to_glm(box.max));
+  frame(b);
+}
+
+void Composer::frame(const engine::Bounds& b) {
   const glm::vec2 size = viewport();
   if (!b.valid() || size.y < 1.0f) return;
   const float left = std::min(kPaletteWidth, size.x / 3), right = std::min(kInspectorWidth, size.x / 3);

@@ -96,8 +96,9 @@ class Composer {
   void mouse_button(engine::MouseButton button, bool pressed, glm::vec2 cursor, int mods);
   void mouse_moved(glm::vec2 cursor);
   void key(int key, int action, int mods);
-  /// Frames the whole composition.
+  /// Frames the whole composition, or one instance, in the viewport between the panels.
   void frame_all();
+  void frame_instance(InstanceId id);
   /// True when the window may close now (asks first when there are unsaved changes).
   bool confirm_close();
 
@@ -136,6 +137,7 @@ class Composer {
   [[nodiscard]] tools::Aabb world_box(InstanceId id);
   [[nodiscard]] std::optional<std::pair<InstanceId, tools::RayHit>> pick(glm::vec2 cursor);
   [[nodiscard]] glm::vec2 viewport() const;
+  void frame(const engine::Bounds& bounds);
   void replace_document(std::unique_ptr<Composition> doc, std::optional<std::filesystem::path> path);
   void update_deform_preview();
   void apply(const Command& command);

@@ -1,5 +1,7 @@
 #include "gui_script.hpp"
 
+#include <chrono>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -16,8 +18,8 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
       {"make-master", {0, 1}}, {"swap", {0, 1}}, {"snap", {0, 1}},     {"remove", {0, 1}},
       {"undo", {0, 0}},    {"redo", {0, 0}},   {"mode", {1, 1}},       {"paint", {2, 2}},
       {"deform", {3, 4}},  {"auto-resize", {1, 1}}, {"save", {1, 1}},  {"open", {1, 1}},
-      {"export", {1, 1}},  {"screenshot", {1, 1}}, {"frame", {0, 0}},  {"wait", {1, 1}},
-      {"quit", {0, 0}},
+      {"export", {1, 1}},  {"screenshot", {1, 1}}, {"frame", {0, 1}},  {"wait", {1, 1}},
+      {"quit", {0, 0}},    {"touch", {1, 1}},  {"await", {1, 1}},
   };
   return all;
 }
@@ -79,6 +81,14 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
     }
     return true;
   }
+  if (awaiting_) {
+    if (std::filesystem::exists(*awaiting_)) {
+      awaiting_.reset();
+    } else if (std::chrono::steady_clock::now() > await_deadline_) {
+      throw std::runtime_error("script: gave up waiting for " + awaiting_->string());
+    }
+    return true;
+  }
   if (wait_ > 0) {
     --wait_;
     return true;
@@ -115,7 +125,16 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
     else if (a == "screenshot") {
       capture_ = w[1];
       window.request_capture();
-    } else if (a == "frame") composer.frame_all();
+    } else if (a == "frame") {
+      if (w.size() > 1) composer.frame_instance(id_at(line, 1, composer));
+      else composer.frame_all();
+    } else if (a == "touch") {
+      std::ofstream(w[1]) << "ready\n";
+      if (!std::filesystem::exists(w[1])) throw std::runtime_error("cannot create " + w[1]);
+    } else if (a == "await") {
+      awaiting_ = w[1];
+      await_deadline_ = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    }
     else if (a == "wait") wait_ = static_cast<int>(number(line, 1));
     else if (a == "quit") quit_ = true;
   } catch (const std::exception& e) {

@@ -7,13 +7,18 @@
 //   snap [ID]                 remove [ID]              undo / redo
 //   mode normal|texture       paint ID PAINT           deform ID FACE HEIGHT
 //   auto-resize on|off        save PATH                open PATH
-//   export PATH               screenshot PATH          frame
+//   export PATH               screenshot PATH          frame [ID]
 //   wait FRAMES               quit
+//   touch FILE                await FILE
 //
+// touch and await let an outside driver take turns with the script (a test
+// moving the real mouse with xdotool): touch creates FILE, await pauses the
+// script until FILE exists (giving up after a minute).
 // Blank lines and lines starting with '#' are ignored. IDs without a value
 // default to the selected instance.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -47,6 +52,8 @@ class ScriptRunner {
   int wait_ = 0;
   std::optional<std::filesystem::path> capture_;
   bool quit_ = false;
+  std::optional<std::filesystem::path> awaiting_;
+  std::chrono::steady_clock::time_point await_deadline_;
 };
 
 }  // namespace app

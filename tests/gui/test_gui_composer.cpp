@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <chrono>
 #include <fstream>
+#include <iterator>
+#include <thread>
 
 #include "cli_runner.hpp"
 #include "component_library.hpp"
@@ -212,4 +215,67 @@ TEST(GuiComposer, ScriptErrorsNameTheLine) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("line 1"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("42"), std::string::npos) << r.err;
+}
+
+namespace {
+
+bool wait_for(const std::filesystem::path& file, int seconds) {
+  for (int i = 0; i < seconds * 10; ++i) {
+    if (std::filesystem::exists(file)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
+}
+
+}  // namespace
+
+// The real mouse path: xdotool presses on the part in the middle of the view
+// and shift-drags it a few pixels towards its master; on release it snaps,
+// and that is ONE undoable step (one undo puts it back where it was placed).
+TEST(GuiComposer, MouseDragSnapsInOneUndoableStep) {
+  REQUIRE_DISPLAY();
+  if (std::system("command -v xdotool >/dev/null 2>&1") != 0) GTEST_SKIP() << "xdotool is not installed";
+  const auto dir = testsupport::scratch_dir("gui_mouse");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const auto placed = dir / "placed.archcollage", dragged = dir / "dragged.archcollage",
+             undone = dir / "undone.archcollage";
+  write(dir / "mouse.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                               "\nframe 2\nsave " + placed.string() + "\nwait 3\ntouch " + (dir / "ready").string() +
+                               "\nawait " + (dir / "go").string() + "\nsave " + dragged.string() + "\nundo\nsave " +
+                               undone.string() + "\ntouch " + (dir / "done").string() + "\n");
+  const std::string launch = "ARCHCOLLAGE_VALIDATION=1 ARCHCOLLAGE_LIBRARY=" + quote(dir / "library.sqlite") + " " +
+                             quote(ARCHCOLLAGE_EXE) + " gui --size 900x600 --script " + quote(dir / "mouse.txt") +
+                             " --screenshot " + quote(dir / "mouse.png") + " >" + quote(dir / "out.txt") + " 2>" +
+                             quote(dir / "err.txt") + " </dev/null & echo $! >" + quote(dir / "pid");
+  ASSERT_EQ(std::system(launch.c_str()), 0);
+  ASSERT_TRUE(wait_for(dir / "ready", 60)) << "the composer did not get ready";
+  std::ifstream pid_file(dir / "pid");
+  std::string pid;
+  pid_file >> pid;
+  // The viewport's middle lies between the palette (250 px) and the inspector (280 px).
+  const int x = (250 + 900 - 280) / 2, y = 300;
+  std::string drag = "w=$(xdotool search --sync --pid " + pid + " | head -1) && xdotool mousemove --window $w " +
+                     std::to_string(x) + " " + std::to_string(y) + " && sleep 0.3 && xdotool keydown shift mousedown 1";
+  for (int step = 1; step <= 4; ++step)
+    drag += " && sleep 0.15 && xdotool mousemove --window $w " + std::to_string(x) + " " + std::to_string(y + 2 * step);
+  drag += " && sleep 0.3 && xdotool mouseup 1 keyup shift && sleep 0.3";
+  EXPECT_EQ(std::system(drag.c_str()), 0);
+  write(dir / "go", "go\n");
+  ASSERT_TRUE(wait_for(dir / "done", 60)) << "the script did not finish";
+  for (int i = 0; i < 100 && std::system(("kill -0 " + pid + " 2>/dev/null").c_str()) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::ifstream err_file(dir / "err.txt");
+  const std::string err((std::istreambuf_iterator<char>(err_file)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(err.find("validation"), std::string::npos) << err;
+
+  const app::Composition before = app::load_composition(placed);
+  const app::Composition after = app::load_composition(dragged);
+  const app::InstanceId base = before.instances()[0].id, part = before.instances()[1].id;
+  ASSERT_NE(after.instance(part).transform, before.instance(part).transform) << "the mouse drag moved nothing";
+  EXPECT_EQ(after.instance(base).transform, before.instance(base).transform);
+  const double size = parts.bottom_mesh.bounding_box().diagonal();
+  EXPECT_LT(glm::length(app::snap_instances(after, base, part).translation), 1e-6 * size) << "not snapped";
+  EXPECT_EQ(app::load_composition(undone).instance(part).transform, before.instance(part).transform)
+      << "one undo did not undo the whole drag";
 }
