@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "composition_geometry.hpp"
+#include "gui_thumbnail.hpp"
 #include "render_bridge.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/ray_cast.hpp"
@@ -36,7 +37,8 @@ const Paint* find_paint(const std::string& name) {
 glm::vec3 to_glm(const tools::Vec3& v) { return glm::vec3(v); }
 tools::Vec3 to_tools(const glm::vec3& v) { return tools::Vec3(v); }
 
-constexpr float kPaletteWidth = 250.0f;
+constexpr float kPaletteWidth = 270.0f;
+constexpr int kThumbnailWidth = 80, kThumbnailHeight = 60;
 constexpr float kInspectorWidth = 280.0f;
 
 constexpr glm::vec4 kCentroidLine{0.15f, 0.35f, 0.95f, 1.0f};
@@ -712,6 +714,19 @@ void Composer::build_menu() {
   ImGui::EndMainMenuBar();
 }
 
+const ThumbnailCells* Composer::thumbnail(const ComponentSummary& c) {
+  auto [it, inserted] = thumbnails_.try_emplace(c.id);
+  if (inserted && c.has_thumbnail) {
+    try {
+      it->second = make_thumbnail_cells(engine::decode_image(library_.thumbnail(c.id)), kThumbnailWidth,
+                                        kThumbnailHeight);
+    } catch (const std::exception& e) {
+      report("thumbnail of " + c.name + ": " + e.what(), true);  // shown without one
+    }
+  }
+  return it->second ? &*it->second : nullptr;
+}
+
 void Composer::build_palette() {
   const float top = ImGui::GetFrameHeight();
   ImGui::SetNextWindowPos({0.0f, top}, ImGuiCond_Always);
@@ -729,9 +744,13 @@ void Composer::build_palette() {
         for (int k = page * per_page; k < std::min<int>(int(list.size()), (page + 1) * per_page); ++k) {
           const ComponentSummary& c = list[std::size_t(k)];
           ImGui::PushID(int(c.id));
+          if (const ThumbnailCells* cells = thumbnail(c)) {
+            draw_thumbnail(*cells);
+            ImGui::SameLine();
+          }
           ImGui::BeginGroup();
-          ImGui::TextUnformatted(c.name.c_str());
-          ImGui::TextDisabled("%s, %lld faces", c.model_name.c_str(), static_cast<long long>(c.faces));
+          ImGui::TextWrapped("%s", c.name.c_str());
+          ImGui::TextDisabled("%lld faces", static_cast<long long>(c.faces));
           if (ImGui::Button("Add")) add_component(c.id);
           ImGui::EndGroup();
           ImGui::Separator();

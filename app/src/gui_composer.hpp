@@ -20,6 +20,7 @@
 #include "component_library.hpp"
 #include "composition.hpp"
 #include "engine/engine.hpp"
+#include "gui_thumbnail.hpp"
 #include "tools/attachable_face.hpp"
 #include "tools/bezier_patch.hpp"
 #include "tools/snap_faces.hpp"
@@ -147,6 +148,7 @@ class Composer {
   void drop_deform();
   void build_menu();
   void build_palette();
+  const ThumbnailCells* thumbnail(const ComponentSummary& c);
   void build_inspector();
   void build_popups();
   void request(Pending what);
@@ -175,7 +177,7 @@ class Composer {
   // palette
   std::map<std::string, std::vector<ComponentSummary>> palette_;
   std::map<std::string, int> palette_page_;
-  std::optional<std::int64_t> palette_choice_;
+  std::map<std::int64_t, std::optional<ThumbnailCells>> thumbnails_;  // decoded on first show
 
   // file dialogs and messages
   Pending pending_ = Pending::none;

@@ -253,8 +253,8 @@ TEST(GuiComposer, MouseDragSnapsInOneUndoableStep) {
   std::ifstream pid_file(dir / "pid");
   std::string pid;
   pid_file >> pid;
-  // The viewport's middle lies between the palette (250 px) and the inspector (280 px).
-  const int x = (250 + 900 - 280) / 2, y = 300;
+  // The viewport's middle lies between the palette (270 px) and the inspector (280 px).
+  const int x = (270 + 900 - 280) / 2, y = 300;
   std::string drag = "w=$(xdotool search --sync --pid " + pid + " | head -1) && xdotool mousemove --window $w " +
                      std::to_string(x) + " " + std::to_string(y) + " && sleep 0.3 && xdotool keydown shift mousedown 1";
   for (int step = 1; step <= 4; ++step)
