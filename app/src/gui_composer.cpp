@@ -662,6 +662,14 @@ void Composer::run_pending() {
   }
 }
 
+void Composer::request_new_document() { request(Pending::new_document); }
+
+void Composer::answer_discard(bool discard) {
+  close_discard_popup_ = true;
+  if (discard) run_pending();
+  else pending_ = Pending::none;
+}
+
 bool Composer::confirm_close() {
   if (close_confirmed_ || !undo_->modified()) return true;
   request(Pending::close);
@@ -681,7 +689,7 @@ void Composer::build_menu() {
   if (!ImGui::BeginMainMenuBar()) return;
   try {
     if (ImGui::BeginMenu("File")) {
-      if (ImGui::MenuItem("New")) request(Pending::new_document);
+      if (ImGui::MenuItem("New")) request_new_document();
       if (ImGui::MenuItem("Open...")) request(Pending::open);
       if (ImGui::MenuItem("Save", "Ctrl+S")) {
         if (path_) save(*path_);
@@ -878,15 +886,11 @@ void Composer::build_popups() {
   }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("The composition has unsaved changes. Discard them?");
-    if (ImGui::Button("Discard")) {
-      ImGui::CloseCurrentPopup();
-      run_pending();
-    }
+    if (ImGui::Button("Discard")) answer_discard(true);
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
-      pending_ = Pending::none;
-      ImGui::CloseCurrentPopup();
-    }
+    if (ImGui::Button("Cancel")) answer_discard(false);
+    if (close_discard_popup_) ImGui::CloseCurrentPopup();
+    close_discard_popup_ = false;
     ImGui::EndPopup();
   }
   if (ask_path_) {

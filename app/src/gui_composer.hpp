@@ -48,6 +48,11 @@ class Composer {
 
   // --- actions (UI and script) ; each throws with a message on failure ----
   void new_document();
+  /// File > New as the menu does it: asks first when there are unsaved changes.
+  void request_new_document();
+  /// Answers the "discard unsaved changes?" question (as its buttons do).
+  void answer_discard(bool discard);
+  [[nodiscard]] bool asking_to_discard() const { return pending_ != Pending::none; }
   void open(const std::filesystem::path& path);
   void save(const std::filesystem::path& path);
   void export_model(const std::filesystem::path& path);
@@ -182,6 +187,7 @@ class Composer {
   // file dialogs and messages
   Pending pending_ = Pending::none;
   bool ask_discard_ = false;
+  bool close_discard_popup_ = false;
   bool ask_path_ = false;
   std::string path_purpose_;  // "open", "save", "export"
   char path_buffer_[1024] = {};

@@ -19,7 +19,7 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
       {"undo", {0, 0}},    {"redo", {0, 0}},   {"mode", {1, 1}},       {"paint", {2, 2}},
       {"deform", {3, 4}},  {"auto-resize", {1, 1}}, {"save", {1, 1}},  {"open", {1, 1}},
       {"export", {1, 1}},  {"screenshot", {1, 1}}, {"frame", {0, 1}},  {"wait", {1, 1}},
-      {"quit", {0, 0}},    {"touch", {1, 1}},  {"await", {1, 1}},
+      {"quit", {0, 0}},    {"touch", {1, 1}},   {"new", {0, 0}},    {"discard", {1, 1}},  {"await", {1, 1}},
   };
   return all;
 }
@@ -128,6 +128,12 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
     } else if (a == "frame") {
       if (w.size() > 1) composer.frame_instance(id_at(line, 1, composer));
       else composer.frame_all();
+    } else if (a == "new") {
+      composer.request_new_document();
+    } else if (a == "discard") {
+      if (w[1] != "yes" && w[1] != "no") throw std::runtime_error("answer 'yes' or 'no'");
+      if (!composer.asking_to_discard()) throw std::runtime_error("nothing asks to discard changes");
+      composer.answer_discard(w[1] == "yes");
     } else if (a == "touch") {
       std::ofstream(w[1]) << "ready\n";
       if (!std::filesystem::exists(w[1])) throw std::runtime_error("cannot create " + w[1]);

@@ -10,6 +10,7 @@
 //   export PATH               screenshot PATH          frame [ID]
 //   wait FRAMES               quit
 //   touch FILE                await FILE
+//   new                       discard yes|no   (answers "discard unsaved changes?")
 //
 // touch and await let an outside driver take turns with the script (a test
 // moving the real mouse with xdotool): touch creates FILE, await pauses the

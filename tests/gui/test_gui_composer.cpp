@@ -15,6 +15,7 @@
 #include "composition.hpp"
 #include "composition_geometry.hpp"
 #include "engine/png.hpp"
+#include "tools/mesh_io.hpp"
 #include "test_support.hpp"
 
 using clitest::quote;
@@ -184,7 +185,8 @@ TEST(GuiComposer, UndoAndRedoAddingAPart) {
   ASSERT_NE(parts.bottom, 0);
   const auto undone = dir / "undone.archcollage", redone = dir / "redone.archcollage";
   write(dir / "undo.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
-                              "\nundo\nsave " + undone.string() + "\nredo\nsave " + redone.string() + "\n");
+                              "\nundo\nsave " + undone.string() + "\nredo\nsave " + redone.string() + "\nexport " +
+                              (dir / "both.obj").string() + "\n");
   const auto r = run(gui(dir / "undo.txt", dir / "undo.png"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const app::Composition a = app::load_composition(undone);
@@ -194,6 +196,34 @@ TEST(GuiComposer, UndoAndRedoAddingAPart) {
   ASSERT_EQ(b.instances().size(), 2u);
   EXPECT_EQ(b.state().active_master, b.instances()[1].id);
   EXPECT_EQ(b.instances()[1].master, b.instances()[0].id);
+
+  // File > Export writes the composition as one model.
+  const auto model = tools::import_mesh(dir / "both.obj").mesh;
+  EXPECT_GE(model.face_count(), parts.bottom_mesh.face_count() + parts.central_mesh.face_count());
+  EXPECT_GT(model.bounding_box().size().y, parts.central_mesh.bounding_box().size().y);
+}
+
+// File > New on a modified composition asks first: "no" keeps the parts,
+// "yes" empties it; once saved, New asks nothing.
+TEST(GuiComposer, NewAsksBeforeDiscardingUnsavedChanges) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_discard");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const auto kept = dir / "kept.archcollage", emptied = dir / "emptied.archcollage", saved = dir / "saved.archcollage",
+             fresh = dir / "fresh.archcollage", asking = dir / "asking.png";
+  write(dir / "discard.txt", "add " + std::to_string(parts.bottom) + "\nnew\nscreenshot " + asking.string() +
+                                 "\ndiscard no\nsave " + kept.string() + "\nadd " + std::to_string(parts.central) +
+                                 "\nnew\ndiscard yes\nsave " + emptied.string() + "\nadd " +
+                                 std::to_string(parts.bottom) + "\nsave " + saved.string() + "\nnew\nsave " +
+                                 fresh.string() + "\n");
+  const auto r = run(gui(dir / "discard.txt", dir / "discard.png"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(app::load_composition(kept).instances().size(), 1u);
+  EXPECT_EQ(app::load_composition(emptied).instances().size(), 0u);
+  EXPECT_EQ(app::load_composition(saved).instances().size(), 1u);
+  EXPECT_EQ(app::load_composition(fresh).instances().size(), 0u) << "New after saving should not have asked";
+  EXPECT_TRUE(std::filesystem::exists(asking));
 }
 
 // A script mistake is reported with its file and line before any window opens;
