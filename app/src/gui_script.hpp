@@ -44,7 +44,7 @@ class ScriptRunner {
   /// Runs the next action (or waits for a capture). Returns false when the script is over.
   /// \throw std::runtime_error naming the line when an action fails.
   bool step(Composer& composer, engine::Window& window);
-  [[nodiscard]] bool finished() const { return next_ >= lines_.size() && !capture_; }
+  [[nodiscard]] bool finished() const { return next_ >= lines_.size() && !capture_ && !awaiting_ && wait_ == 0; }
   [[nodiscard]] bool quit_requested() const { return quit_; }
 
  private:
