@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,8 @@ struct LoadedDrawable {
   std::string name;
   tools::PolygonMesh mesh;                      ///< in world space
   std::vector<tools::EmbeddedTexture> textures;  ///< what materials' "*N" texture paths name
+  std::optional<glm::vec4> paint;                ///< texture-mode paint: replaces the materials
 };
-
-/// True for files saved by archcollage compose (by extension: .archcollage).
-[[nodiscard]] bool is_composition_file(const std::filesystem::path& path);
 
 /// Loads a model as one drawable, or a composition as one drawable per instance.
 /// \throw the importer's or the composition loader's error naming the file.
