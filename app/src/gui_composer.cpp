@@ -16,23 +16,7 @@
 
 namespace app {
 
-const std::vector<Paint>& paints() {
-  static const std::vector<Paint> all = {
-      {"cement", {0.66f, 0.66f, 0.64f, 1.0f}}, {"brick", {0.64f, 0.32f, 0.24f, 1.0f}},
-      {"sandstone", {0.82f, 0.72f, 0.52f, 1.0f}}, {"glass", {0.55f, 0.72f, 0.82f, 1.0f}},
-      {"wood", {0.58f, 0.42f, 0.26f, 1.0f}},      {"white", {0.93f, 0.93f, 0.91f, 1.0f}},
-      {"slate", {0.30f, 0.33f, 0.38f, 1.0f}},     {"copper", {0.36f, 0.62f, 0.52f, 1.0f}},
-  };
-  return all;
-}
-
 namespace {
-
-const Paint* find_paint(const std::string& name) {
-  for (const Paint& p : paints())
-    if (p.name == name) return &p;
-  return nullptr;
-}
 
 glm::vec3 to_glm(const tools::Vec3& v) { return glm::vec3(v); }
 tools::Vec3 to_tools(const glm::vec3& v) { return tools::Vec3(v); }
@@ -238,7 +222,7 @@ void Composer::redo() {
 }
 
 void Composer::paint(InstanceId id, const std::string& paint_name) {
-  if (!paint_name.empty() && !find_paint(paint_name)) throw CompositionError("no paint named '" + paint_name + "'");
+  if (!paint_name.empty() && !paint_colour(paint_name)) throw CompositionError("no paint named '" + paint_name + "'");
   apply(set_texture(id, paint_name));
 }
 
@@ -352,7 +336,7 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
   const std::string mesh_key = inst.component + "|" + inst.deformations.dump();
   std::string colour_key = inst.texture;
   if (colour_key.empty() && mode_ == ComposerMode::texture) colour_key = paints().front().name;
-  if (!find_paint(colour_key)) colour_key.clear();
+  if (!paint_colour(colour_key)) colour_key.clear();
 
   auto& slot = geometry_[id];
   if (!slot) slot = std::make_unique<Geometry>();
@@ -377,10 +361,10 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
   }
   if (g.colour_key != colour_key) {
     retire(g);
-    const Paint* p = find_paint(colour_key);
+    const std::optional<glm::vec4> paint = paint_colour(colour_key);
     if (g.local->face_count() > 0) {
-      if (p) {
-        g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, to_mesh_data(*g.local, p->colour)));
+      if (paint) {
+        g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, to_mesh_data(*g.local, *paint)));
       } else {
         for (const MaterialBatch& b : to_material_batches(*g.local))
           g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, b.data));
@@ -810,12 +794,15 @@ void Composer::build_inspector() {
         snap_options_.auto_resize = fit ? tools::AutoResize::fit_inside : tools::AutoResize::off;
     } else {
       ImGui::TextUnformatted("Paint (click an instance)");
+      int column = 0;
       for (const Paint& p : paints()) {
+        if (column++ % 2 == 1) ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f + 8.0f);
         ImGui::PushID(p.name.c_str());
         ImGui::ColorButton("##c", ImVec4(p.colour.r, p.colour.g, p.colour.b, 1.0f), ImGuiColorEditFlags_NoTooltip,
                            ImVec2(18, 18));
         ImGui::SameLine();
-        if (ImGui::Selectable(p.name.c_str(), current_paint_ == p.name)) current_paint_ = p.name;
+        if (ImGui::Selectable(p.name.c_str(), current_paint_ == p.name, 0, ImVec2(90.0f, 0.0f)))
+          current_paint_ = p.name;
         ImGui::PopID();
       }
       if (ImGui::Selectable("source colours", current_paint_.empty())) current_paint_.clear();

@@ -21,20 +21,13 @@
 #include "composition.hpp"
 #include "engine/engine.hpp"
 #include "gui_thumbnail.hpp"
+#include "paints.hpp"
 #include "tools/attachable_face.hpp"
 #include "tools/bezier_patch.hpp"
 #include "tools/snap_faces.hpp"
 #include "undo_stack.hpp"
 
 namespace app {
-
-/// A named paint of texture mode: what Instance::texture holds.
-struct Paint {
-  std::string name;
-  glm::vec4 colour;
-};
-/// The paints offered in texture mode; the first ("cement") is the default.
-[[nodiscard]] const std::vector<Paint>& paints();
 
 enum class ComposerMode { normal, texture };
 enum class ComposerTool { move, deform };

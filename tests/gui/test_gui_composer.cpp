@@ -15,6 +15,7 @@
 #include "composition.hpp"
 #include "composition_geometry.hpp"
 #include "engine/png.hpp"
+#include "paints.hpp"
 #include "tools/mesh_io.hpp"
 #include "test_support.hpp"
 
@@ -140,8 +141,9 @@ TEST(GuiComposer, TextureModePaintsBothParts) {
   EXPECT_EQ(doc.instances()[1].texture, "copper");
 
   const auto image = engine::read_image(png);
-  EXPECT_GT(pixels_like(image, 0.64, 0.32, 0.24), 500u) << "no brick-coloured part in the window";
-  EXPECT_GT(pixels_like(image, 0.36, 0.62, 0.52), 500u) << "no copper-coloured part in the window";
+  const glm::vec4 brick = *app::paint_colour("brick"), copper = *app::paint_colour("copper");
+  EXPECT_GT(pixels_like(image, brick.r, brick.g, brick.b), 500u) << "no brick-coloured part in the window";
+  EXPECT_GT(pixels_like(image, copper.r, copper.g, copper.b), 500u) << "no copper-coloured part in the window";
 }
 
 // Deforming the top face pushes its four central control points along the
