@@ -36,7 +36,8 @@ constexpr glm::vec4 kSelectedWire{0.1f, 0.45f, 1.0f, 1.0f};
 // What an instance needs for drawing, picking and snapping. Rebuilt only when
 // the mesh changes (component or deformations) or its colour does.
 struct Composer::Geometry {
-  std::string mesh_key;     // component hash + deformations
+  std::string component;                 // what the mesh was built from:
+  nlohmann::json deformations;           //   the component and its deformations
   std::string colour_key;   // paint name or "" for the source colours
   std::unique_ptr<tools::PolygonMesh> local;  // stable address: the snap component points at it
   tools::SnapComponent snap;
@@ -333,7 +334,6 @@ void Composer::set_deform_resolution(int n) {
 
 Composer::Geometry& Composer::geometry(InstanceId id) {
   const Instance& inst = doc_->instance(id);
-  const std::string mesh_key = inst.component + "|" + inst.deformations.dump();
   std::string colour_key = inst.texture;
   if (colour_key.empty() && mode_ == ComposerMode::texture) colour_key = paints().front().name;
   if (!paint_colour(colour_key)) colour_key.clear();
@@ -341,7 +341,7 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
   auto& slot = geometry_[id];
   if (!slot) slot = std::make_unique<Geometry>();
   Geometry& g = *slot;
-  if (g.mesh_key != mesh_key || !g.local) {
+  if (!g.local || g.component != inst.component || g.deformations != inst.deformations) {
     retire(g);
     g.error.clear();
     try {
@@ -356,7 +356,8 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
       g.snap = {};
       if (g.error.empty()) g.error = inst.name + ": " + e.what();
     }
-    g.mesh_key = mesh_key;
+    g.component = inst.component;
+    g.deformations = inst.deformations;
     g.colour_key = "\x01";  // force the GPU upload
   }
   if (g.colour_key != colour_key) {
@@ -857,8 +858,9 @@ void Composer::build_inspector() {
         "wheel zooms, F frames.");
     if (!status_.empty()) {
       ImGui::Separator();
-      if (status_error_) ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", status_.c_str());
-      else ImGui::TextWrapped("%s", status_.c_str());
+      if (status_error_) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.3f, 0.2f, 1));
+      ImGui::TextWrapped("%s", status_.c_str());
+      if (status_error_) ImGui::PopStyleColor();
     }
   } catch (const std::exception& e) {
     report(e.what(), true);
