@@ -38,6 +38,9 @@ int run_gui(const ParsedArgs& args) {
   const auto screenshot = args.value("screenshot");
   std::optional<ScriptRunner> script;
   if (auto file = args.value("script")) script.emplace(read_gui_script(*file));
+  // A composition that cannot be read fails before any window opens.
+  std::optional<Composition> initial;
+  if (!args.positionals().empty()) initial = load_composition(args.positionals()[0]);
   ComponentLibrary library =
       open_library(args.value("library") ? std::optional<std::filesystem::path>(*args.value("library")) : std::nullopt);
 
@@ -47,7 +50,7 @@ int run_gui(const ParsedArgs& args) {
     engine::Window window(*context, {.title = "archcollage", .width = size[0], .height = size[1]});
     window.camera().set_preset(engine::ViewPreset::Iso);
     Composer composer(*context, window, std::move(library));
-    if (!args.positionals().empty()) composer.open(args.positionals()[0]);
+    if (initial) composer.open(std::move(*initial), args.positionals()[0]);
     engine::ImGuiOverlay ui(*context, window);
     ui.build = [&] { composer.build_ui(); };
     window.on_mouse_button = [&](engine::MouseButton b, bool pressed, glm::vec2 cursor, int mods) {

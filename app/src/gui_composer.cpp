@@ -112,9 +112,10 @@ void Composer::new_document() {
   report("New composition");
 }
 
-void Composer::open(const std::filesystem::path& path) {
-  auto doc = std::make_unique<Composition>(load_composition(path));
-  replace_document(std::move(doc), path);
+void Composer::open(const std::filesystem::path& path) { open(load_composition(path), path); }
+
+void Composer::open(Composition doc, const std::filesystem::path& path) {
+  replace_document(std::make_unique<Composition>(std::move(doc)), path);
   report("Opened " + path.string());
 }
 

@@ -47,6 +47,8 @@ class Composer {
   void answer_discard(bool discard);
   [[nodiscard]] bool asking_to_discard() const { return pending_ != Pending::none; }
   void open(const std::filesystem::path& path);
+  /// Shows a composition loaded elsewhere (from `path`) as the unmodified document.
+  void open(Composition doc, const std::filesystem::path& path);
   void save(const std::filesystem::path& path);
   void export_model(const std::filesystem::path& path);
   /// Loads library component `component_id` next to the active master. Returns the new instance.

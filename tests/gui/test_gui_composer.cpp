@@ -228,7 +228,8 @@ TEST(GuiComposer, NewAsksBeforeDiscardingUnsavedChanges) {
   EXPECT_TRUE(std::filesystem::exists(asking));
 }
 
-// A script mistake is reported with its file and line before any window opens;
+// A script mistake or an unreadable composition is reported (naming the file
+// and line) before any window opens;
 // a failing action stops the session with exit code 1.
 TEST(GuiComposer, ScriptErrorsNameTheLine) {
   const auto dir = testsupport::scratch_dir("gui_script_errors");
@@ -240,6 +241,11 @@ TEST(GuiComposer, ScriptErrorsNameTheLine) {
   r = run("gui --script " + quote(dir / "missing.txt"), dir);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("missing.txt"), std::string::npos) << r.err;
+
+  write(dir / "damaged.archcollage", "{\"format\": \"archcollage-composition\"");
+  r = run("gui " + quote(dir / "damaged.archcollage"), dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("damaged.archcollage"), std::string::npos) << r.err;
 
   REQUIRE_DISPLAY();
   write(dir / "unknown_id.txt", "select 42\n");
