@@ -189,3 +189,41 @@ TEST(CliDeform, LiftsTheCentreByNineSixteenthsAndStaysWatertight) {
   bad = run("deform " + quote(box) + " --face-at 1,2,1 --move 1,1:0,1,0 --resolution 65 --out " + quote(dir / "x.obj"), dir);
   EXPECT_EQ(bad.exit_code, 2);
 }
+
+// Components cut from real downloaded models, snapped onto each other: a Mayan
+// temple's base, a Kenney castle tower section, a Japanese temple's roofs.
+TEST(CliCompose, RealModelComponentsStackFaceToFace) {
+  REQUIRE_MODELS();
+  const auto dir = testsupport::scratch_dir("cli_compose_real");
+  auto add = [&](const std::string& model, const std::string& cuts) {
+    const auto r = run("library add " + quote(testsupport::model_path(model)) + " " + cuts + " --json", dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["components"];
+  };
+  const auto mayan = add("quaternius-mayan-temple-ply/MayanTemple.ply", "--cut 0,600,0,0,1,0");
+  const auto tower = add("kenney-castle-kit/towerSquareMidWindows.fbx", "");
+  const auto pagoda = add("quaternius-japanese-temple/JapaneseTemple.fbx", "--cut 0,60,0,0,1,0");
+  ASSERT_EQ(mayan.size(), 2u);
+  ASSERT_EQ(pagoda.size(), 2u);
+  EXPECT_EQ(mayan[0]["label"], "bottom");
+  EXPECT_EQ(pagoda[1]["label"], "top");
+  const auto out = dir / "real.archcollage";
+  const auto r = run("compose add lib:" + std::to_string(mayan[0]["id"].get<int>()) + " add lib:" +
+                         std::to_string(tower[0]["id"].get<int>()) + " snap 2 add lib:" +
+                         std::to_string(pagoda[1]["id"].get<int>()) + " snap 3 --out " + quote(out) + " --json",
+                     dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto snap = nlohmann::json::parse(r.out)["last_snap"];
+  EXPECT_NEAR(snap["master_face"]["normal"][1].get<double>(), 1.0, 1e-9) << "the tower's top";
+  EXPECT_NEAR(snap["slave_face"]["normal"][1].get<double>(), -1.0, 1e-9) << "the roofs' cap";
+  EXPECT_GT(snap["fit"]["slave_covered"].get<double>(), 0.9);
+
+  const app::Composition doc = app::load_composition(out);
+  const auto b1 = app::instance_world_mesh(doc, 1).bounding_box();
+  const auto b2 = app::instance_world_mesh(doc, 2).bounding_box();
+  const auto b3 = app::instance_world_mesh(doc, 3).bounding_box();
+  EXPECT_NEAR(b2.min.y, b1.max.y, 1e-6 * b1.diagonal()) << "the tower stands on the temple's cap";
+  EXPECT_NEAR(b3.min.y, b2.max.y, 1e-6 * b2.diagonal()) << "the roofs stand on the tower";
+  const auto png = dir / "real.png";
+  ASSERT_EQ(run("render " + quote(out) + " --out " + quote(png) + " --size 320x240", dir).exit_code, 0);
+}
