@@ -201,7 +201,8 @@ const CommandSpec& compose_spec() {
       "  deform N x,y,z h [res]  lift the face at world point x,y,z by h (Bezier patch)\n"
       "  remove N | undo | redo\n"
       "A script file holds the same actions, one per line (# starts a comment).\n"
-      "FILE: a .archcollage composition, or a model file (.glb, .obj, ...) to export.",
+      "FILE: a .archcollage composition, or a model file (.glb, .obj, ...) to export;\n"
+      "with --from and no actions, compose just converts or exports.",
       {{"from", "FILE.archcollage", "start from this composition"},
        {"script", "FILE", "read actions from a file (before those on the command line)"},
        {"out", "FILE", "where to save"},
@@ -231,7 +232,8 @@ int run_compose(const ParsedArgs& args) {
     }
   }
   for (auto& a : split_actions(args.positionals(), "command line")) actions.push_back(std::move(a));
-  if (actions.empty()) throw UsageError("no actions given (see archcollage compose --help)");
+  if (actions.empty() && !args.value("from"))
+    throw UsageError("no actions given (see archcollage compose --help)");
 
   Composition doc = args.value("from") ? load_composition(*args.value("from")) : Composition();
   Composer composer(doc, args.value("library"));

@@ -158,6 +158,10 @@ TEST(CliCompose, BuildsSnapsDeformsAndRendersFromTheBuiltinLibrary) {
   EXPECT_NEAR(exported.bounding_box().max.y, box3.max.y, 1e-3);
   EXPECT_NEAR(exported.bounding_box().max.x, 32.0, 1e-3);
 
+  r = run("compose --from " + quote(dir / "bent.archcollage") + " --out " + quote(dir / "bent.obj"), dir);
+  ASSERT_EQ(r.exit_code, 0) << "--from without actions converts: " << r.err;
+  EXPECT_EQ(tools::import_mesh(dir / "bent.obj").mesh.face_count(), app::composition_world_mesh(doc).face_count());
+
   r = run("render " + quote(dir / "bent.archcollage") + " --out " + quote(dir / "bent.png") + " --size 240x320", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
