@@ -20,9 +20,15 @@ function(archcollage_test_binary name label)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE test_support GTest::gtest_main ${ARCHCOLLAGE_TEST_LIBS})
   archcollage_warnings(${name})
+  # Window tests drive real input and frame timing: they run alone, so a
+  # parallel test's load cannot starve their frames.
+  set(serial FALSE)
+  if(label STREQUAL "gui")
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 120
-    PROPERTIES LABELS ${label} TIMEOUT 600
+    PROPERTIES LABELS ${label} TIMEOUT 600 RUN_SERIAL ${serial}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 

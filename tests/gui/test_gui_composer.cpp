@@ -293,11 +293,14 @@ TEST(GuiComposer, MouseDragSnapsInOneUndoableStep) {
   pid_file >> pid;
   // The viewport's middle lies between the palette (270 px) and the inspector (280 px).
   const int x = (270 + 900 - 280) / 2, y = 300;
+  // Generous pauses: on lavapipe under a loaded CI machine a frame can take a
+  // few hundred milliseconds, and each event must be seen by a frame.
   std::string drag = "w=$(xdotool search --sync --pid " + pid + " | head -1) && xdotool mousemove --window $w " +
-                     std::to_string(x) + " " + std::to_string(y) + " && sleep 0.3 && xdotool keydown shift mousedown 1";
+                     std::to_string(x) + " " + std::to_string(y) + " && sleep 1 && xdotool keydown shift && sleep 0.5" +
+                     " && xdotool mousedown 1";
   for (int step = 1; step <= 4; ++step)
-    drag += " && sleep 0.15 && xdotool mousemove --window $w " + std::to_string(x) + " " + std::to_string(y + 2 * step);
-  drag += " && sleep 0.3 && xdotool mouseup 1 keyup shift && sleep 0.3";
+    drag += " && sleep 0.5 && xdotool mousemove --window $w " + std::to_string(x) + " " + std::to_string(y + 2 * step);
+  drag += " && sleep 1 && xdotool mouseup 1 && sleep 0.5 && xdotool keyup shift && sleep 1";
   EXPECT_EQ(std::system(drag.c_str()), 0);
   write(dir / "go", "go\n");
   ASSERT_TRUE(wait_for(dir / "done", 60)) << "the script did not finish";
