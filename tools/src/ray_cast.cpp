@@ -25,24 +25,11 @@ inline void grow(Aabb& b, const Vec3& p) {
   b.max = glm::max(b.max, p);
 }
 
-// Ray parameter interval inside the box, clipped to [t0, t1]. IEEE infinities
-// from a zero direction component make the slab test work without branches.
-bool hits_box(const Aabb& b, const Vec3& origin, const Vec3& inv_dir, double t0, double t1) {
-  for (int a = 0; a < 3; ++a) {
-    double near = (b.min[a] - origin[a]) * inv_dir[a];
-    double far = (b.max[a] - origin[a]) * inv_dir[a];
-    if (near > far) std::swap(near, far);
-    // A NaN (0 * inf: origin on the slab with a zero direction) must not cull.
-    if (near > t0) t0 = near;
-    if (far < t1) t1 = far;
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
 constexpr double kMiss = std::numeric_limits<double>::infinity();
 
-// Entry parameter of the ray into the box within [t0, t1], or kMiss.
+// Entry parameter of the ray into the box within [t0, t1], or kMiss. IEEE
+// infinities from a zero direction component make the slab test work without
+// branches; a NaN (0 * inf: origin on the slab with a zero direction) must not cull.
 double box_entry(const Aabb& b, const Vec3& origin, const Vec3& inv_dir, double t0, double t1) {
   for (int a = 0; a < 3; ++a) {
     double near = (b.min[a] - origin[a]) * inv_dir[a];
@@ -285,7 +272,7 @@ void FaceBvh::traverse(const Vec3& origin, const Vec3& direction, double t_min, 
   const Vec3 inv_dir = 1.0 / direction;
   std::array<std::uint32_t, kMaxDepth + 2> stack;
   std::size_t top = 0;
-  if (!hits_box(nodes_[0].box, origin, inv_dir, t_min, t_max)) return;
+  if (box_entry(nodes_[0].box, origin, inv_dir, t_min, t_max) == kMiss) return;
   stack[top++] = 0;
   RayHit hit;
   while (top > 0) {
