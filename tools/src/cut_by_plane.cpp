@@ -7,11 +7,10 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
-
 #include <glm/geometric.hpp>
 
 #include "cap_triangulation.hpp"
+#include "flat_key_map.hpp"
 #include "tools/edge_topology.hpp"
 
 namespace tools {
@@ -19,6 +18,7 @@ namespace {
 
 using Index = PolygonMesh::Index;
 constexpr Index kNone = ~Index(0);
+constexpr std::size_t kNotInChain = ~std::size_t(0);
 constexpr int kBackSide = 0;
 constexpr int kFrontSide = 1;
 
@@ -153,6 +153,8 @@ class Cutter {
   // --- stage 4: caps -------------------------------------------------------------
   void make_caps();
   // --- stage 5: output -----------------------------------------------------------
+  template <class Visit>
+  void for_each_output_face(bool counting, bool with_cap_uvs, Visit&& visit);
   void assemble(CutResult& result);
 
   [[nodiscard]] Vec3 position_of(Index id) const {
@@ -166,14 +168,23 @@ class Cutter {
   // it, and an array per vertex would double the classification's memory traffic.
   [[nodiscard]] double distance(Index v) const { return glm::dot(mesh_.position(v) - frame_.origin, frame_.n); }
   [[nodiscard]] int sign_of(Index id) const { return id < vertex_count_ ? sign_[id] : 0; }
+  /// kNone for ids off the plane.
+  [[nodiscard]] Index plane_slot(Index id) const {
+    if (id >= vertex_count_) return plane_originals_ + (id - vertex_count_);
+    if (sign_[id] != 0) return kNone;
+    return *plane_slot_of_original_.find(id);
+  }
+  [[nodiscard]] Index curve_of(Index id) const {
+    const Index slot = plane_slot(id);
+    return slot < curve_of_slot_.size() ? curve_of_slot_[slot] : kNone;
+  }
   [[nodiscard]] bool on_inside_curve(Index id) const {
-    if (id >= curve_of_vertex_.size()) return false;
-    const Index c = curve_of_vertex_[id];
+    const Index c = curve_of(id);
     return c != kNone && curve_status_[c] == CurveStatus::inside;
   }
   [[nodiscard]] Index region_node(Index id, int side) const {
     if (!on_inside_curve(id)) return id;
-    return total_ids_ + 2 * curve_vertex_slot_[id] + static_cast<Index>(side);
+    return total_ids_ + 2 * plane_slot(id) + static_cast<Index>(side);
   }
   [[nodiscard]] bool piece_is_cut(const Piece& p) const {
     for (std::uint32_t c = p.start; c < p.end; ++c)
@@ -195,19 +206,27 @@ class Cutter {
   // Per input face: kBackSide / kFrontSide, or kSplit.
   static constexpr std::uint8_t kSplit = 2;
   std::vector<std::uint8_t> face_class_;
+  std::array<std::size_t, 2> whole_faces_{0, 0}, whole_corners_{0, 0};  // unsplit faces by class
   std::vector<Piece> pieces_;
   std::vector<Index> piece_vertex_;
   std::vector<Vec2> piece_uv_;
   std::vector<AugmentedCorner> scratch_;
 
-  std::unordered_map<std::uint64_t, Index> cut_vertex_of_edge_;
+  detail::FlatKeyMap<Index> cut_vertex_of_edge_;
   std::vector<Vec3> extra_position_;  // cut vertices, then cap crossing points
-  std::unordered_map<std::uint64_t, InPlaneEdge> in_plane_edges_;
+  detail::FlatKeyMap<InPlaneEdge> in_plane_edges_;
+
+  // Ids on the plane get dense "plane slots", so per-curve-vertex arrays are
+  // sized by the cut, not by the mesh: the original vertices snapped onto the
+  // plane first (few, so hashed), then the cut vertices (by id).
+  Index plane_originals_ = 0;
+  std::vector<Index> plane_original_ids_;
+  detail::FlatKeyMap<Index> plane_slot_of_original_;
+  Index plane_slots_ = 0;  // originals on the plane + cut vertices (fixed after splitting)
 
   // Curves: connected components of edges where the surface passes the plane.
-  std::vector<Index> curve_of_vertex_;    // by vertex id, kNone off curves
-  std::vector<Index> curve_vertex_slot_;  // by vertex id: dense index among curve vertices
-  std::vector<Index> curve_vertices_;     // the vertex ids of all curves
+  std::vector<Index> curve_of_slot_;   // by plane slot, kNone off curves
+  std::vector<Index> curve_vertices_;  // the vertex ids of all curves
   std::vector<CurveStatus> curve_status_;
 
   // Bounded planes: which side each surface region goes to.
@@ -237,12 +256,16 @@ void Cutter::classify_vertices() {
       throw std::invalid_argument("cannot cut: vertex " + std::to_string(v) + " has non-finite coordinates");
     const bool on = std::abs(d) <= eps;
     sign_[v] = on ? 0 : (d > 0.0 ? 1 : -1);
-    report_.snapped_vertices += on && d != 0.0;
+    if (on) {
+      report_.snapped_vertices += d != 0.0;
+      plane_slot_of_original_[v] = plane_originals_++;
+      plane_original_ids_.push_back(v);
+    }
   }
 }
 
 Index Cutter::cut_vertex(Index a, Index b) {
-  auto [it, inserted] = cut_vertex_of_edge_.try_emplace(edge_key(a, b), vertex_count_ + Index(extra_position_.size()));
+  auto [id, inserted] = cut_vertex_of_edge_.try_emplace(edge_key(a, b), vertex_count_ + Index(extra_position_.size()));
   if (inserted) {
     // From the lower id, so both faces of the edge compute the same point.
     const Index lo = std::min(a, b), hi = std::max(a, b);
@@ -254,7 +277,7 @@ Index Cutter::cut_vertex(Index a, Index b) {
     x -= glm::dot(x - frame_.origin, frame_.n) * frame_.n;  // onto the plane, against rounding
     extra_position_.push_back(x);
   }
-  return it->second;
+  return id;
 }
 
 void Cutter::record_in_plane_edges(const AugmentedCorner* loop, std::size_t count, int side, Index material) {
@@ -324,14 +347,10 @@ void Cutter::split_faces() {
 
   for (Index f = 0; f < face_count; ++f) {
     const auto verts = mesh_.face(f);
-    bool front = false, back = false;
-    int on_plane = 0;
-    for (Index v : verts) {
-      const int s = sign_[v];
-      front |= s > 0;
-      back |= s < 0;
-      on_plane += s == 0;
-    }
+    // Bit 0: a corner behind, bit 1: on the plane, bit 2: in front.
+    unsigned seen = 0;
+    for (Index v : verts) seen |= 1u << (sign_[v] + 1);
+    const bool front = seen & 4u, back = seen & 1u;
     if (!(front && back)) {
       int side;
       if (front)
@@ -344,7 +363,9 @@ void Cutter::split_faces() {
         side = glm::dot(newell_vector(mesh_, f), frame_.n) < 0.0 ? kFrontSide : kBackSide;
       }
       face_class_[f] = static_cast<std::uint8_t>(side);
-      if (on_plane >= 2) {
+      whole_faces_[side] += 1;
+      whole_corners_[side] += verts.size();
+      if ((seen & 2u) && std::count_if(verts.begin(), verts.end(), [&](Index v) { return sign_[v] == 0; }) >= 2) {
         corners.clear();
         for (Index v : verts) corners.push_back({v, sign_[v], {}});
         record_in_plane_edges(corners.data(), corners.size(), side, mesh_.face_material(f));
@@ -394,32 +415,32 @@ void Cutter::split_faces() {
     }
   }
   total_ids_ = vertex_count_ + static_cast<Index>(extra_position_.size());
+  plane_slots_ = plane_originals_ + static_cast<Index>(extra_position_.size());
 }
 
 void Cutter::build_curves() {
   // An in-plane edge used on both sides is where the surface passes through.
-  std::unordered_map<Index, Index> slot;
-  std::vector<std::pair<Index, Index>> crossing;
-  for (const auto& [key, e] : in_plane_edges_) {
+  UnionFind uf(plane_slots_);
+  std::vector<std::uint8_t> on_curve(plane_slots_, 0);
+  in_plane_edges_.for_each([&](std::uint64_t key, const InPlaneEdge& e) {
     const bool front = e.uses[kFrontSide][0] + e.uses[kFrontSide][1] > 0;
     const bool back = e.uses[kBackSide][0] + e.uses[kBackSide][1] > 0;
-    if (!front || !back) continue;
-    const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
-    crossing.emplace_back(a, b);
-    for (Index v : {a, b})
-      if (slot.try_emplace(v, static_cast<Index>(curve_vertices_.size())).second) curve_vertices_.push_back(v);
-  }
-  UnionFind uf(curve_vertices_.size());
-  for (const auto& [a, b] : crossing) uf.unite(slot[a], slot[b]);
-
-  curve_of_vertex_.assign(total_ids_, kNone);
-  curve_vertex_slot_.assign(total_ids_, kNone);
-  std::vector<Index> curve_of_root(curve_vertices_.size(), kNone);
-  for (Index s = 0; s < curve_vertices_.size(); ++s) {
+    if (!front || !back) return;
+    const Index a = plane_slot(static_cast<Index>(key >> 32)), b = plane_slot(static_cast<Index>(key & 0xffffffffu));
+    uf.unite(a, b);
+    on_curve[a] = on_curve[b] = 1;
+  });
+  curve_of_slot_.assign(plane_slots_, kNone);
+  std::vector<Index> curve_of_root(plane_slots_, kNone);
+  for (Index s = 0; s < plane_slots_; ++s) {
+    if (!on_curve[s]) continue;
     const Index root = uf.find(s);
-    if (curve_of_root[root] == kNone) curve_of_root[root] = static_cast<Index>(curve_status_.size()), curve_status_.push_back(CurveStatus::inside);
-    curve_of_vertex_[curve_vertices_[s]] = curve_of_root[root];
-    curve_vertex_slot_[curve_vertices_[s]] = s;
+    if (curve_of_root[root] == kNone) {
+      curve_of_root[root] = static_cast<Index>(curve_status_.size());
+      curve_status_.push_back(CurveStatus::inside);
+    }
+    curve_of_slot_[s] = curve_of_root[root];
+    curve_vertices_.push_back(s < plane_originals_ ? plane_original_ids_[s] : vertex_count_ + (s - plane_originals_));
   }
   if (plane_.rectangle) classify_curves_against_rectangle();
 }
@@ -430,15 +451,15 @@ void Cutter::classify_curves_against_rectangle() {
   const double slack = 1e-9 * std::max(hw, hh);
   std::vector<std::uint8_t> touches_inside(curve_status_.size(), 0), touches_outside(curve_status_.size(), 0);
   auto is_inside = [&](const Vec2& q) { return std::abs(q.x) <= hw + slack && std::abs(q.y) <= hh + slack; };
-  for (const auto& [key, e] : in_plane_edges_) {
+  in_plane_edges_.for_each([&](std::uint64_t key, const InPlaneEdge&) {
     const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
-    const Index c = curve_of_vertex_[a];
-    if (c == kNone || curve_of_vertex_[b] != c) continue;
+    const Index c = curve_of(a);
+    if (c == kNone || curve_of(b) != c) return;
     const Vec2 pa = frame_.to_2d(position_of(a)), pb = frame_.to_2d(position_of(b));
     const bool ia = is_inside(pa), ib = is_inside(pb);
     if (!ia || !ib) touches_outside[c] = 1;
     if (ia || ib || segment_meets_rectangle(pa, pb, hw, hh)) touches_inside[c] = 1;
-  }
+  });
   for (std::size_t c = 0; c < curve_status_.size(); ++c)
     curve_status_[c] = !touches_inside[c]  ? CurveStatus::outside
                        : touches_outside[c] ? CurveStatus::crossing
@@ -453,7 +474,7 @@ void Cutter::assign_regions() {
   const std::size_t face_count = mesh_.face_count();
   // Each round either settles or demotes a curve, so this ends.
   while (true) {
-    regions_ = std::make_unique<UnionFind>(total_ids_ + 2 * curve_vertices_.size());
+    regions_ = std::make_unique<UnionFind>(total_ids_ + 2 * plane_slots_);
     UnionFind& uf = *regions_;
     std::vector<double> distance_sum(uf.parent.size(), 0.0);
     auto unite_face = [&](const Index* verts, std::size_t count, int side) {
@@ -488,7 +509,7 @@ void Cutter::assign_regions() {
     bool demoted = false;
     for (Index v : curve_vertices_) {
       if (!on_inside_curve(v)) continue;
-      const Index c = curve_of_vertex_[v];
+      const Index c = curve_of(v);
       if (votes[uf.find(region_node(v, kFrontSide))] == 3 || votes[uf.find(region_node(v, kBackSide))] == 3) {
         curve_status_[c] = CurveStatus::not_separating;
         demoted = true;
@@ -516,17 +537,17 @@ void Cutter::make_caps() {
   const int side = kFrontSide;
   std::vector<std::pair<Index, Index>> edges;
   std::vector<std::array<Index, 2>> edge_material;
-  for (const auto& [key, e] : in_plane_edges_) {
+  in_plane_edges_.for_each([&](std::uint64_t key, const InPlaneEdge& e) {
     const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
-    if (!on_inside_curve(a)) continue;
+    if (!on_inside_curve(a)) return;
     const int total = e.uses[0][0] + e.uses[1][0] - e.uses[0][1] - e.uses[1][1];
     const int net = e.uses[side][0] - e.uses[side][1];
-    if (total != 0 || net == 0) continue;
+    if (total != 0 || net == 0) return;
     for (int k = 0; k < std::abs(net); ++k) {
       edges.emplace_back(net > 0 ? b : a, net > 0 ? a : b);
       edge_material.push_back(e.material);
     }
-  }
+  });
   if (edges.empty()) return;
   std::vector<std::uint32_t> order(edges.size());
   for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -591,8 +612,9 @@ void Cutter::make_caps() {
   // Walks unused edges from `from` until stuck. Whenever the walk comes back
   // to a vertex it passed, the part in between is a closed loop and is cut
   // out, so loops touching at a vertex (or a fin on a loop) stay separate.
+  // Every cap vertex is on an inside curve, so plane slots index it.
   std::vector<Index> chain;
-  std::unordered_map<Index, std::size_t> position_in_chain;
+  std::vector<std::size_t> position_in_chain(plane_slots_, kNotInChain);
   struct Open {
     std::vector<Index> vertices;
     std::array<Index, 2> material;
@@ -600,32 +622,33 @@ void Cutter::make_caps() {
   std::vector<Open> open;
   auto walk = [&](Index from) {
     chain.assign(1, from);
-    position_in_chain.clear();
-    position_in_chain[from] = 0;
+    position_in_chain[plane_slot(from)] = 0;
     std::array<Index, 2> first_material{kNone, kNone};
     for (std::uint32_t e = next_edge(from); e != ~0u; e = next_edge(chain.back())) {
       used[e] = 1;
       if (first_material[0] == kNone && first_material[1] == kNone) first_material = edge_material[e];
       const Index to = edges[e].second;
-      auto [it, fresh] = position_in_chain.try_emplace(to, chain.size());
-      if (fresh) {
+      std::size_t& at = position_in_chain[plane_slot(to)];
+      if (at == kNotInChain) {
+        at = chain.size();
         chain.push_back(to);
         continue;
       }
-      const std::size_t i = it->second;
+      const std::size_t i = at;
       add_loop(&chain[i], chain.size() - i, edge_material[e]);
-      for (std::size_t k = i + 1; k < chain.size(); ++k) position_in_chain.erase(chain[k]);
+      for (std::size_t k = i + 1; k < chain.size(); ++k) position_in_chain[plane_slot(chain[k])] = kNotInChain;
       chain.resize(i + 1);
     }
+    for (Index v : chain) position_in_chain[plane_slot(v)] = kNotInChain;
     if (chain.size() > 1) open.push_back({chain, first_material});
   };
   // Open chains start where more cap edges leave a vertex than arrive; start
   // there first, so what is left is balanced and falls into closed loops.
-  std::unordered_map<Index, int> balance;  // out - in
-  for (const auto& [a, b] : edges) ++balance[a], --balance[b];
+  std::vector<int> balance(plane_slots_, 0);  // out - in, by plane slot
+  for (const auto& [a, b] : edges) ++balance[plane_slot(a)], --balance[plane_slot(b)];
   for (const auto& [a, b] : edges) {
     (void)b;
-    for (; balance[a] > 0; --balance[a]) walk(a);
+    for (int& out_minus_in = balance[plane_slot(a)]; out_minus_in > 0; --out_minus_in) walk(a);
   }
   for (std::uint32_t e = 0; e < edges.size(); ++e)
     if (!used[e]) walk(edges[e].first);
@@ -655,47 +678,19 @@ void Cutter::make_caps() {
   }
 }
 
-void Cutter::assemble(CutResult& result) {
+// Calls visit(side, vertex ids, uvs, count, material, source face, is cap)
+// for every output face, in output order: input faces and their pieces, then
+// the caps. `uvs` is null when the input has none (and for caps unless
+// with_cap_uvs). Counting passes set report fields; others leave them.
+template <class Visit>
+void Cutter::for_each_output_face(bool counting, bool with_cap_uvs, Visit&& visit) {
   const bool bounded = plane_.rectangle.has_value();
   const bool has_uvs = mesh_.has_uvs();
   const auto& uvs = mesh_.corner_uvs();
   const std::vector<bool>* was_cap = options_.input_is_cap;
-  std::array<PolygonMesh*, 2> out{&result.back, &result.front};
-  std::array<std::vector<Index>*, 2> source{&result.back_source_face, &result.front_source_face};
-  std::array<std::vector<bool>*, 2> is_cap{&result.back_is_cap, &result.front_is_cap};
-  std::array<std::vector<Vec2>, 2> out_uv;
-  const std::size_t all_ids = vertex_count_ + extra_position_.size();
-  std::array<std::vector<Index>, 2> remap{std::vector<Index>(all_ids, kNone), std::vector<Index>(all_ids, kNone)};
-  // Reserve what either side could take at most: it costs address space
-  // only (untouched pages are never faulted in), and no array is ever moved.
-  const std::size_t max_faces = mesh_.face_count() + pieces_.size() + cap_faces_[0].face_loop.size();
-  const std::size_t max_corners = mesh_.corner_count() + piece_vertex_.size() + cap_faces_[0].corners.size();
-  for (int side : {kBackSide, kFrontSide}) {
-    out[side]->materials() = mesh_.materials();
-    out[side]->reserve(all_ids, max_faces, max_corners);
-    source[side]->reserve(max_faces);
-    is_cap[side]->reserve(max_faces);
-    if (has_uvs) out_uv[side].reserve(max_corners);
-  }
-
-  std::vector<Index> corner_buffer;
-  auto emit = [&](int side, const Index* verts, const Vec2* uv, std::size_t count, Index material, Index src,
-                  bool cap) {
-    corner_buffer.clear();
-    for (std::size_t i = 0; i < count; ++i) {
-      Index& r = remap[side][verts[i]];
-      if (r == kNone) r = out[side]->add_vertex(position_of(verts[i]));
-      corner_buffer.push_back(r);
-    }
-    out[side]->add_face(corner_buffer, material);
-    if (has_uvs) out_uv[side].insert(out_uv[side].end(), uv, uv + count);
-    source[side]->push_back(src);
-    is_cap[side]->push_back(cap);
-  };
   auto side_of_region = [&](Index vertex, int side) {
     return bounded ? region_side_[regions_->find(region_node(vertex, side))] : side;
   };
-
   std::size_t piece = 0;
   for (Index f = 0; f < mesh_.face_count(); ++f) {
     const auto verts = mesh_.face(f);
@@ -703,38 +698,106 @@ void Cutter::assemble(CutResult& result) {
     const bool cap = was_cap && (*was_cap)[f];
     const Vec2* face_uv = has_uvs ? &uvs[mesh_.first_corner(f)] : nullptr;
     if (face_class_[f] != kSplit) {
-      emit(side_of_region(verts[0], face_class_[f]), verts.data(), face_uv, verts.size(), material, f, cap);
+      visit(side_of_region(verts[0], face_class_[f]), verts.data(), face_uv, verts.size(), material, f, cap);
       continue;
     }
     const std::size_t first_piece = piece;
     bool cut = !bounded;
     for (; piece < pieces_.size() && pieces_[piece].face == f; ++piece) cut = cut || piece_is_cut(pieces_[piece]);
     if (!cut) {  // a bounded plane passing by: the face stays whole
-      emit(side_of_region(verts[0], pieces_[first_piece].side), verts.data(), face_uv, verts.size(), material, f, cap);
+      visit(side_of_region(verts[0], pieces_[first_piece].side), verts.data(), face_uv, verts.size(), material, f, cap);
       continue;
     }
-    ++report_.split_faces;
-    report_.split_pieces += piece - first_piece;
+    if (counting) {
+      ++report_.split_faces;
+      report_.split_pieces += piece - first_piece;
+    }
     for (std::size_t p = first_piece; p < piece; ++p) {
       const Piece& pc = pieces_[p];
       const Index* pv = &piece_vertex_[pc.start];
-      emit(side_of_region(pv[0], pc.side), pv, has_uvs ? &piece_uv_[pc.start] : nullptr, pc.end - pc.start, material,
-           f, cap);
+      visit(side_of_region(pv[0], pc.side), pv, has_uvs ? &piece_uv_[pc.start] : nullptr, pc.end - pc.start, material,
+            f, cap);
     }
   }
-
   std::vector<Vec2> cap_uv;
   for (int side : {kBackSide, kFrontSide}) {
     const detail::CapFaces& caps = cap_faces_[side];
     for (std::size_t k = 0; k + 1 < caps.face_start.size(); ++k) {
       const Index* verts = &caps.corners[caps.face_start[k]];
       const std::size_t count = caps.face_start[k + 1] - caps.face_start[k];
-      cap_uv.clear();
-      for (std::size_t i = 0; i < count; ++i) cap_uv.push_back(frame_.to_2d(position_of(verts[i])));
+      const bool make_uvs = has_uvs && with_cap_uvs;
+      if (make_uvs) {
+        cap_uv.clear();
+        for (std::size_t i = 0; i < count; ++i) cap_uv.push_back(frame_.to_2d(position_of(verts[i])));
+      }
       const Index material = cap_loop_material_[side][caps.face_loop[k]];
-      emit(side, verts, cap_uv.data(), count, material == kNone ? 0 : material, CutResult::kCapFace, true);
+      visit(side, verts, make_uvs ? cap_uv.data() : nullptr, count, material == kNone ? 0 : material,
+            CutResult::kCapFace, true);
     }
-    if (has_uvs) out[side]->set_corner_uvs(std::move(out_uv[side]));
+  }
+}
+
+// Writes both meshes in place into arrays sized exactly: fresh memory is
+// the dominant cost of a large cut on virtual machines, and growing arrays
+// would touch it twice. For an infinite plane the sizes follow from the
+// classification; a bounded plane's regions decide sides face by face, so
+// there a first pass counts. Vertices are numbered in order of first use.
+void Cutter::assemble(CutResult& result) {
+  const std::array<PolygonMesh*, 2> out{&result.back, &result.front};
+  const std::array<std::vector<Index>*, 2> source{&result.back_source_face, &result.front_source_face};
+  const std::array<std::vector<bool>*, 2> is_cap{&result.back_is_cap, &result.front_is_cap};
+  std::array<std::size_t, 2> faces{0, 0}, corners{0, 0};
+  bool counted = false;
+  if (plane_.rectangle) {
+    for_each_output_face(true, false, [&](int side, const Index*, const Vec2*, std::size_t count, Index, Index, bool) {
+      ++faces[side];
+      corners[side] += count;
+    });
+    counted = true;
+  } else {
+    for (int side : {kBackSide, kFrontSide}) {
+      faces[side] = whole_faces_[side] + cap_faces_[side].face_loop.size();
+      corners[side] = whole_corners_[side] + cap_faces_[side].corners.size();
+    }
+    for (const Piece& p : pieces_) ++faces[p.side], corners[p.side] += p.end - p.start;
+  }
+
+  std::array<PolygonMesh::BulkRows, 2> rows{};
+  std::array<Index*, 2> source_row{};
+  for (int side : {kBackSide, kFrontSide}) {
+    out[side]->materials() = mesh_.materials();
+    rows[side] = out[side]->begin_bulk_write(0, faces[side], corners[side], mesh_.has_uvs());
+    source[side]->resize(faces[side]);
+    source_row[side] = source[side]->data();
+    is_cap[side]->assign(faces[side], false);
+  }
+  const std::size_t all_ids = vertex_count_ + extra_position_.size();
+  std::vector<std::array<Index, 2>> remap(all_ids, {kNone, kNone});  // id -> output vertex, per side
+  std::array<Index, 2> vertices{0, 0};
+  std::array<std::size_t, 2> face{0, 0}, corner{0, 0};
+  for_each_output_face(!counted, true, [&](int side, const Index* verts, const Vec2* uv, std::size_t count,
+                                           Index material, Index src, bool cap) {
+    const PolygonMesh::BulkRows& r = rows[side];
+    Index* c = r.corners + corner[side];
+    for (std::size_t i = 0; i < count; ++i) {
+      Index& id = remap[verts[i]][side];
+      if (id == kNone) id = vertices[side]++;
+      c[i] = id;
+    }
+    if (r.uvs) std::copy(uv, uv + count, r.uvs + corner[side]);
+    corner[side] += count;
+    const std::size_t k = face[side]++;
+    r.face_end[k] = static_cast<Index>(corner[side]);
+    r.face_material[k] = material;
+    source_row[side][k] = src;
+    if (cap) (*is_cap[side])[k] = true;
+  });
+  for (int side : {kBackSide, kFrontSide}) {
+    std::vector<Vec3>& positions = out[side]->positions();
+    positions.resize(vertices[side]);
+    for (Index id = 0; id < all_ids; ++id)
+      if (remap[id][side] != kNone) positions[remap[id][side]] = position_of(id);
+    out[side]->finish_bulk_write();
   }
 }
 

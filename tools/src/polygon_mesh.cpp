@@ -76,6 +76,56 @@ void PolygonMesh::reserve(std::size_t vertices, std::size_t faces, std::size_t c
   corner_vertex_.reserve(corners);
 }
 
+PolygonMesh::BulkRows PolygonMesh::begin_bulk_write(std::size_t vertices, std::size_t faces, std::size_t corners,
+                                                    bool with_uvs) {
+  if (vertices >= kMaxIndex || corners >= kMaxIndex)
+    throw std::invalid_argument("mesh too large: " + std::to_string(vertices) + " vertices, " + std::to_string(corners) +
+                                " corners (at most 2^32 - 1 each)");
+  positions_.resize(vertices);
+  face_start_.resize(faces + 1);
+  face_start_[0] = 0;
+  corner_vertex_.resize(corners);
+  face_material_.resize(faces);
+  corner_uv_.resize(with_uvs ? corners : 0);
+  normals_valid_ = false;
+  return {positions_.data(), face_start_.data() + 1, corner_vertex_.data(), face_material_.data(),
+          with_uvs ? corner_uv_.data() : nullptr};
+}
+
+void PolygonMesh::finish_bulk_write() {
+  const Index vertices = static_cast<Index>(positions_.size());
+  const Index materials = static_cast<Index>(materials_.size());
+  // Flags folded with | rather than early exits, so the loops vectorise and
+  // a million faces cost well under a millisecond; the message names the
+  // first bad face after the fact.
+  bool bad = face_start_.back() != corner_vertex_.size();
+  for (std::size_t f = 0; f + 1 < face_start_.size(); ++f)
+    bad |= (face_start_[f + 1] - face_start_[f] < 3u) | (face_start_[f + 1] < face_start_[f]) |
+           (face_material_[f] >= materials);
+  Index max_vertex = 0;
+  for (Index v : corner_vertex_) max_vertex = std::max(max_vertex, v);
+  if (!bad && (corner_vertex_.empty() || max_vertex < vertices)) return;
+  std::string why = "bulk-written mesh is inconsistent";
+  for (std::size_t f = 0; f + 1 < face_start_.size(); ++f) {
+    if (face_start_[f + 1] < face_start_[f] + 3 || face_start_[f + 1] > corner_vertex_.size()) {
+      why = "bulk-written face " + std::to_string(f) + " has fewer than 3 corners or runs past the corner array";
+      break;
+    }
+    if (face_material_[f] >= materials) {
+      why = "bulk-written face " + std::to_string(f) + " has material index " + std::to_string(face_material_[f]) +
+            " out of range";
+      break;
+    }
+    const auto verts = face(static_cast<Index>(f));
+    if (std::any_of(verts.begin(), verts.end(), [&](Index v) { return v >= vertices; })) {
+      why = "bulk-written face " + std::to_string(f) + " has a vertex index out of range";
+      break;
+    }
+  }
+  clear();
+  throw std::invalid_argument(why);
+}
+
 std::size_t PolygonMesh::triangle_count() const { return corner_vertex_.size() - 2 * face_count(); }
 
 PolygonMesh::Index PolygonMesh::add_material(const Material& m) {

@@ -47,6 +47,8 @@ struct Material {
 class PolygonMesh {
  public:
   using Index = std::uint32_t;
+  /// Indices are 32-bit; this one value is never a valid index.
+  static constexpr Index kMaxIndex = ~Index(0);
 
   // --- construction -------------------------------------------------------
   Index add_vertex(const Vec3& p);
@@ -60,6 +62,27 @@ class PolygonMesh {
   void append(const PolygonMesh& other);
   void clear();
   void reserve(std::size_t vertices, std::size_t faces, std::size_t corners);
+
+  /// The arrays of a mesh being written in bulk (see begin_bulk_write).
+  struct BulkRows {
+    Vec3* positions;     ///< vertex_count entries
+    Index* face_end;     ///< face_count entries: one past the last corner of each face
+    Index* corners;      ///< corner_count vertex indices, faces back to back
+    Index* face_material;  ///< face_count entries
+    Vec2* uvs;           ///< corner_count entries, or null when not asked for
+  };
+  /// For algorithms that know their output's size before writing it (the
+  /// cut writes two meshes of up to millions of faces): replaces the geometry
+  /// with arrays of exactly these sizes, to be filled in place, instead of
+  /// one add_face() call per face with its checks and growth. Materials are
+  /// kept. The vertex count may still change through positions() (a writer
+  /// that numbers vertices as it meets them sizes it last). Nothing is valid
+  /// until finish_bulk_write() has checked the rows.
+  [[nodiscard]] BulkRows begin_bulk_write(std::size_t vertices, std::size_t faces, std::size_t corners, bool with_uvs);
+  /// Checks what was written since begin_bulk_write(): faces of at least 3
+  /// corners ending in order at corner_count(), vertex and material indices in range.
+  /// \throw std::invalid_argument naming the first bad face; the mesh is then cleared.
+  void finish_bulk_write();
 
   // --- access ---------------------------------------------------------------
   [[nodiscard]] std::size_t vertex_count() const { return positions_.size(); }

@@ -1,0 +1,93 @@
+// Private to tools: a hash map from 64-bit keys (edge keys, vertex ids) to
+// small values, stored in two flat arrays with linear probing.
+//
+// The cut looks up every edge the plane crosses; std::unordered_map spends
+// most of that time allocating one node per entry, and on virtual machines
+// fresh memory is expensive. Here an entry costs a slot in an array that is
+// allocated a few times at most (doubling), and iteration runs in slot order,
+// which is deterministic.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace tools::detail {
+
+template <class Value>
+class FlatKeyMap {
+ public:
+  /// The one key that cannot be stored (marks empty slots).
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
+
+  explicit FlatKeyMap(std::size_t expected = 16) { rehash(capacity_for(expected)); }
+
+  /// The value stored under `key`, default-constructed first if new; second
+  /// tells whether it was inserted. The reference is valid until the next insertion.
+  /// \pre key != kEmpty
+  std::pair<Value&, bool> try_emplace(std::uint64_t key, const Value& initial = Value{}) {
+    if (2 * (size_ + 1) > keys_.size()) rehash(2 * keys_.size());
+    std::size_t slot = home(key);
+    while (keys_[slot] != kEmpty) {
+      if (keys_[slot] == key) return {values_[slot], false};
+      slot = (slot + 1) & mask_;
+    }
+    keys_[slot] = key;
+    values_[slot] = initial;
+    ++size_;
+    return {values_[slot], true};
+  }
+  Value& operator[](std::uint64_t key) { return try_emplace(key).first; }
+
+  /// Null when absent.
+  [[nodiscard]] const Value* find(std::uint64_t key) const {
+    for (std::size_t slot = home(key); keys_[slot] != kEmpty; slot = (slot + 1) & mask_)
+      if (keys_[slot] == key) return &values_[slot];
+    return nullptr;
+  }
+
+  [[nodiscard]] std::size_t size() const { return size_; }
+
+  /// Calls f(key, value) for every entry, in slot order.
+  template <class F>
+  void for_each(F&& f) const {
+    for (std::size_t slot = 0; slot < keys_.size(); ++slot)
+      if (keys_[slot] != kEmpty) f(keys_[slot], values_[slot]);
+  }
+
+ private:
+  static std::size_t capacity_for(std::size_t expected) {
+    std::size_t c = 16;
+    while (c < 2 * expected) c *= 2;
+    return c;
+  }
+  // Fibonacci hashing: edge keys pack two vertex ids, whose low bits alone
+  // would crowd neighbouring edges into neighbouring slots.
+  [[nodiscard]] std::size_t home(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
+  }
+  void rehash(std::size_t capacity) {
+    std::vector<std::uint64_t> old_keys(capacity, kEmpty);
+    std::vector<Value> old_values(capacity);
+    old_keys.swap(keys_);
+    old_values.swap(values_);
+    mask_ = capacity - 1;
+    shift_ = 64;
+    for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
+    for (std::size_t i = 0; i < old_keys.size(); ++i) {
+      if (old_keys[i] == kEmpty) continue;
+      std::size_t slot = home(old_keys[i]);
+      while (keys_[slot] != kEmpty) slot = (slot + 1) & mask_;
+      keys_[slot] = old_keys[i];
+      values_[slot] = std::move(old_values[i]);
+    }
+  }
+
+  std::vector<std::uint64_t> keys_;
+  std::vector<Value> values_;
+  std::size_t mask_ = 0;
+  int shift_ = 64;
+  std::size_t size_ = 0;
+};
+
+}  // namespace tools::detail
