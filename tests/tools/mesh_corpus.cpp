@@ -190,6 +190,10 @@ PolygonMesh comb_prism(int teeth, double height) {
       outline.push_back({2.0 * t - 1, 1});
     }
   }
+  return prism(outline, height);
+}
+
+PolygonMesh prism(const std::vector<tools::Vec2>& outline, double height) {
   Builder b;
   const Index n = static_cast<Index>(outline.size());
   for (const auto& p : outline) b.vertex({p.x, 0.0, p.y});

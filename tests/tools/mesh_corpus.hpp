@@ -63,6 +63,13 @@ PolygonMesh open_box(const Vec3& min, const Vec3& max);
 /// faces (non-manifold); the fin's outer edges are boundary.
 PolygonMesh box_with_fin(const Vec3& min, const Vec3& max, double length);
 
+/// A prism over `outline` (points (x, z)), extruded along y from 0 to
+/// height, the outline itself being its bottom and top faces. Closed and
+/// outward-facing for an outline running counter-clockwise in (x, z), as
+/// comb_prism's does. The outline may be non-convex or cross itself (then
+/// the solid intersects itself).
+PolygonMesh prism(const std::vector<tools::Vec2>& outline, double height);
+
 /// A prism over a comb-shaped polygon (`teeth` teeth along x, pointing +z),
 /// extruded along y from 0 to height: its two big n-gon faces are non-convex
 /// and a plane z = const through the teeth crosses each of them many times.

@@ -445,3 +445,94 @@ TEST(CutByPlane, DegenerateFacesDoNotBreakTheCut) {
 }
 
 }  // namespace
+
+// --- caps of loops alone in their part of the plane ---------------------------
+// Such a loop is capped as it stands when it is simple; the simplicity test
+// must never let a crossing loop through, at either size it handles (all
+// pairs for short loops, a grid for long ones).
+
+std::vector<tools::Vec2> comb_outline(int teeth) {
+  std::vector<tools::Vec2> outline = {{0, 0}, {2.0 * teeth - 1.0, 0}};
+  for (int t = teeth - 1; t >= 0; --t) {
+    outline.push_back({2.0 * t + 1, 3});
+    outline.push_back({2.0 * t, 3});
+    if (t > 0) outline.push_back({2.0 * t, 1}), outline.push_back({2.0 * t - 1, 1});
+  }
+  return outline;
+}
+
+double outline_area(const std::vector<tools::Vec2>& p) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) a += p[i].x * p[(i + 1) % p.size()].y - p[(i + 1) % p.size()].x * p[i].y;
+  return 0.5 * a;
+}
+
+TEST(CutByPlaneCaps, LongNonConvexLoopIsCappedAsOneFace) {
+  const auto outline = comb_outline(30);  // 118 corners, narrow gaps between teeth
+  ASSERT_GT(outline.size(), 100u);
+  const PolygonMesh prism = testcorpus::prism(outline, 2.0);
+  const CutPlane plane = infinite({0, 0.7, 0}, {0, 1, 0});
+  const CutResult r = tools::cut_by_plane(prism, plane);
+  expect_clean_split(prism, r);
+  expect_caps_face_outward(r, plane, 1e-12);
+  EXPECT_EQ(r.report.caps_front, 1u);
+  EXPECT_EQ(r.report.cap_faces_front, 1u);  // the loop itself, not its triangles
+  EXPECT_EQ(r.report.cap_crossings, 0u);
+  EXPECT_NEAR(cap_area(r.front, r.front_is_cap), outline_area(outline), 1e-9);
+}
+
+TEST(CutByPlaneCaps, LongStarLoopWithLongEdgesIsCappedExactly) {
+  // Spikes across the whole loop: its edges cross many grid cells each.
+  std::vector<tools::Vec2> star;
+  const int spikes = 40;
+  for (int k = 0; k < 2 * spikes; ++k) {
+    const double a = M_PI * k / spikes, radius = k % 2 ? 0.05 : 10.0;
+    star.push_back({radius * std::cos(a), radius * std::sin(a)});
+  }
+  const PolygonMesh prism = testcorpus::prism(star, 1.0);
+  const CutResult r = tools::cut_by_plane(prism, infinite({0, 0.5, 0}, {0, 1, 0}));
+  expect_clean_split(prism, r);
+  EXPECT_EQ(r.report.caps_front, 1u);
+  EXPECT_EQ(r.report.cap_crossings, 0u);
+  EXPECT_NEAR(cap_area(r.back, r.back_is_cap), outline_area(star), 1e-9);
+}
+
+// A bow tie: the outline crosses itself once, so its prism intersects itself.
+// The cap must cover both lobes (one winds +1, the other -1) with a vertex
+// added at the crossing, never the crossing quad as one face.
+void expect_figure_eight_caps(const std::vector<tools::Vec2>& outline, double lobes_area) {
+  const PolygonMesh prism = testcorpus::prism(outline, 1.0);
+  const CutResult r = tools::cut_by_plane(prism, infinite({0, 0.5, 0}, {0, 1, 0}));
+  EXPECT_EQ(r.report.loops_capped, 1u);
+  EXPECT_EQ(r.report.cap_crossings, 1u);
+  EXPECT_EQ(r.report.caps_front, 2u);
+  EXPECT_GT(r.report.cap_faces_front, 1u);
+  EXPECT_NEAR(cap_area(r.front, r.front_is_cap), lobes_area, 1e-9 * lobes_area);
+  EXPECT_NEAR(cap_area(r.back, r.back_is_cap), lobes_area, 1e-9 * lobes_area);
+}
+
+TEST(CutByPlaneCaps, ShortSelfCrossingLoopIsCappedAsItsLobes) {
+  expect_figure_eight_caps({{0, 0}, {2, 2}, {2, 0}, {0, 2}}, 2.0);  // two triangles of area 1
+}
+
+TEST(CutByPlaneCaps, LongSelfCrossingLoopIsCappedAsItsLobes) {
+  // The same bow tie with every edge divided into 21 (so no corner lands on
+  // the crossing): 84 corners, the grid path.
+  const std::vector<tools::Vec2> corners = {{0, 0}, {2, 2}, {2, 0}, {0, 2}};
+  std::vector<tools::Vec2> outline;
+  for (std::size_t i = 0; i < corners.size(); ++i)
+    for (int k = 0; k < 21; ++k) outline.push_back(corners[i] + (corners[(i + 1) % 4] - corners[i]) * (k / 21.0));
+  expect_figure_eight_caps(outline, 2.0);
+}
+
+TEST(CutByPlaneCaps, LoopsTouchingAtABoxCornerAreCappedTogether) {
+  // Two prisms side by side sharing an edge line: their loops touch, so they
+  // are capped in one triangulation, which reports the shared points.
+  PolygonMesh two = testcorpus::box({0, 0, 0}, {1, 1, 1});
+  two.append(testcorpus::box({1, 0, 0}, {2, 1, 1}));
+  const CutResult r = tools::cut_by_plane(two, infinite({0, 0.5, 0}, {0, 1, 0}));
+  EXPECT_EQ(r.report.loops_capped, 2u);
+  EXPECT_EQ(r.report.caps_front, 2u);
+  EXPECT_GT(r.report.cap_touching_points, 0u);
+  EXPECT_NEAR(cap_area(r.front, r.front_is_cap), 2.0, 1e-12);
+}

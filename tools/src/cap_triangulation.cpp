@@ -1,6 +1,7 @@
 #include "cap_triangulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <unordered_map>
 
@@ -8,6 +9,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/intersections.h>
+#include <glm/common.hpp>
 
 #include "tools/polygon2d.hpp"
 
@@ -97,14 +100,121 @@ int winding_number(const std::vector<Vec2>& loop, const Vec2& q) {
   return w;
 }
 
-CapFaces triangulate_caps(const std::vector<CapLoop>& loops, Index first_new_id) {
-  CapFaces out;
+namespace {
+
+// Loops whose bounding boxes overlap, transitively (closed boxes: loops that
+// touch share a group). Loops in different groups cannot touch, cross or
+// nest, so each group is capped on its own.
+std::vector<std::vector<std::uint32_t>> overlapping_groups(const std::vector<CapLoop>& loops) {
+  struct Box {
+    Vec2 min{1e300}, max{-1e300};
+  };
+  std::vector<Box> boxes(loops.size());
+  for (std::size_t l = 0; l < loops.size(); ++l)
+    for (const Vec2& p : loops[l].points) boxes[l].min = glm::min(boxes[l].min, p), boxes[l].max = glm::max(boxes[l].max, p);
+  std::vector<std::uint32_t> parent(loops.size()), by_min_x(loops.size());
+  for (std::uint32_t l = 0; l < loops.size(); ++l) parent[l] = by_min_x[l] = l;
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::sort(by_min_x.begin(), by_min_x.end(), [&](auto a, auto b) { return boxes[a].min.x < boxes[b].min.x; });
+  // Sweep along x; `active` holds the boxes the sweep line is still inside.
+  std::vector<std::uint32_t> active;
+  for (std::uint32_t l : by_min_x) {
+    const Box& b = boxes[l];
+    std::erase_if(active, [&](std::uint32_t a) { return boxes[a].max.x < b.min.x; });
+    for (std::uint32_t a : active)
+      if (boxes[a].min.y <= b.max.y && b.min.y <= boxes[a].max.y) parent[find(a)] = find(l);
+    active.push_back(l);
+  }
+  std::vector<std::vector<std::uint32_t>> groups;
+  std::vector<std::uint32_t> group_of_root(loops.size(), ~0u);
+  for (std::uint32_t l = 0; l < loops.size(); ++l) {
+    std::uint32_t& g = group_of_root[find(l)];
+    if (g == ~0u) g = static_cast<std::uint32_t>(groups.size()), groups.emplace_back();
+    groups[g].push_back(l);
+  }
+  return groups;
+}
+
+// Whether two edges of a loop meet anywhere but at the vertex that adjacent
+// edges share (exact predicates). Edge i runs from point i to point i + 1.
+bool edges_meet(const std::vector<Vec2>& p, std::size_t i, std::size_t j) {
+  const std::size_t n = p.size();
+  if (i > j) std::swap(i, j);
+  const auto at = [&](std::size_t k) { return Kernel::Point_2(p[k % n].x, p[k % n].y); };
+  const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
+  if (!adjacent) return CGAL::do_intersect(Kernel::Segment_2(at(i), at(i + 1)), Kernel::Segment_2(at(j), at(j + 1)));
+  // Adjacent edges a-b, b-c meet only at b unless they fold back onto each other.
+  const std::size_t first = j == i + 1 ? i : j;  // a = first, b = first + 1, c = first + 2
+  const auto a = at(first), b = at(first + 1), c = at(first + 2);
+  return CGAL::collinear(a, b, c) && !CGAL::collinear_are_strictly_ordered_along_line(a, b, c);
+}
+
+// True only when the loop is certainly simple: no repeated vertex, no two
+// edges meeting except consecutive ones at their shared vertex. Edges are
+// bucketed in a uniform grid so the test is about linear for the loops a
+// cut makes; a loop whose edges would fill the grid too densely is reported
+// not simple, and the caller takes the general path, which is always right.
+bool is_simple_loop(const CapLoop& loop) {
+  const std::vector<Vec2>& p = loop.points;
+  const std::size_t n = p.size();
+  if (n < 3 || has_repeated_vertex(loop.vertices)) return false;
+  if (n <= 24) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (edges_meet(p, i, j)) return false;
+    return true;
+  }
+  Vec2 lo(1e300), hi(-1e300);
+  for (const Vec2& q : p) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  const auto cells = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const Vec2 size = hi - lo;
+  if (!(size.x > 0.0) || !(size.y > 0.0) || !std::isfinite(size.x + size.y)) return false;
+  const Vec2 scale = Vec2(static_cast<double>(cells)) / size;
+  auto cell_range = [&](std::size_t i, std::size_t& x0, std::size_t& x1, std::size_t& y0, std::size_t& y1) {
+    const Vec2 a = (glm::min(p[i], p[(i + 1) % n]) - lo) * scale, b = (glm::max(p[i], p[(i + 1) % n]) - lo) * scale;
+    x0 = std::min(cells - 1, static_cast<std::size_t>(a.x)), x1 = std::min(cells - 1, static_cast<std::size_t>(b.x));
+    y0 = std::min(cells - 1, static_cast<std::size_t>(a.y)), y1 = std::min(cells - 1, static_cast<std::size_t>(b.y));
+  };
+  // Counting sort of (cell, edge) entries into compressed rows.
+  std::vector<std::uint32_t> start(cells * cells + 1, 0);
+  std::size_t entries = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t x0, x1, y0, y1;
+    cell_range(i, x0, x1, y0, y1);
+    entries += (x1 - x0 + 1) * (y1 - y0 + 1);
+    if (entries > 8 * n) return false;  // long edges across the grid: leave it to the general path
+    for (std::size_t y = y0; y <= y1; ++y)
+      for (std::size_t x = x0; x <= x1; ++x) ++start[y * cells + x + 1];
+  }
+  for (std::size_t c = 0; c < cells * cells; ++c) start[c + 1] += start[c];
+  std::vector<std::uint32_t> edge(entries), fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t x0, x1, y0, y1;
+    cell_range(i, x0, x1, y0, y1);
+    for (std::size_t y = y0; y <= y1; ++y)
+      for (std::size_t x = x0; x <= x1; ++x) edge[fill[y * cells + x]++] = static_cast<std::uint32_t>(i);
+  }
+  for (std::size_t c = 0; c < cells * cells; ++c)
+    for (std::uint32_t a = start[c]; a < start[c + 1]; ++a)
+      for (std::uint32_t b = a + 1; b < start[c + 1]; ++b)
+        if (edges_meet(p, edge[a], edge[b])) return false;
+  return true;
+}
+
+// The general case for loops that may touch, cross or nest: one constrained
+// triangulation of all of them, regions by flood fill, winding per region.
+void triangulate_group(const std::vector<CapLoop>& loops, const std::vector<std::uint32_t>& group, Index& next_id,
+                       CapFaces& out) {
   Cdt cdt;
   std::unordered_map<std::uint64_t, std::uint32_t> loop_of_edge;
-  std::vector<std::vector<Cdt::Vertex_handle>> loop_handles(loops.size());
-  for (std::uint32_t l = 0; l < loops.size(); ++l) {
+  std::vector<std::vector<Cdt::Vertex_handle>> loop_handles(group.size());  // by position in group
+  for (std::size_t g = 0; g < group.size(); ++g) {
+    const std::uint32_t l = group[g];
     const CapLoop& loop = loops[l];
-    std::vector<Cdt::Vertex_handle>& handles = loop_handles[l];
+    std::vector<Cdt::Vertex_handle>& handles = loop_handles[g];
     handles.reserve(loop.vertices.size());
     for (std::size_t i = 0; i < loop.vertices.size(); ++i) {
       Cdt::Vertex_handle h = cdt.insert(Kernel::Point_2(loop.points[i].x, loop.points[i].y));
@@ -131,7 +241,6 @@ CapFaces triangulate_caps(const std::vector<CapLoop>& loops, Index first_new_id)
       if (a != b && !cdt.is_edge(a, b)) ++out.touching_points;
     }
   // Vertices the triangulation made where constraints cross.
-  Index next_id = first_new_id;
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     if (v->info().id == kNoId) {
       v->info().id = next_id++;
@@ -173,7 +282,7 @@ CapFaces triangulate_caps(const std::vector<CapLoop>& loops, Index first_new_id)
       const auto& p1 = sample->vertex(1)->point();
       const auto& p2 = sample->vertex(2)->point();
       const Vec2 centre((p0.x() + p1.x() + p2.x()) / 3.0, (p0.y() + p1.y() + p2.y()) / 3.0);
-      for (const CapLoop& loop : loops) w += winding_number(loop.points, centre);
+      for (std::uint32_t l : group) w += winding_number(loops[l].points, centre);
     }
     region_winding.push_back(w);
   }
@@ -218,6 +327,26 @@ CapFaces triangulate_caps(const std::vector<CapLoop>& loops, Index first_new_id)
       out.face_start.push_back(static_cast<std::uint32_t>(out.corners.size()));
       out.face_loop.push_back(material_loop);
     }
+  }
+  }
+
+}  // namespace
+
+CapFaces triangulate_caps(const std::vector<CapLoop>& loops, Index first_new_id) {
+  CapFaces out;
+  Index next_id = first_new_id;
+  for (const std::vector<std::uint32_t>& group : overlapping_groups(loops)) {
+    // A loop alone in its part of the plane encloses one region, wound
+    // around once: when it is simple, it is the cap as it stands.
+    if (group.size() == 1 && is_simple_loop(loops[group[0]])) {
+      const CapLoop& loop = loops[group[0]];
+      out.corners.insert(out.corners.end(), loop.vertices.begin(), loop.vertices.end());
+      out.face_start.push_back(static_cast<std::uint32_t>(out.corners.size()));
+      out.face_loop.push_back(group[0]);
+      ++out.regions;
+      continue;
+    }
+    triangulate_group(loops, group, next_id, out);
   }
   return out;
 }
