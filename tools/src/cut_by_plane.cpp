@@ -130,10 +130,21 @@ bool segment_meets_rectangle(Vec2 a, Vec2 b, double hw, double hh) {
   return true;
 }
 
+std::size_t expected_cut_edges(const PolygonMesh& mesh) {
+  return 4 * static_cast<std::size_t>(std::sqrt(static_cast<double>(mesh.face_count())));
+}
+
 class Cutter {
  public:
+  // A plane meets on the order of sqrt(faces) faces of a typical mesh; sizing
+  // the edge maps for that spares most of their rehashing.
   Cutter(const PolygonMesh& mesh, const CutPlane& plane, const CutOptions& options)
-      : mesh_(mesh), plane_(plane), options_(options), frame_(make_frame(plane)) {}
+      : mesh_(mesh),
+        plane_(plane),
+        options_(options),
+        frame_(make_frame(plane)),
+        cut_vertex_of_edge_(expected_cut_edges(mesh)),
+        in_plane_edges_(expected_cut_edges(mesh)) {}
 
   CutResult run();
 
@@ -549,14 +560,19 @@ void Cutter::make_caps() {
     }
   });
   if (edges.empty()) return;
-  std::vector<std::uint32_t> order(edges.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](auto x, auto y) { return edges[x] < edges[y]; });
+  // Cap edges leaving each vertex, as compressed rows by plane slot; the
+  // walk takes them in order, a cursor per vertex skipping the used ones.
+  std::vector<std::uint32_t> out_start(plane_slots_ + 1, 0), out_edge(edges.size());
+  for (const auto& [a, b] : edges) ++out_start[plane_slot(a) + 1];
+  for (Index s = 0; s < plane_slots_; ++s) out_start[s + 1] += out_start[s];
+  std::vector<std::uint32_t> cursor(out_start.begin(), out_start.end() - 1);
+  for (std::uint32_t e = 0; e < edges.size(); ++e) out_edge[cursor[plane_slot(edges[e].first)]++] = e;
+  std::copy(out_start.begin(), out_start.end() - 1, cursor.begin());
   std::vector<std::uint8_t> used(edges.size(), 0);
   auto next_edge = [&](Index from) -> std::uint32_t {
-    auto it = std::lower_bound(order.begin(), order.end(), from, [&](std::uint32_t e, Index v) { return edges[e].first < v; });
-    for (; it != order.end() && edges[*it].first == from; ++it)
-      if (!used[*it]) return *it;
+    const Index s = plane_slot(from);
+    for (; cursor[s] < out_start[s + 1]; ++cursor[s])
+      if (!used[out_edge[cursor[s]]]) return out_edge[cursor[s]];
     return ~0u;
   };
 
