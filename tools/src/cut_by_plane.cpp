@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <memory>
 #include <cmath>
+#include <memory_resource>
 #include <stdexcept>
 #include <string>
 #include <glm/geometric.hpp>
@@ -71,9 +71,13 @@ Frame make_frame(const CutPlane& plane) {
   return fr;
 }
 
+// Scratch arrays of one cut, all drawn from the cut's arena (see Cutter).
+template <class T>
+using Scratch = std::pmr::vector<T>;
+
 struct UnionFind {
-  std::vector<Index> parent;
-  explicit UnionFind(std::size_t n) : parent(n) {
+  Scratch<Index> parent;
+  UnionFind(std::size_t n, std::pmr::memory_resource* arena) : parent(n, arena) {
     for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<Index>(i);
   }
   Index find(Index x) {
@@ -143,8 +147,8 @@ class Cutter {
         plane_(plane),
         options_(options),
         frame_(make_frame(plane)),
-        cut_vertex_of_edge_(expected_cut_edges(mesh)),
-        in_plane_edges_(expected_cut_edges(mesh)) {}
+        cut_vertex_of_edge_(expected_cut_edges(mesh), &arena_),
+        in_plane_edges_(expected_cut_edges(mesh), &arena_) {}
 
   CutResult run();
 
@@ -154,7 +158,7 @@ class Cutter {
   // --- stage 2: classify faces, split straddling ones --------------------------
   void split_faces();
   void split_polygon(Index face, const AugmentedCorner* corners, std::size_t count);
-  void split_simple(Index face, const std::vector<AugmentedCorner>& loop);
+  void split_simple(Index face, const Scratch<AugmentedCorner>& loop);
   Index cut_vertex(Index a, Index b);
   void record_in_plane_edges(const AugmentedCorner* loop, std::size_t count, int side, Index material);
   // --- stage 3: intersection curves --------------------------------------------
@@ -203,6 +207,13 @@ class Cutter {
     return false;
   }
 
+  // Every scratch array of the cut comes from this arena, which frees them
+  // all at once when the cut ends; a small cut fits in the inline buffer and
+  // makes no heap allocation for its scratch at all (a hundred otherwise,
+  // which cost more than cutting a small model).
+  alignas(std::max_align_t) std::byte arena_buffer_[16384];
+  std::pmr::monotonic_buffer_resource arena_{arena_buffer_, sizeof arena_buffer_};
+
   const PolygonMesh& mesh_;
   const CutPlane& plane_;
   const CutOptions& options_;
@@ -212,41 +223,42 @@ class Cutter {
   Index total_ids_ = 0;  // original vertices + cut vertices (after splitting)
   CutReport report_;
 
-  std::vector<std::int8_t> sign_;
+  Scratch<std::int8_t> sign_{&arena_};
 
   // Per input face: kBackSide / kFrontSide, or kSplit.
   static constexpr std::uint8_t kSplit = 2;
-  std::vector<std::uint8_t> face_class_;
+  Scratch<std::uint8_t> face_class_{&arena_};
   std::array<std::size_t, 2> whole_faces_{0, 0}, whole_corners_{0, 0};  // unsplit faces by class
-  std::vector<Piece> pieces_;
-  std::vector<Index> piece_vertex_;
-  std::vector<Vec2> piece_uv_;
-  std::vector<AugmentedCorner> scratch_;
+  Scratch<Piece> pieces_{&arena_};
+  Scratch<Index> piece_vertex_{&arena_};
+  Scratch<Vec2> piece_uv_{&arena_};
+  Scratch<AugmentedCorner> scratch_{&arena_};
 
   detail::FlatKeyMap<Index> cut_vertex_of_edge_;
-  std::vector<Vec3> extra_position_;  // cut vertices, then cap crossing points
+  Scratch<Vec3> extra_position_{&arena_};  // cut vertices, then cap crossing points
   detail::FlatKeyMap<InPlaneEdge> in_plane_edges_;
 
   // Ids on the plane get dense "plane slots", so per-curve-vertex arrays are
   // sized by the cut, not by the mesh: the original vertices snapped onto the
   // plane first (few, so hashed), then the cut vertices (by id).
   Index plane_originals_ = 0;
-  std::vector<Index> plane_original_ids_;
-  detail::FlatKeyMap<Index> plane_slot_of_original_;
+  Scratch<Index> plane_original_ids_{&arena_};
+  detail::FlatKeyMap<Index> plane_slot_of_original_{16, &arena_};
   Index plane_slots_ = 0;  // originals on the plane + cut vertices (fixed after splitting)
 
   // Curves: connected components of edges where the surface passes the plane.
-  std::vector<Index> curve_of_slot_;   // by plane slot, kNone off curves
-  std::vector<Index> curve_vertices_;  // the vertex ids of all curves
-  std::vector<CurveStatus> curve_status_;
+  Scratch<Index> curve_of_slot_{&arena_};   // by plane slot, kNone off curves
+  Scratch<Index> curve_vertices_{&arena_};  // the vertex ids of all curves
+  Scratch<CurveStatus> curve_status_{&arena_};
 
   // Bounded planes: which side each surface region goes to.
-  std::vector<int> region_side_;  // by union-find root
-  std::unique_ptr<UnionFind> regions_;
+  Scratch<int> region_side_{&arena_};  // by union-find root
+  std::optional<UnionFind> regions_;
 
-  // Per side (kBackSide, kFrontSide): cap polygons and their loops' materials.
-  std::array<detail::CapFaces, 2> cap_faces_;
-  std::array<std::vector<Index>, 2> cap_loop_material_;
+  // The front's cap polygons (the back's are the same, reversed), and per
+  // side (kBackSide, kFrontSide) the material of each loop.
+  detail::CapFaces caps_;
+  std::array<Scratch<Index>, 2> cap_loop_material_{Scratch<Index>(&arena_), Scratch<Index>(&arena_)};
 };
 
 void Cutter::classify_vertices() {
@@ -302,7 +314,7 @@ void Cutter::record_in_plane_edges(const AugmentedCorner* loop, std::size_t coun
   }
 }
 
-void Cutter::split_simple(Index face, const std::vector<AugmentedCorner>& loop) {
+void Cutter::split_simple(Index face, const Scratch<AugmentedCorner>& loop) {
   const Index material = mesh_.face_material(face);
   for (int side : {kFrontSide, kBackSide}) {
     const int excluded = side == kFrontSide ? -1 : 1;
@@ -352,10 +364,12 @@ void Cutter::split_faces() {
   face_class_.resize(face_count);
   const bool has_uvs = mesh_.has_uvs();
   const auto& uvs = mesh_.corner_uvs();
-  std::vector<AugmentedCorner> corners;
-  std::vector<AugmentedCorner> triangle(3);
+  Scratch<AugmentedCorner> corners(&arena_);
+  Scratch<AugmentedCorner> triangle(3, &arena_);
   std::vector<Vec2> projected;
 
+  // Unsplit faces per side, counted in locals: the loop runs over every face.
+  std::size_t front_faces = 0, front_corners = 0, all_faces = 0, all_corners = 0;
   for (Index f = 0; f < face_count; ++f) {
     const auto verts = mesh_.face(f);
     // Bit 0: a corner behind, bit 1: on the plane, bit 2: in front.
@@ -374,8 +388,10 @@ void Cutter::split_faces() {
         side = glm::dot(newell_vector(mesh_, f), frame_.n) < 0.0 ? kFrontSide : kBackSide;
       }
       face_class_[f] = static_cast<std::uint8_t>(side);
-      whole_faces_[side] += 1;
-      whole_corners_[side] += verts.size();
+      front_faces += side;  // kFrontSide == 1
+      front_corners += side * verts.size();
+      all_corners += verts.size();
+      ++all_faces;
       if ((seen & 2u) && std::count_if(verts.begin(), verts.end(), [&](Index v) { return sign_[v] == 0; }) >= 2) {
         corners.clear();
         for (Index v : verts) corners.push_back({v, sign_[v], {}});
@@ -425,14 +441,16 @@ void Cutter::split_faces() {
       split_polygon(f, triangle.data(), 3);
     }
   }
+  whole_faces_ = {all_faces - front_faces, front_faces};
+  whole_corners_ = {all_corners - front_corners, front_corners};
   total_ids_ = vertex_count_ + static_cast<Index>(extra_position_.size());
   plane_slots_ = plane_originals_ + static_cast<Index>(extra_position_.size());
 }
 
 void Cutter::build_curves() {
   // An in-plane edge used on both sides is where the surface passes through.
-  UnionFind uf(plane_slots_);
-  std::vector<std::uint8_t> on_curve(plane_slots_, 0);
+  UnionFind uf(plane_slots_, &arena_);
+  Scratch<std::uint8_t> on_curve(plane_slots_, 0, &arena_);
   in_plane_edges_.for_each([&](std::uint64_t key, const InPlaneEdge& e) {
     const bool front = e.uses[kFrontSide][0] + e.uses[kFrontSide][1] > 0;
     const bool back = e.uses[kBackSide][0] + e.uses[kBackSide][1] > 0;
@@ -442,7 +460,7 @@ void Cutter::build_curves() {
     on_curve[a] = on_curve[b] = 1;
   });
   curve_of_slot_.assign(plane_slots_, kNone);
-  std::vector<Index> curve_of_root(plane_slots_, kNone);
+  Scratch<Index> curve_of_root(plane_slots_, kNone, &arena_);
   for (Index s = 0; s < plane_slots_; ++s) {
     if (!on_curve[s]) continue;
     const Index root = uf.find(s);
@@ -460,7 +478,7 @@ void Cutter::classify_curves_against_rectangle() {
   const double hw = plane_.rectangle->half_width, hh = plane_.rectangle->half_height;
   // A loop drawn on the rectangle's border counts as inside.
   const double slack = 1e-9 * std::max(hw, hh);
-  std::vector<std::uint8_t> touches_inside(curve_status_.size(), 0), touches_outside(curve_status_.size(), 0);
+  Scratch<std::uint8_t> touches_inside(curve_status_.size(), 0, &arena_), touches_outside(curve_status_.size(), 0, &arena_);
   auto is_inside = [&](const Vec2& q) { return std::abs(q.x) <= hw + slack && std::abs(q.y) <= hh + slack; };
   in_plane_edges_.for_each([&](std::uint64_t key, const InPlaneEdge&) {
     const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
@@ -485,9 +503,9 @@ void Cutter::assign_regions() {
   const std::size_t face_count = mesh_.face_count();
   // Each round either settles or demotes a curve, so this ends.
   while (true) {
-    regions_ = std::make_unique<UnionFind>(total_ids_ + 2 * plane_slots_);
+    regions_.emplace(total_ids_ + 2 * plane_slots_, &arena_);
     UnionFind& uf = *regions_;
-    std::vector<double> distance_sum(uf.parent.size(), 0.0);
+    Scratch<double> distance_sum(uf.parent.size(), 0.0, &arena_);
     auto unite_face = [&](const Index* verts, std::size_t count, int side) {
       const Index first = region_node(verts[0], side);
       for (std::size_t i = 1; i < count; ++i) uf.unite(first, region_node(verts[i], side));
@@ -510,7 +528,7 @@ void Cutter::assign_regions() {
     // Untouched regions go where their vertices lie on average.
     for (Index f = 0; f < face_count; ++f)
       for (Index v : mesh_.face(f)) distance_sum[uf.find(v)] += distance(v);
-    std::vector<std::uint8_t> votes(uf.parent.size(), 0);
+    Scratch<std::uint8_t> votes(uf.parent.size(), 0, &arena_);
     for (Index v : curve_vertices_) {
       if (!on_inside_curve(v)) continue;
       for (int side : {kBackSide, kFrontSide}) votes[uf.find(region_node(v, side))] |= std::uint8_t(1u << side);
@@ -546,8 +564,8 @@ void Cutter::make_caps() {
   // front faces), and both caps are made from the same loops, so they are
   // mirror images and cancel exactly in any volume sum.
   const int side = kFrontSide;
-  std::vector<std::pair<Index, Index>> edges;
-  std::vector<std::array<Index, 2>> edge_material;
+  Scratch<std::pair<Index, Index>> edges(&arena_);
+  Scratch<std::array<Index, 2>> edge_material(&arena_);
   in_plane_edges_.for_each([&](std::uint64_t key, const InPlaneEdge& e) {
     const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
     if (!on_inside_curve(a)) return;
@@ -562,13 +580,13 @@ void Cutter::make_caps() {
   if (edges.empty()) return;
   // Cap edges leaving each vertex, as compressed rows by plane slot; the
   // walk takes them in order, a cursor per vertex skipping the used ones.
-  std::vector<std::uint32_t> out_start(plane_slots_ + 1, 0), out_edge(edges.size());
+  Scratch<std::uint32_t> out_start(plane_slots_ + 1, 0, &arena_), out_edge(edges.size(), &arena_);
   for (const auto& [a, b] : edges) ++out_start[plane_slot(a) + 1];
   for (Index s = 0; s < plane_slots_; ++s) out_start[s + 1] += out_start[s];
-  std::vector<std::uint32_t> cursor(out_start.begin(), out_start.end() - 1);
+  Scratch<std::uint32_t> cursor(out_start.begin(), out_start.end() - 1, &arena_);
   for (std::uint32_t e = 0; e < edges.size(); ++e) out_edge[cursor[plane_slot(edges[e].first)]++] = e;
   std::copy(out_start.begin(), out_start.end() - 1, cursor.begin());
-  std::vector<std::uint8_t> used(edges.size(), 0);
+  Scratch<std::uint8_t> used(edges.size(), 0, &arena_);
   auto next_edge = [&](Index from) -> std::uint32_t {
     const Index s = plane_slot(from);
     for (; cursor[s] < out_start[s + 1]; ++cursor[s])
@@ -629,8 +647,8 @@ void Cutter::make_caps() {
   // to a vertex it passed, the part in between is a closed loop and is cut
   // out, so loops touching at a vertex (or a fin on a loop) stay separate.
   // Every cap vertex is on an inside curve, so plane slots index it.
-  std::vector<Index> chain;
-  std::vector<std::size_t> position_in_chain(plane_slots_, kNotInChain);
+  Scratch<Index> chain(&arena_);
+  Scratch<std::size_t> position_in_chain(plane_slots_, kNotInChain, &arena_);
   struct Open {
     std::vector<Index> vertices;
     std::array<Index, 2> material;
@@ -656,11 +674,11 @@ void Cutter::make_caps() {
       chain.resize(i + 1);
     }
     for (Index v : chain) position_in_chain[plane_slot(v)] = kNotInChain;
-    if (chain.size() > 1) open.push_back({chain, first_material});
+    if (chain.size() > 1) open.push_back({std::vector<Index>(chain.begin(), chain.end()), first_material});
   };
   // Open chains start where more cap edges leave a vertex than arrive; start
   // there first, so what is left is balanced and falls into closed loops.
-  std::vector<int> balance(plane_slots_, 0);  // out - in, by plane slot
+  Scratch<int> balance(plane_slots_, 0, &arena_);  // out - in, by plane slot
   for (const auto& [a, b] : edges) ++balance[plane_slot(a)], --balance[plane_slot(b)];
   for (const auto& [a, b] : edges) {
     (void)b;
@@ -683,11 +701,7 @@ void Cutter::make_caps() {
   report_.cap_touching_points = caps.touching_points;
   report_.caps_front = report_.caps_back = caps.regions;
   report_.cap_faces_front = report_.cap_faces_back = caps.face_loop.size();
-  detail::CapFaces back = caps;
-  for (std::size_t k = 0; k + 1 < back.face_start.size(); ++k)
-    std::reverse(back.corners.begin() + back.face_start[k], back.corners.begin() + back.face_start[k + 1]);
-  cap_faces_[kFrontSide] = std::move(caps);
-  cap_faces_[kBackSide] = std::move(back);
+  caps_ = std::move(caps);
   for (int s : {kFrontSide, kBackSide}) {
     cap_loop_material_[s].clear();
     for (const auto& m : loop_material) cap_loop_material_[s].push_back(m[s]);
@@ -735,12 +749,17 @@ void Cutter::for_each_output_face(bool counting, bool with_cap_uvs, Visit&& visi
             f, cap);
     }
   }
-  std::vector<Vec2> cap_uv;
+  Scratch<Vec2> cap_uv(&arena_);
+  Scratch<Index> reversed(&arena_);
+  const detail::CapFaces& caps = caps_;
   for (int side : {kBackSide, kFrontSide}) {
-    const detail::CapFaces& caps = cap_faces_[side];
     for (std::size_t k = 0; k + 1 < caps.face_start.size(); ++k) {
       const Index* verts = &caps.corners[caps.face_start[k]];
       const std::size_t count = caps.face_start[k + 1] - caps.face_start[k];
+      if (side == kBackSide) {  // the front's cap turned over
+        reversed.assign(std::reverse_iterator(verts + count), std::reverse_iterator(verts));
+        verts = reversed.data();
+      }
       const bool make_uvs = has_uvs && with_cap_uvs;
       if (make_uvs) {
         cap_uv.clear();
@@ -772,8 +791,8 @@ void Cutter::assemble(CutResult& result) {
     counted = true;
   } else {
     for (int side : {kBackSide, kFrontSide}) {
-      faces[side] = whole_faces_[side] + cap_faces_[side].face_loop.size();
-      corners[side] = whole_corners_[side] + cap_faces_[side].corners.size();
+      faces[side] = whole_faces_[side] + caps_.face_loop.size();
+      corners[side] = whole_corners_[side] + caps_.corners.size();
     }
     for (const Piece& p : pieces_) ++faces[p.side], corners[p.side] += p.end - p.start;
   }
@@ -788,7 +807,7 @@ void Cutter::assemble(CutResult& result) {
     is_cap[side]->assign(faces[side], false);
   }
   const std::size_t all_ids = vertex_count_ + extra_position_.size();
-  std::vector<std::array<Index, 2>> remap(all_ids, {kNone, kNone});  // id -> output vertex, per side
+  Scratch<std::array<Index, 2>> remap(all_ids, {kNone, kNone}, &arena_);  // id -> output vertex, per side
   std::array<Index, 2> vertices{0, 0};
   std::array<std::size_t, 2> face{0, 0}, corner{0, 0};
   for_each_output_face(!counted, true, [&](int side, const Index* verts, const Vec2* uv, std::size_t count,

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory_resource>
 #include <utility>
 #include <vector>
 
@@ -20,7 +21,12 @@ class FlatKeyMap {
   /// The one key that cannot be stored (marks empty slots).
   static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
 
-  explicit FlatKeyMap(std::size_t expected = 16) { rehash(capacity_for(expected)); }
+  /// Arrays come from `memory` (an arena, for scratch maps).
+  explicit FlatKeyMap(std::size_t expected = 16,
+                      std::pmr::memory_resource* memory = std::pmr::get_default_resource())
+      : keys_(memory), values_(memory) {
+    rehash(capacity_for(expected));
+  }
 
   /// The value stored under `key`, default-constructed first if new; second
   /// tells whether it was inserted. The reference is valid until the next insertion.
@@ -67,8 +73,8 @@ class FlatKeyMap {
     return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
   }
   void rehash(std::size_t capacity) {
-    std::vector<std::uint64_t> old_keys(capacity, kEmpty);
-    std::vector<Value> old_values(capacity);
+    std::pmr::vector<std::uint64_t> old_keys(capacity, kEmpty, keys_.get_allocator());
+    std::pmr::vector<Value> old_values(capacity, values_.get_allocator());
     old_keys.swap(keys_);
     old_values.swap(values_);
     mask_ = capacity - 1;
@@ -83,8 +89,8 @@ class FlatKeyMap {
     }
   }
 
-  std::vector<std::uint64_t> keys_;
-  std::vector<Value> values_;
+  std::pmr::vector<std::uint64_t> keys_;
+  std::pmr::vector<Value> values_;
   std::size_t mask_ = 0;
   int shift_ = 64;
   std::size_t size_ = 0;
