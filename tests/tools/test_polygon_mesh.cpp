@@ -101,3 +101,58 @@ TEST(PolygonMesh, DegenerateFaceHasZeroNormal) {
   EXPECT_EQ(m.face_normal(0), Vec3(0.0));
   EXPECT_EQ(m.face_area(0), 0.0);
 }
+
+// A square and a triangle written in bulk: the same mesh add_face would make.
+PolygonMesh::BulkRows write_square_and_triangle(PolygonMesh& m, bool uvs) {
+  auto rows = m.begin_bulk_write(5, 2, 7, uvs);
+  const Vec3 p[5] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}};
+  std::copy(p, p + 5, rows.positions);
+  const PolygonMesh::Index corners[7] = {0, 1, 2, 3, 1, 4, 2};
+  std::copy(corners, corners + 7, rows.corners);
+  rows.face_end[0] = 4;
+  rows.face_end[1] = 7;
+  rows.face_material[0] = rows.face_material[1] = 0;
+  if (uvs)
+    for (int i = 0; i < 7; ++i) rows.uvs[i] = tools::Vec2(i, 0);
+  return rows;
+}
+
+TEST(PolygonMesh, BulkWriteMakesTheSameMeshAsAddFace) {
+  PolygonMesh bulk;
+  write_square_and_triangle(bulk, true);
+  bulk.finish_bulk_write();
+  ASSERT_EQ(bulk.face_count(), 2u);
+  EXPECT_EQ(bulk.vertex_count(), 5u);
+  EXPECT_EQ(bulk.valence(0), 4u);
+  EXPECT_EQ(bulk.face(1)[1], 4u);
+  EXPECT_EQ(bulk.triangle_count(), 3u);
+  EXPECT_EQ(bulk.corner_uvs()[5].x, 5.0);
+  EXPECT_NEAR(bulk.face_area(0) + bulk.face_area(1), 1.5, 1e-15);
+}
+
+TEST(PolygonMesh, BulkWriteRejectsBadRowsAndClears) {
+  {
+    PolygonMesh m;
+    auto rows = write_square_and_triangle(m, false);
+    rows.corners[5] = 9;  // no such vertex
+    EXPECT_THROW(m.finish_bulk_write(), std::invalid_argument);
+    EXPECT_EQ(m.face_count(), 0u);
+  }
+  {
+    PolygonMesh m;
+    auto rows = write_square_and_triangle(m, false);
+    rows.face_end[0] = 2;  // a face of two corners
+    EXPECT_THROW(m.finish_bulk_write(), std::invalid_argument);
+  }
+  {
+    PolygonMesh m;
+    auto rows = write_square_and_triangle(m, false);
+    rows.face_material[1] = 3;  // one material only
+    try {
+      m.finish_bulk_write();
+      FAIL() << "bad material accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("face 1"), std::string::npos) << e.what();
+    }
+  }
+}
