@@ -145,11 +145,20 @@ bool edges_meet(const std::vector<Vec2>& p, std::size_t i, std::size_t j) {
   if (i > j) std::swap(i, j);
   const auto at = [&](std::size_t k) { return Kernel::Point_2(p[k % n].x, p[k % n].y); };
   const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
-  if (!adjacent) return CGAL::do_intersect(Kernel::Segment_2(at(i), at(i + 1)), Kernel::Segment_2(at(j), at(j + 1)));
+  if (!adjacent) {
+    // Disjoint bounding boxes (exact comparisons) settle almost every pair
+    // of a loop without the predicate.
+    const Vec2 &a0 = p[i], &a1 = p[(i + 1) % n], &b0 = p[j], &b1 = p[(j + 1) % n];
+    if (std::max(a0.x, a1.x) < std::min(b0.x, b1.x) || std::max(b0.x, b1.x) < std::min(a0.x, a1.x) ||
+        std::max(a0.y, a1.y) < std::min(b0.y, b1.y) || std::max(b0.y, b1.y) < std::min(a0.y, a1.y))
+      return false;
+    return CGAL::do_intersect(Kernel::Segment_2(at(i), at(i + 1)), Kernel::Segment_2(at(j), at(j + 1)));
+  }
   // Adjacent edges a-b, b-c meet only at b unless they fold back onto each other.
   const std::size_t first = j == i + 1 ? i : j;  // a = first, b = first + 1, c = first + 2
   const auto a = at(first), b = at(first + 1), c = at(first + 2);
-  return CGAL::collinear(a, b, c) && !CGAL::collinear_are_strictly_ordered_along_line(a, b, c);
+  // orientation() rather than collinear(): it has the fast static filter.
+  return CGAL::orientation(a, b, c) == CGAL::COLLINEAR && !CGAL::collinear_are_strictly_ordered_along_line(a, b, c);
 }
 
 // True only when the loop is certainly simple: no repeated vertex, no two

@@ -23,7 +23,6 @@ constexpr int kBackSide = 0;
 constexpr int kFrontSide = 1;
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 std::uint64_t edge_key(Index a, Index b) {
   if (a > b) std::swap(a, b);
@@ -837,28 +836,29 @@ void Cutter::assemble(CutResult& result) {
 }
 
 CutResult Cutter::run() {
-  const auto t_start = Clock::now();
   if (options_.input_is_cap && options_.input_is_cap->size() != mesh_.face_count())
     throw std::invalid_argument("CutOptions::input_is_cap has " + std::to_string(options_.input_is_cap->size()) +
                                 " entries for a mesh of " + std::to_string(mesh_.face_count()) + " faces");
   CutResult result;
-  auto t = Clock::now();
+  // One clock reading between stages (each costs tens of nanoseconds, which
+  // shows on a cut of a small model).
+  Clock::time_point t[5];
+  auto ms = [&](int from) { return std::chrono::duration<double, std::milli>(t[from + 1] - t[from]).count(); };
+  t[0] = Clock::now();
   classify_vertices();
-  report_.classify_ms = ms_since(t);
-
-  t = Clock::now();
+  t[1] = Clock::now();
   split_faces();
   build_curves();
   if (plane_.rectangle) assign_regions();
-  report_.split_ms = ms_since(t);
-
-  t = Clock::now();
+  t[2] = Clock::now();
   make_caps();
-  report_.cap_ms = ms_since(t);
-
-  t = Clock::now();
+  t[3] = Clock::now();
   assemble(result);
-  report_.assemble_ms = ms_since(t);
+  t[4] = Clock::now();
+  report_.classify_ms = ms(0);
+  report_.split_ms = ms(1);
+  report_.cap_ms = ms(2);
+  report_.assemble_ms = ms(3);
 
   for (CurveStatus s : curve_status_) {
     report_.loops_cut += s == CurveStatus::inside;
@@ -871,7 +871,7 @@ CutResult Cutter::run() {
     report_.front_boundary_edges_after = build_edge_topology(result.front).boundary_edge_count();
     report_.back_boundary_edges_after = build_edge_topology(result.back).boundary_edge_count();
   }
-  report_.total_ms = ms_since(t_start);
+  report_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t[0]).count();
   result.report = std::move(report_);
   return result;
 }
