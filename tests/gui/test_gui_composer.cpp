@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <thread>
 
@@ -276,12 +277,18 @@ TEST(GuiComposer, MouseDragSnapsInOneUndoableStep) {
   const auto dir = testsupport::scratch_dir("gui_mouse");
   const Parts parts = stacking_parts(dir);
   ASSERT_NE(parts.bottom, 0);
-  const auto placed = dir / "placed.archcollage", dragged = dir / "dragged.archcollage",
-             undone = dir / "undone.archcollage";
+  const auto placed = dir / "placed.archcollage", first_try = dir / "first_try.archcollage",
+             dragged = dir / "dragged.archcollage", undone = dir / "undone.archcollage";
+  // Two rounds: X events reach a window asynchronously, and on a loaded
+  // machine the first drag can land before the window takes pointer input.
+  // The test drags again only when the first drag moved nothing; either way
+  // the last drag must snap and be undone by one undo.
   write(dir / "mouse.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
                                "\nframe 2\nsave " + placed.string() + "\nwait 3\ntouch " + (dir / "ready").string() +
-                               "\nawait " + (dir / "go").string() + "\nsave " + dragged.string() + "\nundo\nsave " +
-                               undone.string() + "\ntouch " + (dir / "done").string() + "\n");
+                               "\nawait " + (dir / "go1").string() + "\nsave " + first_try.string() + "\ntouch " +
+                               (dir / "tried").string() + "\nawait " + (dir / "go2").string() + "\nsave " +
+                               dragged.string() + "\nundo\nsave " + undone.string() + "\ntouch " +
+                               (dir / "done").string() + "\n");
   const std::string launch = "ARCHCOLLAGE_VALIDATION=1 ARCHCOLLAGE_LIBRARY=" + quote(dir / "library.sqlite") + " " +
                              quote(ARCHCOLLAGE_EXE) + " gui --size 900x600 --script " + quote(dir / "mouse.txt") +
                              " --screenshot " + quote(dir / "mouse.png") + " >" + quote(dir / "out.txt") + " 2>" +
@@ -295,14 +302,24 @@ TEST(GuiComposer, MouseDragSnapsInOneUndoableStep) {
   const int x = (270 + 900 - 280) / 2, y = 300;
   // Generous pauses: on lavapipe under a loaded CI machine a frame can take a
   // few hundred milliseconds, and each event must be seen by a frame.
-  std::string drag = "w=$(xdotool search --sync --pid " + pid + " | head -1) && xdotool mousemove --window $w " +
+  std::string drag = "w=$(xdotool search --sync --onlyvisible --pid " + pid + " | head -1) && xdotool mousemove --window $w " +
                      std::to_string(x) + " " + std::to_string(y) + " && sleep 1 && xdotool keydown shift && sleep 0.5" +
                      " && xdotool mousedown 1";
   for (int step = 1; step <= 4; ++step)
     drag += " && sleep 0.5 && xdotool mousemove --window $w " + std::to_string(x) + " " + std::to_string(y + 2 * step);
   drag += " && sleep 1 && xdotool mouseup 1 && sleep 0.5 && xdotool keyup shift && sleep 1";
   EXPECT_EQ(std::system(drag.c_str()), 0);
-  write(dir / "go", "go\n");
+  write(dir / "go1", "go\n");
+  ASSERT_TRUE(wait_for(dir / "tried", 60)) << "the script did not save the first try";
+  {
+    const app::Composition before = app::load_composition(placed), tried = app::load_composition(first_try);
+    const app::InstanceId part = before.instances()[1].id;
+    if (tried.instance(part).transform == before.instance(part).transform) {
+      std::cerr << "the first drag moved nothing (events too early); dragging again\n";
+      EXPECT_EQ(std::system(drag.c_str()), 0);
+    }
+  }
+  write(dir / "go2", "go\n");
   ASSERT_TRUE(wait_for(dir / "done", 60)) << "the script did not finish";
   for (int i = 0; i < 100 && std::system(("kill -0 " + pid + " 2>/dev/null").c_str()) == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
