@@ -12,6 +12,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iostream>
+#include <optional>
 #include <iomanip>
 #include <memory>
 #include <set>
@@ -36,21 +39,49 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-struct Case {
-  std::string name;
-  PolygonMesh mesh;  // triangles, so all three contenders see the same input
-  tools::CutPlane plane;
-};
-
 tools::CutPlane through_centre(const PolygonMesh& m, const Vec3& normal) {
   // A little off centre, so the plane meets no vertex row of the generated meshes exactly.
   const tools::Aabb box = m.bounding_box();
   return {box.center() + 1e-3 * box.size(), glm::normalize(normal), std::nullopt};
 }
 
-void bm_floor(benchmark::State& state, const Case* c) {
-  const PolygonMesh& m = c->mesh;
-  const Vec3 n = c->plane.normal, o = c->plane.point;
+// Built on first use, so that a filtered run builds only the meshes it cuts
+// (the 1M-triangle ones take seconds).
+struct Case {
+  std::string name;
+  std::function<PolygonMesh()> make;  // triangles, so all three contenders see the same input
+  Vec3 normal;
+  std::optional<PolygonMesh> built;
+  tools::CutPlane cut_plane;
+
+  const PolygonMesh& mesh() {
+    if (!built) {
+      built = make();
+      cut_plane = through_centre(*built, normal);
+    }
+    return *built;
+  }
+  const tools::CutPlane& plane() {
+    mesh();
+    return cut_plane;
+  }
+};
+
+// Builds the case's mesh, or marks the benchmark failed with the reason.
+bool ready(benchmark::State& state, Case* c) {
+  try {
+    c->mesh();
+    return true;
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return false;
+  }
+}
+
+void bm_floor(benchmark::State& state, Case* c) {
+  if (!ready(state, c)) return;
+  const PolygonMesh& m = c->mesh();
+  const Vec3 n = c->plane().normal, o = c->plane().point;
   const double eps = 1e-10 * m.bounding_box().diagonal();
   std::vector<std::int8_t> sign(m.vertex_count());
   for (auto _ : state) {
@@ -72,23 +103,25 @@ void bm_floor(benchmark::State& state, const Case* c) {
 // Copying the input: the memory any cut returning both parts must at least
 // write. Where fresh pages are expensive (virtual machines) this, not the
 // floor above, bounds the cut from below.
-void bm_copy(benchmark::State& state, const Case* c) {
+void bm_copy(benchmark::State& state, Case* c) {
+  if (!ready(state, c)) return;
   for (auto _ : state) {
-    PolygonMesh copy = c->mesh;
+    PolygonMesh copy = c->mesh();
     benchmark::DoNotOptimize(copy.face_count());
   }
 }
 
-void bm_cut(benchmark::State& state, const Case* c, bool report_boundaries) {
+void bm_cut(benchmark::State& state, Case* c, bool report_boundaries) {
+  if (!ready(state, c)) return;
   tools::CutOptions options;
   options.count_boundary_edges = report_boundaries;
   tools::CutReport last;
   for (auto _ : state) {
-    tools::CutResult r = tools::cut_by_plane(c->mesh, c->plane, options);
+    tools::CutResult r = tools::cut_by_plane(c->mesh(), c->plane(), options);
     benchmark::DoNotOptimize(r.front.face_count());
     last = std::move(r.report);
   }
-  state.counters["triangles"] = static_cast<double>(c->mesh.face_count());
+  state.counters["triangles"] = static_cast<double>(c->mesh().face_count());
   state.counters["split"] = static_cast<double>(last.split_faces);
   state.counters["loops"] = static_cast<double>(last.loops_capped);
   state.counters["open_chains"] = static_cast<double>(last.open_chains.size());
@@ -124,14 +157,15 @@ std::unique_ptr<SurfaceMesh> to_surface_mesh(const PolygonMesh& m, std::string& 
   return sm;
 }
 
-void bm_cgal_clip(benchmark::State& state, const Case* c) {
+void bm_cgal_clip(benchmark::State& state, Case* c) {
+  if (!ready(state, c)) return;
   std::string why_not;
-  const auto original = to_surface_mesh(c->mesh, why_not);
+  const auto original = to_surface_mesh(c->mesh(), why_not);
   if (!original) {
     state.SkipWithError(("CGAL clip not run: " + why_not).c_str());
     return;
   }
-  const Vec3 n = c->plane.normal, p = c->plane.point;
+  const Vec3 n = c->plane().normal, p = c->plane().point;
   // clip keeps the negative side of the plane; use -n to keep our front.
   const Kernel::Plane_3 plane(Kernel::Point_3(p.x, p.y, p.z), Kernel::Vector_3(-n.x, -n.y, -n.z));
   const bool closed = CGAL::is_closed(*original);
@@ -143,26 +177,27 @@ void bm_cgal_clip(benchmark::State& state, const Case* c) {
     ok = PMP::clip(copy, plane, CGAL::parameters::clip_volume(closed)) && ok;
     benchmark::DoNotOptimize(copy.number_of_faces());
   }
-  state.counters["triangles"] = static_cast<double>(c->mesh.face_count());
+  state.counters["triangles"] = static_cast<double>(c->mesh().face_count());
   state.counters["closed"] = closed;
   if (!ok) state.SkipWithError("CGAL clip returned false");
 }
 
-void add_case(std::vector<std::unique_ptr<Case>>& cases, std::string name, PolygonMesh mesh, const Vec3& normal) {
+void add_case(std::vector<std::unique_ptr<Case>>& cases, std::string name, std::function<PolygonMesh()> make,
+              const Vec3& normal) {
   auto c = std::make_unique<Case>();
   c->name = std::move(name);
-  c->mesh = std::move(mesh);
-  c->plane = through_centre(c->mesh, normal);
+  c->make = std::move(make);
+  c->normal = normal;
   cases.push_back(std::move(c));
 }
 
 std::vector<std::unique_ptr<Case>> make_cases() {
   std::vector<std::unique_ptr<Case>> cases;
   using testcorpus::triangulated;
-  add_case(cases, "sphere_100k", triangulated(testcorpus::uv_sphere(1.0, 160, 320)), {0.2, 1, 0.1});
-  add_case(cases, "sphere_1M", triangulated(testcorpus::uv_sphere(1.0, 500, 1000)), {0.2, 1, 0.1});
-  add_case(cases, "torus_100k", triangulated(testcorpus::torus(2.0, 0.6, 320, 160)), {1, 0.3, 0.2});
-  add_case(cases, "torus_1M", triangulated(testcorpus::torus(2.0, 0.6, 1000, 500)), {1, 0.3, 0.2});
+  add_case(cases, "sphere_100k", [] { return triangulated(testcorpus::uv_sphere(1.0, 160, 320)); }, {0.2, 1, 0.1});
+  add_case(cases, "sphere_1M", [] { return triangulated(testcorpus::uv_sphere(1.0, 500, 1000)); }, {0.2, 1, 0.1});
+  add_case(cases, "torus_100k", [] { return triangulated(testcorpus::torus(2.0, 0.6, 320, 160)); }, {1, 0.3, 0.2});
+  add_case(cases, "torus_1M", [] { return triangulated(testcorpus::torus(2.0, 0.6, 1000, 500)); }, {1, 0.3, 0.2});
   const auto dir = testsupport::models_dir();
   if (dir.empty()) return cases;
   const std::set<std::string> extensions{".glb", ".gltf", ".fbx", ".3ds", ".dae", ".obj", ".stl", ".ply"};
@@ -173,13 +208,10 @@ std::vector<std::unique_ptr<Case>> make_cases() {
     if (e.is_regular_file() && extensions.count(ext)) files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) {
-    try {
-      add_case(cases, f.filename().string(), triangulated(tools::import_mesh(f).mesh), {0, 1, 0});
-    } catch (const std::exception&) {
-      // An unreadable model is the importer's tests' business; bench the rest.
-    }
-  }
+  // An unreadable model is the importer's tests' business: its benchmarks
+  // fail with the importer's message, the rest run.
+  for (const auto& f : files)
+    add_case(cases, f.filename().string(), [f] { return triangulated(tools::import_mesh(f).mesh); }, {0, 1, 0});
   return cases;
 }
 
@@ -192,10 +224,15 @@ void export_cases(const std::vector<std::unique_ptr<Case>>& cases) {
   std::filesystem::create_directories(dir);
   for (const auto& c : cases) {
     const std::filesystem::path base = std::filesystem::path(dir) / c->name;
-    tools::export_mesh(c->mesh, base.string() + ".obj");
+    try {
+      tools::export_mesh(c->mesh(), base.string() + ".obj");
+    } catch (const std::exception& e) {
+      std::cerr << "not exported: " << c->name << ": " << e.what() << "\n";
+      continue;
+    }
     std::ofstream(base.string() + ".plane.json") << std::setprecision(17)
-        << "{\"point\": [" << c->plane.point.x << ", " << c->plane.point.y << ", " << c->plane.point.z
-        << "], \"normal\": [" << c->plane.normal.x << ", " << c->plane.normal.y << ", " << c->plane.normal.z << "]}\n";
+        << "{\"point\": [" << c->plane().point.x << ", " << c->plane().point.y << ", " << c->plane().point.z
+        << "], \"normal\": [" << c->plane().normal.x << ", " << c->plane().normal.y << ", " << c->plane().normal.z << "]}\n";
   }
 }
 
@@ -203,7 +240,7 @@ const bool registered = [] {
   static const auto cases = make_cases();
   export_cases(cases);
   for (const auto& c : cases) {
-    const Case* p = c.get();
+    Case* p = c.get();
     benchmark::RegisterBenchmark(("Cut/floor/" + c->name).c_str(), bm_floor, p)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Cut/copy/" + c->name).c_str(), bm_copy, p)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Cut/caps/" + c->name).c_str(), bm_cut, p, false)->Unit(benchmark::kMillisecond);
