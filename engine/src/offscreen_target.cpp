@@ -118,21 +118,8 @@ bool OffscreenTarget::render(const Scene& scene, const Camera& camera) {
 
 RgbaImage OffscreenTarget::read_pixels() {
   if (!rendered_) throw std::logic_error("engine::OffscreenTarget::read_pixels: call render() first");
-  context_.immediate_submit([&](VkCommandBuffer cmd) {
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {extent_.width, extent_.height, 1};
-    vkCmdCopyImageToBuffer(cmd, colour_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
-    VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    to_host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &to_host;
-    vkCmdPipelineBarrier2(cmd, &dep);
-  });
+  context_.immediate_submit(
+      [&](VkCommandBuffer cmd) { record_readback(cmd, colour_.handle(), extent_, readback_.handle()); });
   RgbaImage image{extent_.width, extent_.height, {}};
   image.pixels.resize(std::size_t(extent_.width) * extent_.height * 4);
   std::memcpy(image.pixels.data(), readback_.mapped(), image.pixels.size());

@@ -62,6 +62,12 @@ struct ImageTransition {
 /// Records all `transitions` in one vkCmdPipelineBarrier2.
 void transition_images(VkCommandBuffer cmd, std::initializer_list<ImageTransition> transitions);
 
+/// Records a copy of a colour image (already in TRANSFER_SRC_OPTIMAL) into a
+/// host-visible buffer, and the barrier that makes it readable on the host
+/// once the submission's fence has signalled. Readback of offscreen renders
+/// and window captures alike.
+void record_readback(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer);
+
 /// A sampled RGBA8 texture (e.g. a material's base colour), uploaded once, with its sampler.
 /// \throw std::invalid_argument when `rgba` does not hold width*height*4 bytes or a size is 0.
 class Texture {
