@@ -536,3 +536,17 @@ TEST(CutByPlaneCaps, LoopsTouchingAtABoxCornerAreCappedTogether) {
   EXPECT_GT(r.report.cap_touching_points, 0u);
   EXPECT_NEAR(cap_area(r.front, r.front_is_cap), 2.0, 1e-12);
 }
+
+TEST(CutReport, SumsCountsChainsAndTimes) {
+  const PolygonMesh open = testcorpus::open_box({0, 0, 0}, {1, 1, 1});
+  const CutResult a = tools::cut_by_plane(open, infinite({0, 0.5, 0}, {0, 1, 0}));
+  const CutResult b = tools::cut_by_plane(open, infinite({0.5, 0, 0}, {1, 0, 0}));
+  tools::CutReport sum = a.report;
+  sum += b.report;
+  EXPECT_EQ(sum.split_faces, a.report.split_faces + b.report.split_faces);
+  EXPECT_EQ(sum.split_pieces, a.report.split_pieces + b.report.split_pieces);
+  EXPECT_EQ(sum.loops_capped, a.report.loops_capped + b.report.loops_capped);
+  EXPECT_EQ(sum.open_chains.size(), a.report.open_chains.size() + b.report.open_chains.size());
+  EXPECT_GT(sum.open_chains.size(), 0u);
+  EXPECT_DOUBLE_EQ(sum.total_ms, a.report.total_ms + b.report.total_ms);
+}

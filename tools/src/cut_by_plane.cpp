@@ -878,6 +878,35 @@ CutResult Cutter::run() {
 
 }  // namespace
 
+CutReport& CutReport::operator+=(const CutReport& r) {
+  loops_cut += r.loops_cut;
+  loops_skipped += r.loops_skipped;
+  loops_outside += r.loops_outside;
+  loops_not_separating += r.loops_not_separating;
+  loops_capped += r.loops_capped;
+  caps_front += r.caps_front;
+  caps_back += r.caps_back;
+  cap_faces_front += r.cap_faces_front;
+  cap_faces_back += r.cap_faces_back;
+  open_chains.insert(open_chains.end(), r.open_chains.begin(), r.open_chains.end());
+  gaps_bridged += r.gaps_bridged;
+  cap_crossings += r.cap_crossings;
+  cap_touching_points += r.cap_touching_points;
+  split_faces += r.split_faces;
+  split_pieces += r.split_pieces;
+  snapped_vertices += r.snapped_vertices;
+  in_plane_faces += r.in_plane_faces;
+  boundary_edges_before += r.boundary_edges_before;
+  front_boundary_edges_after += r.front_boundary_edges_after;
+  back_boundary_edges_after += r.back_boundary_edges_after;
+  classify_ms += r.classify_ms;
+  split_ms += r.split_ms;
+  cap_ms += r.cap_ms;
+  assemble_ms += r.assemble_ms;
+  total_ms += r.total_ms;
+  return *this;
+}
+
 CutResult cut_by_plane(const PolygonMesh& mesh, const CutPlane& plane, const CutOptions& options) {
   return Cutter(mesh, plane, options).run();
 }

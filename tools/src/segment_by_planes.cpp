@@ -4,31 +4,6 @@
 
 namespace tools {
 
-namespace {
-
-void add_into(CutReport& sum, const CutReport& r) {
-  sum.loops_cut += r.loops_cut;
-  sum.loops_skipped += r.loops_skipped;
-  sum.loops_outside += r.loops_outside;
-  sum.loops_not_separating += r.loops_not_separating;
-  sum.loops_capped += r.loops_capped;
-  sum.caps_front += r.caps_front;
-  sum.caps_back += r.caps_back;
-  sum.cap_faces_front += r.cap_faces_front;
-  sum.cap_faces_back += r.cap_faces_back;
-  sum.open_chains.insert(sum.open_chains.end(), r.open_chains.begin(), r.open_chains.end());
-  sum.cap_crossings += r.cap_crossings;
-  sum.split_faces += r.split_faces;
-  sum.snapped_vertices += r.snapped_vertices;
-  sum.in_plane_faces += r.in_plane_faces;
-  sum.boundary_edges_before += r.boundary_edges_before;
-  sum.front_boundary_edges_after += r.front_boundary_edges_after;
-  sum.back_boundary_edges_after += r.back_boundary_edges_after;
-  sum.total_ms += r.total_ms;
-}
-
-}  // namespace
-
 SegmentResult segment_by_planes(const PolygonMesh& mesh, std::span<const CutPlane> planes, const CutOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   SegmentResult result;
@@ -41,7 +16,7 @@ SegmentResult segment_by_planes(const PolygonMesh& mesh, std::span<const CutPlan
       CutOptions o = options;
       o.input_is_cap = &piece.is_cap;
       CutResult cut = cut_by_plane(piece.mesh, planes[k], o);
-      add_into(summed, cut.report);
+      summed += cut.report;
       const bool split = cut.front.face_count() > 0 && cut.back.face_count() > 0;
       if (!split) {
         next.push_back(std::move(piece));

@@ -86,6 +86,11 @@ struct CutReport {
   std::size_t front_boundary_edges_after = 0, back_boundary_edges_after = 0;
   // Milliseconds.
   double classify_ms = 0.0, split_ms = 0.0, cap_ms = 0.0, assemble_ms = 0.0, total_ms = 0.0;
+
+  /// Adds another cut's counts, chains and times (several cuts summed, as
+  /// segment_by_planes does per plane). Defined beside the fields, so a new
+  /// field is summed where it is declared.
+  CutReport& operator+=(const CutReport& other);
 };
 
 struct CutResult {
