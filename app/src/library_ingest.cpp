@@ -32,8 +32,9 @@ nlohmann::json component_metadata_json(const tools::PolygonMesh& mesh) {
     normals.push_back({{"normal", vec(table.normal(e))}, {"faces", std::vector<tools::NormalTable::Index>(faces.begin(), faces.end())}});
   }
   nlohmann::json out_regions = nlohmann::json::array();
-  for (const auto& r : regions)
-    out_regions.push_back({{"normal", vec(r.normal)}, {"centroid", vec(r.centroid)}, {"area", r.area}, {"faces", r.faces}});
+  for (const auto r : regions)
+    out_regions.push_back({{"normal", vec(r.normal)}, {"centroid", vec(r.centroid)}, {"area", r.area},
+                           {"faces", std::vector<tools::PlanarRegion::Index>(r.faces.begin(), r.faces.end())}});
   return {{"tolerance_degrees", table.tolerance() * 180.0 / std::numbers::pi},
           {"normals", normals},
           {"regions", out_regions}};

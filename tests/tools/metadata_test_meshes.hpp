@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <span>
 #include <tuple>
 #include <vector>
 
@@ -86,7 +87,7 @@ inline PolygonMesh cylinder(int n, double radius = 1.0, double height = 2.0) {
 }
 
 /// Signed area of a vertex loop seen from direction n.
-inline double signed_area(const PolygonMesh& m, const std::vector<Index>& loop, const Vec3& n) {
+inline double signed_area(const PolygonMesh& m, std::span<const Index> loop, const Vec3& n) {
   Vec3 s(0.0);
   const Vec3 o = m.position(loop[0]);
   for (std::size_t i = 0; i < loop.size(); ++i)

@@ -419,11 +419,14 @@ TEST(BezierPatch, DeformsFacesOfARealModelWatertight) {
   REQUIRE_MODELS();
   const PolygonMesh house = tools::import_mesh(testsupport::model_path("quaternius-house1/House1.fbx")).mesh;
   const auto topo = tools::build_edge_topology(house);
-  auto regions = tools::find_planar_regions(house, topo);
-  std::sort(regions.begin(), regions.end(), [](const auto& a, const auto& b) { return a.area > b.area; });
+  const auto regions = tools::find_planar_regions(house, topo);
+  std::vector<std::size_t> by_area(regions.size());
+  for (std::size_t r = 0; r < by_area.size(); ++r) by_area[r] = r;
+  std::sort(by_area.begin(), by_area.end(), [&](std::size_t a, std::size_t b) { return regions[a].area > regions[b].area; });
   const double size = house.bounding_box().diagonal();
   std::size_t deformed = 0, refused = 0;
-  for (const auto& region : regions) {
+  for (const std::size_t r : by_area) {
+    const auto region = regions[r];
     if (deformed == 5) break;
     const Index seed = region.faces.front();
     try {

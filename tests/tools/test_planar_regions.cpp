@@ -18,13 +18,13 @@ using namespace testmeshes;
 
 namespace {
 
-std::vector<PlanarRegion> regions_of(const PolygonMesh& m, const PlanarRegionOptions& options = {}) {
+tools::PlanarRegionSet regions_of(const PolygonMesh& m, const PlanarRegionOptions& options = {}) {
   return tools::find_planar_regions(m, tools::build_edge_topology(m), options);
 }
 
 // Index of the region with this normal (the test meshes have one per normal).
-const PlanarRegion& region_with_normal(const std::vector<PlanarRegion>& regions, const Vec3& n) {
-  for (const auto& r : regions)
+tools::PlanarRegionSet::View region_with_normal(const tools::PlanarRegionSet& regions, const Vec3& n) {
+  for (const auto r : regions)
     if (glm::dot(r.normal, n) > 0.9999) return r;
   throw std::runtime_error("no region with that normal");
 }
@@ -32,7 +32,9 @@ const PlanarRegion& region_with_normal(const std::vector<PlanarRegion>& regions,
 // Invariants every region must satisfy: loops use region-boundary edges, the
 // outer loop is counter-clockwise, holes clockwise, and the signed loop areas
 // add up to the region's area (for regions without overlapping faces).
-void expect_consistent_loops(const PolygonMesh& m, const PlanarRegion& r) {
+// Takes a PlanarRegion or a PlanarRegionSet::View.
+template <class Region>
+void expect_consistent_loops(const PolygonMesh& m, const Region& r) {
   ASSERT_FALSE(r.boundary_loops.empty());
   EXPECT_EQ(r.dropped_boundary_chains, 0u);
   double sum = 0.0;
@@ -89,7 +91,7 @@ TEST(PlanarRegions, SplitBoxSidesMergeIntoOneRegionEach) {
     EXPECT_TRUE(std::is_sorted(r.faces.begin(), r.faces.end()));
   }
   EXPECT_EQ(faces, box.face_count());
-  const auto& top = region_with_normal(regions, Vec3(0, 0, 1));
+  const auto top = region_with_normal(regions, Vec3(0, 0, 1));
   EXPECT_NEAR(glm::length(top.centroid - Vec3(1.5, 1.0, 4.0)), 0.0, 1e-12);
 }
 
@@ -97,10 +99,10 @@ TEST(PlanarRegions, GrowFromAnyFaceGivesTheSameRegion) {
   const PolygonMesh box = split_box(3, 2, 4);
   const auto topo = tools::build_edge_topology(box);
   const auto all = tools::find_planar_regions(box, topo);
-  const auto region_of = tools::region_of_faces(all, box.face_count());
+  const auto region_of = all.region_of_faces();
   for (Index f = 0; f < box.face_count(); ++f) {
     const PlanarRegion r = tools::grow_planar_region(box, topo, f);
-    EXPECT_EQ(r.faces, all[region_of[f]].faces) << "seed " << f;
+    EXPECT_TRUE(std::ranges::equal(r.faces, all[region_of[f]].faces)) << "seed " << f;
   }
 }
 
@@ -188,7 +190,7 @@ TEST(PlanarRegions, CylinderFacetsAreSeparateRegions) {
     EXPECT_EQ(r.faces.size(), 1u);
     expect_consistent_loops(c, r);
   }
-  const auto& top = region_with_normal(regions, Vec3(0, 0, 1));
+  const auto top = region_with_normal(regions, Vec3(0, 0, 1));
   EXPECT_EQ(top.boundary_loops[0].size(), 24u);
   EXPECT_NEAR(top.centroid.z, 2.0, 1e-12);
   EXPECT_NEAR(glm::length(Vec3(top.centroid.x, top.centroid.y, 0.0)), 0.0, 1e-12);
@@ -273,7 +275,7 @@ TEST(PlanarRegions, DegenerateFacesAreInNoRegion) {
   const auto topo = tools::build_edge_topology(m);
   const auto regions = tools::find_planar_regions(m, topo);
   ASSERT_EQ(regions.size(), 6u);
-  const auto region_of = tools::region_of_faces(regions, m.face_count());
+  const auto region_of = regions.region_of_faces();
   EXPECT_EQ(region_of[sliver], tools::NormalTable::kNone);
   EXPECT_EQ(region_of[repeated], tools::NormalTable::kNone);
   for (const auto& r : regions) expect_consistent_loops(m, r);
@@ -293,12 +295,12 @@ TEST(PlanarRegions, NonManifoldFinIsItsOwnRegion) {
   ASSERT_EQ(topo.non_manifold_edge_count(), 1u);
   const auto regions = tools::find_planar_regions(m, topo);
   ASSERT_EQ(regions.size(), 2u);
-  EXPECT_EQ(regions[0].faces, (std::vector<Index>{0, 1}));
+  EXPECT_TRUE(std::ranges::equal(regions[0].faces, std::vector<Index>{0, 1}));
   ASSERT_EQ(regions[0].boundary_loops.size(), 1u);
   EXPECT_EQ(regions[0].boundary_loops[0].size(), 4u);
   EXPECT_NEAR(regions[0].area, 1.0, 1e-12);
   expect_consistent_loops(m, regions[0]);
-  EXPECT_EQ(regions[1].faces, (std::vector<Index>{fin}));
+  EXPECT_TRUE(std::ranges::equal(regions[1].faces, std::vector<Index>{fin}));
   expect_consistent_loops(m, regions[1]);
 }
 
@@ -341,13 +343,13 @@ void check_regions_of_model(const std::string& relative, std::size_t& area_check
   const auto topo = tools::build_edge_topology(m);
   const auto regions = tools::find_planar_regions(m, topo);
   const tools::NormalTable table(m);
-  const auto region_of = tools::region_of_faces(regions, m.face_count());
+  const auto region_of = regions.region_of_faces();
   const double cos_tol = std::cos(tools::kDefaultNormalToleranceRadians);
   const double plane_tol = PlanarRegionOptions{}.plane_offset_tolerance * m.bounding_box().diagonal();
 
   std::vector<int> times_seen(m.face_count(), 0);
   for (std::size_t r = 0; r < regions.size(); ++r) {
-    const auto& region = regions[r];
+    const auto region = regions[r];
     ASSERT_FALSE(region.faces.empty());
     const Index seed = region.faces.front();
     const Vec3 n = table.face_normal(seed);

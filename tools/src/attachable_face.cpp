@@ -123,7 +123,7 @@ SnapComponent make_snap_component(const PolygonMesh& mesh, const Transform& tran
   c.topology = build_edge_topology(mesh);
   c.local_centroid = mesh.vertex_centroid();
   c.regions = find_planar_regions(mesh, c.topology, regions);
-  c.region_of_face = region_of_faces(c.regions, mesh.face_count());
+  c.region_of_face = c.regions.region_of_faces();
   const double min_length = 1e-12 * mesh.bounding_box().diagonal();
   c.region_outlines.resize(c.regions.size());
   for (std::size_t r = 0; r < c.regions.size(); ++r) {
@@ -168,7 +168,7 @@ AttachableFace find_attachable_face(const SnapComponent& self, const Transform& 
   if (face.region == SnapComponent::kNoRegion)
     throw std::invalid_argument("the centroid line hit a degenerate face, which has no plane to snap to");
 
-  const PlanarRegion& region = self.regions[face.region];
+  const auto region = self.regions[face.region];
   face.normal = placement.apply_normal(region.normal);
   face.centroid = placement.apply_point(region.centroid);
   face.area = region.area * placement.area_factor(region.normal);

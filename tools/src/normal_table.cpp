@@ -67,14 +67,13 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
     throw std::invalid_argument("normal tolerance must be in (0, pi/4] radians, got " +
                                 std::to_string(tolerance_radians));
   cos_tolerance_ = std::cos(tolerance_radians);
-  // Unit vectors within the tolerance are at most `chord` apart. With cells
-  // four chords wide, a query reaches a neighbouring cell along an axis only
-  // when it lies within a chord of that side, so it looks at 1 to 8 cells (3.4
-  // on average) and never misses a candidate. The slack covers rounding; the
-  // floor on the cell size keeps cell coordinates within kAxisBits.
-  const double chord = 2.0 * std::sin(0.5 * tolerance_radians) * (1.0 + 1e-6) + 1e-12;
-  cell_size_ = std::max(4.0 * chord, 8.0 / double(kAxisOffset));
-  reach_ = chord / cell_size_;
+  // Unit vectors within the tolerance are at most `chord` apart. An entry is
+  // listed in every cell its ball of radius chord reaches; with cells four
+  // chords wide that is 1 to 8 cells (3.4 on average), paid once per entry,
+  // while each of the far more numerous queries reads one cell. The slack
+  // covers rounding; the floor on the cell size keeps cell coordinates within kAxisBits.
+  chord_ = 2.0 * std::sin(0.5 * tolerance_radians) * (1.0 + 1e-6) + 1e-12;
+  cell_size_ = std::max(4.0 * chord_, 8.0 / double(kAxisOffset));
 
   const std::size_t faces = mesh.face_count();
   const auto& normals = mesh.face_normals();
@@ -84,7 +83,7 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   face_vertices_ = mesh.corner_vertices();
   for (Index f = 0; f < faces; ++f) face_start_[f] = static_cast<Index>(mesh.first_corner(f));
   face_start_[faces] = static_cast<Index>(mesh.corner_count());
-  cells_.assign(16, Cell{kEmptyKey, kNone});
+  cells_.assign(16, Cell{kEmptyKey, kNone, kNone});
   std::vector<RecentNormal> recent_normals(kRecentSlots, RecentNormal{Vec3(0.0), kNone});
   std::vector<Index> faces_per_entry;
 
@@ -104,7 +103,6 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
     if (e == kNone) {
       e = static_cast<Index>(entry_normal_.size());
       entry_normal_.push_back(n);
-      next_in_cell_.push_back(kNone);
       faces_per_entry.push_back(0);
       insert_into_grid(e);
     }
@@ -125,6 +123,11 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   entry_face_start_[0] = 0;
 }
 
+std::uint64_t NormalTable::cell_key(const Vec3& p) const {
+  const Vec3 g = glm::floor(p / cell_size_);
+  return pack_cell(std::int64_t(g.x), std::int64_t(g.y), std::int64_t(g.z));
+}
+
 const NormalTable::Cell* NormalTable::find_cell(std::uint64_t key) const {
   const std::size_t mask = cells_.size() - 1;
   for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
@@ -133,11 +136,10 @@ const NormalTable::Cell* NormalTable::find_cell(std::uint64_t key) const {
   }
 }
 
-void NormalTable::insert_into_grid(Index entry) {
-  // Keep the load factor at most 1/2 so probe sequences stay short.
+NormalTable::Cell& NormalTable::find_or_add_cell(std::uint64_t key) {
   if (2 * (used_cells_ + 1) > cells_.size()) {
     std::vector<Cell> old = std::move(cells_);
-    cells_.assign(old.size() * 2, Cell{kEmptyKey, kNone});
+    cells_.assign(old.size() * 2, Cell{kEmptyKey, kNone, kNone});
     const std::size_t mask = cells_.size() - 1;
     for (const Cell& c : old) {
       if (c.key == kEmptyKey) continue;
@@ -146,49 +148,40 @@ void NormalTable::insert_into_grid(Index entry) {
       cells_[i] = c;
     }
   }
-  const Vec3 g = glm::floor(entry_normal_[entry] / cell_size_);
-  const std::uint64_t key = pack_cell(std::int64_t(g.x), std::int64_t(g.y), std::int64_t(g.z));
   const std::size_t mask = cells_.size() - 1;
   std::size_t i = mix(key) & mask;
   while (cells_[i].key != kEmptyKey && cells_[i].key != key) i = (i + 1) & mask;
-  // Entries are created in increasing index order; appending keeps each
-  // cell's chain ascending, so the first match found in a cell is its lowest.
   if (cells_[i].key == kEmptyKey) {
-    cells_[i] = Cell{key, entry};
+    cells_[i] = Cell{key, kNone, kNone};
     ++used_cells_;
-    return;
   }
-  Index last = cells_[i].first_entry;
-  while (next_in_cell_[last] != kNone) last = next_in_cell_[last];
-  next_in_cell_[last] = entry;
+  return cells_[i];
+}
+
+void NormalTable::insert_into_grid(Index entry) {
+  const Vec3& n = entry_normal_[entry];
+  const Vec3 lo = glm::floor((n - chord_) / cell_size_), hi = glm::floor((n + chord_) / cell_size_);
+  for (double x = lo.x; x <= hi.x; ++x)
+    for (double y = lo.y; y <= hi.y; ++y)
+      for (double z = lo.z; z <= hi.z; ++z) {
+        Cell& cell = find_or_add_cell(pack_cell(std::int64_t(x), std::int64_t(y), std::int64_t(z)));
+        // Entries arrive in increasing order: appending keeps each cell ascending.
+        const Index node = static_cast<Index>(grid_nodes_.size());
+        grid_nodes_.push_back(GridNode{n, entry, kNone});
+        if (cell.first_node == kNone)
+          cell.first_node = node;
+        else
+          grid_nodes_[cell.last_node].next = node;
+        cell.last_node = node;
+      }
 }
 
 NormalTable::Index NormalTable::find_unit(const Vec3& n) const {
-  const Vec3 scaled = n / cell_size_;
-  const Vec3 g = glm::floor(scaled);
-  const Vec3 frac = scaled - g;
-  // Per axis: the own cell, plus the neighbour on a side within reach.
-  std::int64_t axis[3][2];
-  int count[3];
-  for (int a = 0; a < 3; ++a) {
-    axis[a][0] = std::int64_t(g[a]);
-    count[a] = 1;
-    if (frac[a] < reach_) axis[a][count[a]++] = axis[a][0] - 1;
-    else if (frac[a] > 1.0 - reach_) axis[a][count[a]++] = axis[a][0] + 1;
-  }
-  Index best = kNone;
-  for (int i = 0; i < count[0]; ++i)
-    for (int j = 0; j < count[1]; ++j)
-      for (int k = 0; k < count[2]; ++k) {
-        const Cell* cell = find_cell(pack_cell(axis[0][i], axis[1][j], axis[2][k]));
-        if (!cell) continue;
-        for (Index e = cell->first_entry; e != kNone && e < best; e = next_in_cell_[e])
-          if (glm::dot(entry_normal_[e], n) >= cos_tolerance_) {
-            best = e;
-            break;
-          }
-      }
-  return best;
+  const Cell* cell = find_cell(cell_key(n));
+  if (!cell) return kNone;
+  for (Index i = cell->first_node; i != kNone; i = grid_nodes_[i].next)
+    if (glm::dot(grid_nodes_[i].normal, n) >= cos_tolerance_) return grid_nodes_[i].entry;
+  return kNone;
 }
 
 NormalTable::Index NormalTable::find(const Vec3& n) const {

@@ -53,12 +53,16 @@ FaceMoments face_moments(const PolygonMesh& mesh, Index f, const Vec3& n) {
   return m;
 }
 
-// The region grower. Scratch arrays are sized once per mesh and reset only
-// where a region touched them, so finding all regions stays linear.
-class RegionBuilder {
+}  // namespace
+
+// The region grower, writing straight into the flat arrays of the set.
+// Scratch arrays are sized once per mesh and reset only where a region
+// touched them, so finding all regions stays linear.
+class PlanarRegionSetBuilder {
  public:
-  RegionBuilder(const PolygonMesh& mesh, const EdgeTopology& topo, const PlanarRegionOptions& options)
-      : mesh_(mesh), topo_(topo), region_of_face_(mesh.face_count(), kNone), out_head_(mesh.vertex_count(), kNone) {
+  PlanarRegionSetBuilder(const PolygonMesh& mesh, const EdgeTopology& topo, const PlanarRegionOptions& options)
+      : mesh_(mesh), topo_(topo), region_of_face_(set_.region_of_face_), out_head_(mesh.vertex_count(), kNone) {
+    region_of_face_.assign(mesh.face_count(), kNone);
     check_options(options);
     if (topo.corner_edge.size() != mesh.corner_count())
       throw std::invalid_argument("edge topology does not belong to this mesh (corner count " +
@@ -70,33 +74,56 @@ class RegionBuilder {
     for (Index f = 0; f < mesh.face_count(); ++f) normals_[f] = metadata_face_normal(mesh, f);
   }
 
+  /// The set, once every region is described; the builder is spent.
+  PlanarRegionSet take() { return std::move(set_); }
+  /// Faces of every region, ascending within each: region r is faces[start[r], start[r+1]).
+  void set_faces(std::vector<Index> start, std::vector<Index> faces) {
+    set_.face_start_ = std::move(start);
+    set_.faces_ = std::move(faces);
+    // Loops have at most as many vertices as the faces have corners, and
+    // there are usually as many as regions: growing these arrays is rare.
+    const std::size_t regions = set_.face_start_.size() - 1;
+    set_.summaries_.reserve(regions);
+    set_.first_loop_.reserve(regions + 1);
+    set_.loop_start_.reserve(regions + 1);
+    std::size_t corners = 0;
+    for (Index f : set_.faces_) corners += mesh_.valence(f);
+    set_.loop_vertices_.reserve(corners);
+  }
+
   [[nodiscard]] bool degenerate(Index f) const { return normals_[f] == Vec3(0.0); }
   [[nodiscard]] bool assigned(Index f) const { return region_of_face_[f] != kNone; }
+  [[nodiscard]] const std::vector<Index>& labels() const { return region_of_face_; }
 
   /// Labels the faces of the region grown from `seed` with `id` and appends them to `faces` (in growth order).
   void label(Index seed, Index id, std::vector<Index>& faces) { collect_faces(seed, id, faces); }
 
-  /// The region with label `id` whose faces (ascending) are `faces`. Every
-  /// region touching it must be labelled already.
-  PlanarRegion describe(Index seed, Index id, std::span<const Index> faces) {
-    PlanarRegion region;
-    region.faces.assign(faces.begin(), faces.end());
+  /// Describes region `id` (the next one) from the faces set_faces gave it.
+  /// Every region touching it must be labelled already.
+  void describe(Index seed, Index id) {
+    const std::span<const Index> faces(set_.faces_.data() + set_.face_start_[id],
+                                       set_.face_start_[id + 1] - set_.face_start_[id]);
+    PlanarRegionSet::Summary summary;
     Vec3 normal_sum(0.0), weighted(0.0);
-    for (Index f : region.faces) {
+    for (Index f : faces) {
       const FaceMoments m = face_moments(mesh_, f, normals_[f]);
       normal_sum += m.area * normals_[f];
       weighted += m.area * m.centroid;
-      region.area += m.area;
+      summary.area += m.area;
     }
     const double len = glm::length(normal_sum);
-    region.normal = len > 0.0 ? normal_sum / len : normals_[seed];
-    region.centroid = region.area > 0.0 ? weighted / region.area : mesh_.face_centroid(seed);
+    summary.normal = len > 0.0 ? normal_sum / len : normals_[seed];
+    summary.centroid = summary.area > 0.0 ? weighted / summary.area : mesh_.face_centroid(seed);
 
-    if (region.faces.size() == 1 && is_simple_face(seed))
-      region.boundary_loops.emplace_back(mesh_.face(seed).begin(), mesh_.face(seed).end());
-    else
-      trace_boundary(region, id);
-    return region;
+    if (faces.size() == 1 && is_simple_face(seed)) {
+      const auto verts = mesh_.face(seed);
+      set_.loop_vertices_.insert(set_.loop_vertices_.end(), verts.begin(), verts.end());
+      set_.loop_start_.push_back(static_cast<Index>(set_.loop_vertices_.size()));
+    } else {
+      summary.dropped_boundary_chains = trace_boundary(faces, summary.normal, id);
+    }
+    set_.first_loop_.push_back(static_cast<Index>(set_.loop_start_.size() - 1));
+    set_.summaries_.push_back(summary);
   }
 
  private:
@@ -139,9 +166,9 @@ class RegionBuilder {
   // half-edge of the region on the same edge. Counting per edge (rather than
   // "the edge has one region face") handles non-manifold edges and faces
   // that run along one edge twice (keyhole polygons describing a hole).
-  void collect_boundary_half_edges(const PlanarRegion& region, Index id) {
+  void collect_boundary_half_edges(std::span<const Index> faces, Index id) {
     half_edges_.clear();
-    for (Index f : region.faces) {
+    for (Index f : faces) {
       const auto verts = mesh_.face(f);
       const std::size_t base = mesh_.first_corner(f);
       for (std::size_t i = 0; i < verts.size(); ++i) {
@@ -183,8 +210,10 @@ class RegionBuilder {
     }
   }
 
-  void trace_boundary(PlanarRegion& region, Index id) {
-    collect_boundary_half_edges(region, id);
+  // Appends the region's loops to the set; returns the chains it dropped.
+  std::size_t trace_boundary(std::span<const Index> faces, const Vec3& n, Index id) {
+    collect_boundary_half_edges(faces, id);
+    std::size_t dropped = 0;
     const std::size_t h_count = half_edges_.size();
     used_.assign(h_count, 0);
     next_out_.assign(h_count, kNone);
@@ -194,7 +223,6 @@ class RegionBuilder {
     }
 
     // In-plane frame for choosing among several outgoing edges at a vertex.
-    const Vec3 n = region.normal;
     const Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
     const Vec3 ax = glm::normalize(glm::cross(helper, n));
     const Vec3 ay = glm::cross(n, ax);
@@ -250,7 +278,7 @@ class RegionBuilder {
       }
       const std::size_t loop_size = loop_vertices_.size() - loop_begin;
       if (!closed || loop_size < 3) {
-        ++region.dropped_boundary_chains;
+        ++dropped;
         loop_vertices_.resize(loop_begin);
         continue;
       }
@@ -271,10 +299,12 @@ class RegionBuilder {
       std::sort(loops_.begin() + 1, loops_.end(), [](const LoopRange& a, const LoopRange& b) {
         return std::abs(a.signed_area) > std::abs(b.signed_area);
       });
-    region.boundary_loops.reserve(loops_.size());
-    for (const LoopRange& l : loops_)
-      region.boundary_loops.emplace_back(loop_vertices_.begin() + std::ptrdiff_t(l.begin),
-                                         loop_vertices_.begin() + std::ptrdiff_t(l.begin + l.size));
+    for (const LoopRange& l : loops_) {
+      set_.loop_vertices_.insert(set_.loop_vertices_.end(), loop_vertices_.begin() + std::ptrdiff_t(l.begin),
+                                 loop_vertices_.begin() + std::ptrdiff_t(l.begin + l.size));
+      set_.loop_start_.push_back(static_cast<Index>(set_.loop_vertices_.size()));
+    }
+    return dropped;
   }
 
   struct LoopRange {
@@ -285,12 +315,13 @@ class RegionBuilder {
     Index from, to;
   };
 
+  PlanarRegionSet set_;
   const PolygonMesh& mesh_;
   const EdgeTopology& topo_;
   double cos_tolerance_ = 1.0;
   double plane_tolerance_ = 0.0;
   std::vector<Vec3> normals_;
-  std::vector<Index> region_of_face_;
+  std::vector<Index>& region_of_face_;  // the set's own
   std::vector<Index> out_head_;  // per vertex: first outgoing boundary half-edge of the current region
   std::vector<HalfEdge> half_edges_;
   std::vector<Index> next_out_;
@@ -299,14 +330,35 @@ class RegionBuilder {
   std::vector<LoopRange> loops_;
 };
 
-}  // namespace
+PlanarRegionSet::View PlanarRegionSet::operator[](std::size_t r) const {
+  const Summary& s = summaries_[r];
+  return View{{faces_.data() + face_start_[r], face_start_[r + 1] - face_start_[r]},
+              s.normal,
+              s.centroid,
+              s.area,
+              Loops(loop_start_.data() + first_loop_[r], loop_vertices_.data(), first_loop_[r + 1] - first_loop_[r]),
+              s.dropped_boundary_chains};
+}
+
+PlanarRegion PlanarRegionSet::region(std::size_t r) const {
+  const View v = (*this)[r];
+  PlanarRegion out;
+  out.faces.assign(v.faces.begin(), v.faces.end());
+  out.normal = v.normal;
+  out.centroid = v.centroid;
+  out.area = v.area;
+  out.boundary_loops.reserve(v.boundary_loops.size());
+  for (const auto loop : v.boundary_loops) out.boundary_loops.emplace_back(loop.begin(), loop.end());
+  out.dropped_boundary_chains = v.dropped_boundary_chains;
+  return out;
+}
 
 PlanarRegion grow_planar_region(const PolygonMesh& mesh, const EdgeTopology& topo, PlanarRegion::Index seed,
                                 const PlanarRegionOptions& options) {
   if (seed >= mesh.face_count())
     throw std::out_of_range("seed face " + std::to_string(seed) + " is out of range (mesh has " +
                             std::to_string(mesh.face_count()) + " faces)");
-  RegionBuilder builder(mesh, topo, options);
+  PlanarRegionSetBuilder builder(mesh, topo, options);
   if (builder.degenerate(seed))
     throw std::invalid_argument("face " + std::to_string(seed) +
                                 " is degenerate (zero area or non-finite coordinates): it has no normal to grow a "
@@ -314,25 +366,25 @@ PlanarRegion grow_planar_region(const PolygonMesh& mesh, const EdgeTopology& top
   std::vector<Index> faces;
   builder.label(seed, 0, faces);
   std::sort(faces.begin(), faces.end());
-  return builder.describe(seed, 0, faces);
+  const Index count = static_cast<Index>(faces.size());
+  builder.set_faces({0, count}, std::move(faces));
+  builder.describe(seed, 0);
+  return builder.take().region(0);
 }
 
-std::vector<PlanarRegion> find_planar_regions(const PolygonMesh& mesh, const EdgeTopology& topo,
-                                              const PlanarRegionOptions& options) {
-  RegionBuilder builder(mesh, topo, options);
-  // First label every face, then describe the regions into a vector of the
-  // right size: growing it region by region would move tens of thousands of
-  // regions around on curved models. Counting the labels in face order also
-  // lists each region's faces ascending without sorting.
-  std::vector<Index> seeds, grown, region_of(mesh.face_count(), kNone);
+PlanarRegionSet find_planar_regions(const PolygonMesh& mesh, const EdgeTopology& topo,
+                                    const PlanarRegionOptions& options) {
+  PlanarRegionSetBuilder builder(mesh, topo, options);
+  // Label every face first, then list each region's faces by counting the
+  // labels in face order, which sorts them without sorting.
+  std::vector<Index> seeds, grown;
   for (Index f = 0; f < mesh.face_count(); ++f)
     if (!builder.assigned(f) && !builder.degenerate(f)) {
-      const Index id = static_cast<Index>(seeds.size());
       seeds.push_back(f);
       grown.clear();
-      builder.label(f, id, grown);
-      for (Index g : grown) region_of[g] = id;
+      builder.label(f, static_cast<Index>(seeds.size() - 1), grown);
     }
+  const std::vector<Index>& region_of = builder.labels();
   std::vector<Index> start(seeds.size() + 1, 0);
   for (Index r : region_of)
     if (r != kNone) ++start[r + 1];
@@ -340,21 +392,9 @@ std::vector<PlanarRegion> find_planar_regions(const PolygonMesh& mesh, const Edg
   std::vector<Index> faces(start.back()), fill(start.begin(), start.end() - 1);
   for (Index f = 0; f < mesh.face_count(); ++f)
     if (region_of[f] != kNone) faces[fill[region_of[f]]++] = f;
-
-  std::vector<PlanarRegion> regions;
-  regions.reserve(seeds.size());
-  for (std::size_t r = 0; r < seeds.size(); ++r)
-    regions.push_back(builder.describe(seeds[r], static_cast<Index>(r),
-                                       std::span<const Index>(faces.data() + start[r], start[r + 1] - start[r])));
-  return regions;
-}
-
-std::vector<PlanarRegion::Index> region_of_faces(const std::vector<PlanarRegion>& regions, std::size_t face_count) {
-  std::vector<PlanarRegion::Index> out(face_count, kNone);
-  for (std::size_t r = 0; r < regions.size(); ++r)
-    for (Index f : regions[r].faces)
-      if (f < face_count) out[f] = static_cast<Index>(r);
-  return out;
+  builder.set_faces(std::move(start), std::move(faces));
+  for (std::size_t r = 0; r < seeds.size(); ++r) builder.describe(seeds[r], static_cast<Index>(r));
+  return builder.take();
 }
 
 }  // namespace tools

@@ -96,14 +96,17 @@ void PolygonMesh::set_corner_uvs(std::vector<Vec2> uvs) {
 
 Vec3 newell_vector(const PolygonMesh& mesh, PolygonMesh::Index face) {
   const auto verts = mesh.face(face);
-  Vec3 n(0.0);
   // Summing about the first vertex keeps the products small for faces far
-  // from the origin (building models in metres at survey coordinates).
+  // from the origin (building models in metres at survey coordinates). The
+  // two edges at that vertex then contribute nothing, so the sum runs over
+  // consecutive pairs of the others, without wrapping around.
   const Vec3 origin = mesh.position(verts[0]);
-  for (std::size_t i = 0; i < verts.size(); ++i) {
-    const Vec3 a = mesh.position(verts[i]) - origin;
-    const Vec3 b = mesh.position(verts[(i + 1) % verts.size()]) - origin;
+  Vec3 n(0.0);
+  Vec3 a = mesh.position(verts[1]) - origin;
+  for (std::size_t i = 2; i < verts.size(); ++i) {
+    const Vec3 b = mesh.position(verts[i]) - origin;
     n += glm::cross(a, b);
+    a = b;
   }
   return n;
 }
@@ -111,10 +114,12 @@ Vec3 newell_vector(const PolygonMesh& mesh, PolygonMesh::Index face) {
 const std::vector<Vec3>& PolygonMesh::face_normals() const {
   if (!normals_valid_) {
     face_normals_.resize(face_count());
-    for (Index f = 0; f < face_count(); ++f) {
-      const Vec3 n = newell_vector(*this, f);
+    for (Index f = 0; f < face_count(); ++f) face_normals_[f] = newell_vector(*this, f);
+    // Normalising in a second pass lets the square roots and divisions of
+    // neighbouring faces overlap instead of waiting on each face's sums.
+    for (Vec3& n : face_normals_) {
       const double len = glm::length(n);
-      face_normals_[f] = len > 0.0 && std::isfinite(len) ? n / len : Vec3(0.0);
+      n = len > 0.0 && std::isfinite(len) ? n / len : Vec3(0.0);
     }
     normals_valid_ = true;
   }

@@ -49,7 +49,7 @@ struct SnapComponent {
   FaceBvh bvh;
   EdgeTopology topology;
   Vec3 local_centroid{0.0};            ///< vertex average, local frame
-  std::vector<PlanarRegion> regions;   ///< local frame
+  PlanarRegionSet regions;            ///< local frame
   std::vector<Index> region_of_face;   ///< kNoRegion for degenerate faces
   /// Per region, its boundary loops as positions with collinear vertices
   /// removed (outer first, counter-clockwise seen from the normal; holes clockwise).

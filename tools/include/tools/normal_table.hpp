@@ -79,18 +79,28 @@ class NormalTable {
   [[nodiscard]] double tolerance() const { return tolerance_; }
 
  private:
+  // The hash grid: cubic cells over the unit sphere's bounding box, each
+  // listing every entry whose tolerance ball reaches into it, ascending. A
+  // query then reads a single cell, and its first match is the lowest one.
   struct Cell {
     std::uint64_t key;
-    Index first_entry;
+    Index first_node, last_node;
+  };
+  struct GridNode {
+    Vec3 normal;  // the entry's representative, kept here so a query reads one place
+    Index entry;
+    Index next;   // next node of the same cell
   };
   [[nodiscard]] Index find_unit(const Vec3& n) const;
   void insert_into_grid(Index entry);
+  [[nodiscard]] std::uint64_t cell_key(const Vec3& p) const;
   [[nodiscard]] const Cell* find_cell(std::uint64_t key) const;
+  Cell& find_or_add_cell(std::uint64_t key);
 
   double tolerance_;
   double cos_tolerance_;
   double cell_size_;
-  double reach_;  // query reach in cell widths
+  double chord_;  // distance between unit vectors the tolerance apart (with slack)
   std::vector<Index> entry_face_start_{0};  // faces of entry e: entry_faces_[start[e], start[e+1])
   std::vector<Index> entry_faces_;
   std::vector<Index> entry_of_face_;
@@ -98,12 +108,11 @@ class NormalTable {
   std::size_t degenerate_faces_ = 0;
   std::vector<Index> face_start_;
   std::vector<Index> face_vertices_;
-  // Hash grid on the unit sphere (open addressing, power-of-two size): cell
-  // key -> first entry in that cell; next_in_cell_ chains entries per cell.
+  // Open addressing, power-of-two size, load at most 1/2.
   std::vector<Cell> cells_;
   std::size_t used_cells_ = 0;
-  std::vector<Index> next_in_cell_;
-  std::vector<Vec3> entry_normal_;  // representatives, packed for the grid's dot products
+  std::vector<GridNode> grid_nodes_;
+  std::vector<Vec3> entry_normal_;  // representatives
 };
 
 }  // namespace tools

@@ -4,6 +4,8 @@
 // deformation, section 3.3.3).
 #pragma once
 
+#include <cstddef>
+#include <span>
 #include <vector>
 
 #include "tools/edge_topology.hpp"
@@ -58,15 +60,110 @@ struct PlanarRegionOptions {
 [[nodiscard]] PlanarRegion grow_planar_region(const PolygonMesh& mesh, const EdgeTopology& topo, PlanarRegion::Index seed,
                                               const PlanarRegionOptions& options = {});
 
+/// Every planar region of a mesh, stored flat: one array of faces and one of
+/// loop vertices for all regions, however many there are (curved models have
+/// one region per face, tens of thousands of them). regions[r] gives a view
+/// with the members of PlanarRegion (faces and loops as spans into the set);
+/// region(r) gives an owning copy. Views stay valid while the set lives.
+class PlanarRegionSet {
+ public:
+  using Index = PolygonMesh::Index;
+
+  /// The boundary loops of one region: loop i is a span of vertex indices.
+  class Loops {
+   public:
+    class iterator {
+     public:
+      using value_type = std::span<const Index>;
+      using difference_type = std::ptrdiff_t;
+      iterator() = default;
+      iterator(const Loops* loops, std::size_t i) : loops_(loops), i_(i) {}
+      value_type operator*() const { return (*loops_)[i_]; }
+      iterator& operator++() { ++i_; return *this; }
+      iterator operator++(int) { iterator old = *this; ++i_; return old; }
+      bool operator==(const iterator& o) const { return i_ == o.i_; }
+     private:
+      const Loops* loops_ = nullptr;
+      std::size_t i_ = 0;
+    };
+    Loops() = default;
+    Loops(const Index* starts, const Index* vertices, std::size_t count)
+        : starts_(starts), vertices_(vertices), count_(count) {}
+    [[nodiscard]] std::size_t size() const { return count_; }
+    [[nodiscard]] bool empty() const { return count_ == 0; }
+    /// \pre i < size()
+    [[nodiscard]] std::span<const Index> operator[](std::size_t i) const {
+      return {vertices_ + starts_[i], starts_[i + 1] - starts_[i]};
+    }
+    [[nodiscard]] iterator begin() const { return {this, 0}; }
+    [[nodiscard]] iterator end() const { return {this, count_}; }
+
+   private:
+    const Index* starts_ = nullptr;  // count_ + 1 offsets into vertices_
+    const Index* vertices_ = nullptr;
+    std::size_t count_ = 0;
+  };
+
+  /// One region of the set; members as in PlanarRegion.
+  struct View {
+    std::span<const Index> faces;
+    Vec3 normal;
+    Vec3 centroid;
+    double area;
+    Loops boundary_loops;
+    std::size_t dropped_boundary_chains;
+  };
+
+  class iterator {
+   public:
+    using value_type = View;
+    using difference_type = std::ptrdiff_t;
+    iterator() = default;
+    iterator(const PlanarRegionSet* set, std::size_t r) : set_(set), r_(r) {}
+    View operator*() const { return (*set_)[r_]; }
+    iterator& operator++() { ++r_; return *this; }
+    iterator operator++(int) { iterator old = *this; ++r_; return old; }
+    bool operator==(const iterator& o) const { return r_ == o.r_; }
+   private:
+    const PlanarRegionSet* set_ = nullptr;
+    std::size_t r_ = 0;
+  };
+
+  [[nodiscard]] std::size_t size() const { return summaries_.size(); }
+  [[nodiscard]] bool empty() const { return summaries_.empty(); }
+  /// \pre r < size()
+  [[nodiscard]] View operator[](std::size_t r) const;
+  [[nodiscard]] iterator begin() const { return {this, 0}; }
+  [[nodiscard]] iterator end() const { return {this, size()}; }
+  /// Owning copy of region r. \pre r < size()
+  [[nodiscard]] PlanarRegion region(std::size_t r) const;
+  /// Region of face f, NormalTable::kNone for a degenerate face. \pre f < face count of the mesh
+  [[nodiscard]] Index region_of_face(Index f) const { return region_of_face_[f]; }
+  /// Region of every face (NormalTable::kNone for faces in no region).
+  [[nodiscard]] const std::vector<Index>& region_of_faces() const { return region_of_face_; }
+
+ private:
+  friend class PlanarRegionSetBuilder;
+  struct Summary {
+    Vec3 normal{0.0};
+    Vec3 centroid{0.0};
+    double area = 0.0;
+    std::size_t dropped_boundary_chains = 0;
+  };
+  std::vector<Summary> summaries_;
+  std::vector<Index> face_start_{0};  // faces of region r: faces_[face_start_[r], face_start_[r+1])
+  std::vector<Index> faces_;
+  std::vector<Index> first_loop_{0};   // loops of region r: [first_loop_[r], first_loop_[r+1])
+  std::vector<Index> loop_start_{0};   // vertices of loop l: loop_vertices_[loop_start_[l], loop_start_[l+1])
+  std::vector<Index> loop_vertices_;
+  std::vector<Index> region_of_face_;
+};
+
 /// Every planar region of the mesh; each non-degenerate face is in exactly one,
 /// degenerate faces in none. Regions are seeded in face order. O(faces + corners).
 /// \pre topo == build_edge_topology(mesh)
 /// \throw std::invalid_argument when the options are out of range
-[[nodiscard]] std::vector<PlanarRegion> find_planar_regions(const PolygonMesh& mesh, const EdgeTopology& topo,
-                                                           const PlanarRegionOptions& options = {});
-
-/// Region index of every face (NormalTable::kNone for faces in no region).
-[[nodiscard]] std::vector<PlanarRegion::Index> region_of_faces(const std::vector<PlanarRegion>& regions,
-                                                               std::size_t face_count);
+[[nodiscard]] PlanarRegionSet find_planar_regions(const PolygonMesh& mesh, const EdgeTopology& topo,
+                                                  const PlanarRegionOptions& options = {});
 
 }  // namespace tools
