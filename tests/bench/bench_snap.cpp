@@ -72,7 +72,7 @@ void BM_MakeSnapComponent(benchmark::State& state) {
   const PolygonMesh& mesh = big_box();
   for (auto _ : state) {
     auto c = tools::make_snap_component(mesh);
-    benchmark::DoNotOptimize(c.regions.data());
+    benchmark::DoNotOptimize(c.region_of_face.data());
   }
 }
 

@@ -12,18 +12,21 @@ namespace tools {
 
 namespace {
 
-constexpr std::uint64_t kEmptyKey = ~std::uint64_t(0);
-constexpr int kAxisBits = 21;
+// Cell coordinates take kAxisBits each of a 32-bit key; the top bits stay
+// zero, so the all-ones key never names a cell.
+constexpr std::uint32_t kEmptyKey = ~std::uint32_t(0);
+constexpr int kAxisBits = 10;
 constexpr std::int64_t kAxisOffset = std::int64_t(1) << (kAxisBits - 1);
 
-std::uint64_t pack_cell(std::int64_t x, std::int64_t y, std::int64_t z) {
-  const std::uint64_t mask = (std::uint64_t(1) << kAxisBits) - 1;
-  return (std::uint64_t(x + kAxisOffset) & mask) | ((std::uint64_t(y + kAxisOffset) & mask) << kAxisBits) |
-         ((std::uint64_t(z + kAxisOffset) & mask) << (2 * kAxisBits));
+std::uint32_t pack_cell(std::int64_t x, std::int64_t y, std::int64_t z) {
+  const std::uint32_t mask = (std::uint32_t(1) << kAxisBits) - 1;
+  return (std::uint32_t(x + kAxisOffset) & mask) | ((std::uint32_t(y + kAxisOffset) & mask) << kAxisBits) |
+         ((std::uint32_t(z + kAxisOffset) & mask) << (2 * kAxisBits));
 }
 
 // splitmix64 finaliser: cell keys of neighbouring directions differ in few
 // bits, and the table size is a power of two, so the low bits must be mixed.
+// (Also hashes the bits of recently seen normals.)
 std::uint64_t mix(std::uint64_t k) {
   k ^= k >> 30;
   k *= 0xbf58476d1ce4e5b9ULL;
@@ -71,9 +74,12 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   // listed in every cell its ball of radius chord reaches; with cells four
   // chords wide that is 1 to 8 cells (3.4 on average), paid once per entry,
   // while each of the far more numerous queries reads one cell. The slack
-  // covers rounding; the floor on the cell size keeps cell coordinates within kAxisBits.
+  // covers rounding. The floor on the cell size keeps cell coordinates within
+  // kAxisBits (entries reach to 1 + chord < 1.77 from the origin); below it,
+  // for tolerances under 0.06 degrees, cells are wider than needed, which
+  // lengthens the lists but loses nothing.
   chord_ = 2.0 * std::sin(0.5 * tolerance_radians) * (1.0 + 1e-6) + 1e-12;
-  cell_size_ = std::max(4.0 * chord_, 8.0 / double(kAxisOffset));
+  cell_size_ = std::max(4.0 * chord_, 2.0 / double(kAxisOffset - 12));
 
   const std::size_t faces = mesh.face_count();
   const auto& normals = mesh.face_normals();
@@ -83,9 +89,15 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   face_vertices_ = mesh.corner_vertices();
   for (Index f = 0; f < faces; ++f) face_start_[f] = static_cast<Index>(mesh.first_corner(f));
   face_start_[faces] = static_cast<Index>(mesh.corner_count());
-  cells_.assign(16, Cell{kEmptyKey, kNone, kNone});
+  cells_.assign(16, Cell{kEmptyKey, kNone});
   std::vector<RecentNormal> recent_normals(kRecentSlots, RecentNormal{Vec3(0.0), kNone});
   std::vector<Index> faces_per_entry;
+  // The entry count is only known at the end; reserving for the worst case
+  // (every face its own normal, in up to 8 cells) costs address space only,
+  // while growing would copy these arrays repeatedly onto freshly faulted pages.
+  entry_normal_.reserve(faces);
+  faces_per_entry.reserve(faces);
+  grid_nodes_.reserve(8 * faces);
 
   for (Index f = 0; f < faces; ++f) {
     const Vec3 n = is_unit(normals[f]) ? normals[f] : metadata_face_normal(mesh, f);
@@ -111,6 +123,10 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
     entry_of_face_[f] = e;
   }
 
+  // Give back what the worst case reserved and the table (kept with its component) does not use.
+  entry_normal_.shrink_to_fit();
+  grid_nodes_.shrink_to_fit();
+
   // Faces per entry as compressed rows: one allocation however many normals.
   entry_face_start_.assign(entry_normal_.size() + 1, 0);
   for (std::size_t e = 0; e < entry_normal_.size(); ++e)
@@ -123,12 +139,12 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   entry_face_start_[0] = 0;
 }
 
-std::uint64_t NormalTable::cell_key(const Vec3& p) const {
+std::uint32_t NormalTable::cell_key(const Vec3& p) const {
   const Vec3 g = glm::floor(p / cell_size_);
   return pack_cell(std::int64_t(g.x), std::int64_t(g.y), std::int64_t(g.z));
 }
 
-const NormalTable::Cell* NormalTable::find_cell(std::uint64_t key) const {
+const NormalTable::Cell* NormalTable::find_cell(std::uint32_t key) const {
   const std::size_t mask = cells_.size() - 1;
   for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
     if (cells_[i].key == key) return &cells_[i];
@@ -136,10 +152,10 @@ const NormalTable::Cell* NormalTable::find_cell(std::uint64_t key) const {
   }
 }
 
-NormalTable::Cell& NormalTable::find_or_add_cell(std::uint64_t key) {
+NormalTable::Cell& NormalTable::find_or_add_cell(std::uint32_t key) {
   if (2 * (used_cells_ + 1) > cells_.size()) {
     std::vector<Cell> old = std::move(cells_);
-    cells_.assign(old.size() * 2, Cell{kEmptyKey, kNone, kNone});
+    cells_.assign(old.size() * 2, Cell{kEmptyKey, kNone});
     const std::size_t mask = cells_.size() - 1;
     for (const Cell& c : old) {
       if (c.key == kEmptyKey) continue;
@@ -152,7 +168,7 @@ NormalTable::Cell& NormalTable::find_or_add_cell(std::uint64_t key) {
   std::size_t i = mix(key) & mask;
   while (cells_[i].key != kEmptyKey && cells_[i].key != key) i = (i + 1) & mask;
   if (cells_[i].key == kEmptyKey) {
-    cells_[i] = Cell{key, kNone, kNone};
+    cells_[i] = Cell{key, kNone};
     ++used_cells_;
   }
   return cells_[i];
@@ -165,23 +181,19 @@ void NormalTable::insert_into_grid(Index entry) {
     for (double y = lo.y; y <= hi.y; ++y)
       for (double z = lo.z; z <= hi.z; ++z) {
         Cell& cell = find_or_add_cell(pack_cell(std::int64_t(x), std::int64_t(y), std::int64_t(z)));
-        // Entries arrive in increasing order: appending keeps each cell ascending.
-        const Index node = static_cast<Index>(grid_nodes_.size());
-        grid_nodes_.push_back(GridNode{n, entry, kNone});
-        if (cell.first_node == kNone)
-          cell.first_node = node;
-        else
-          grid_nodes_[cell.last_node].next = node;
-        cell.last_node = node;
+        grid_nodes_.push_back(GridNode{entry, cell.first_node});
+        cell.first_node = static_cast<Index>(grid_nodes_.size() - 1);
       }
 }
 
 NormalTable::Index NormalTable::find_unit(const Vec3& n) const {
   const Cell* cell = find_cell(cell_key(n));
   if (!cell) return kNone;
+  // The list runs from the newest entry down; the answer is the lowest match.
+  Index best = kNone;
   for (Index i = cell->first_node; i != kNone; i = grid_nodes_[i].next)
-    if (glm::dot(grid_nodes_[i].normal, n) >= cos_tolerance_) return grid_nodes_[i].entry;
-  return kNone;
+    if (glm::dot(entry_normal_[grid_nodes_[i].entry], n) >= cos_tolerance_) best = grid_nodes_[i].entry;
+  return best;
 }
 
 NormalTable::Index NormalTable::find(const Vec3& n) const {

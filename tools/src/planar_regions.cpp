@@ -70,8 +70,18 @@ class PlanarRegionSetBuilder {
                                   std::to_string(mesh.corner_count()) + ")");
     cos_tolerance_ = std::cos(options.normal_tolerance_radians);
     plane_tolerance_ = options.plane_offset_tolerance * mesh.bounding_box().diagonal();
-    normals_.resize(mesh.face_count());
-    for (Index f = 0; f < mesh.face_count(); ++f) normals_[f] = metadata_face_normal(mesh, f);
+    // The mesh's own normals serve unless one of them is not what the
+    // metadata uses (only after set_face_normals with odd values): copying
+    // them every time would cost more than the rest of a small region search.
+    const std::vector<Vec3>& stored = mesh.face_normals();
+    normals_ = stored.data();
+    for (Index f = 0; f < mesh.face_count(); ++f)
+      if (metadata_face_normal(mesh, f) != stored[f]) {
+        own_normals_.resize(mesh.face_count());
+        for (Index g = 0; g < mesh.face_count(); ++g) own_normals_[g] = metadata_face_normal(mesh, g);
+        normals_ = own_normals_.data();
+        break;
+      }
   }
 
   /// The set, once every region is described; the builder is spent.
@@ -320,7 +330,8 @@ class PlanarRegionSetBuilder {
   const EdgeTopology& topo_;
   double cos_tolerance_ = 1.0;
   double plane_tolerance_ = 0.0;
-  std::vector<Vec3> normals_;
+  const Vec3* normals_ = nullptr;  // the mesh's face normals, or own_normals_
+  std::vector<Vec3> own_normals_;
   std::vector<Index>& region_of_face_;  // the set's own
   std::vector<Index> out_head_;  // per vertex: first outgoing boundary half-edge of the current region
   std::vector<HalfEdge> half_edges_;
@@ -378,6 +389,7 @@ PlanarRegionSet find_planar_regions(const PolygonMesh& mesh, const EdgeTopology&
   // Label every face first, then list each region's faces by counting the
   // labels in face order, which sorts them without sorting.
   std::vector<Index> seeds, grown;
+  seeds.reserve(mesh.face_count());  // at most one region per face; untouched pages cost nothing
   for (Index f = 0; f < mesh.face_count(); ++f)
     if (!builder.assigned(f) && !builder.degenerate(f)) {
       seeds.push_back(f);

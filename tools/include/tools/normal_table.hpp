@@ -80,22 +80,23 @@ class NormalTable {
 
  private:
   // The hash grid: cubic cells over the unit sphere's bounding box, each
-  // listing every entry whose tolerance ball reaches into it, ascending. A
-  // query then reads a single cell, and its first match is the lowest one.
+  // listing every entry whose tolerance ball reaches into it. A query then
+  // reads a single cell. Kept small (8-byte cells and nodes): on curved
+  // models there is nearly an entry per face, and the grid is written anew
+  // for every table.
   struct Cell {
-    std::uint64_t key;
-    Index first_node, last_node;
+    std::uint32_t key;
+    Index first_node;
   };
   struct GridNode {
-    Vec3 normal;  // the entry's representative, kept here so a query reads one place
     Index entry;
-    Index next;   // next node of the same cell
+    Index next;  // next node of the same cell (entries descending)
   };
   [[nodiscard]] Index find_unit(const Vec3& n) const;
   void insert_into_grid(Index entry);
-  [[nodiscard]] std::uint64_t cell_key(const Vec3& p) const;
-  [[nodiscard]] const Cell* find_cell(std::uint64_t key) const;
-  Cell& find_or_add_cell(std::uint64_t key);
+  [[nodiscard]] std::uint32_t cell_key(const Vec3& p) const;
+  [[nodiscard]] const Cell* find_cell(std::uint32_t key) const;
+  Cell& find_or_add_cell(std::uint32_t key);
 
   double tolerance_;
   double cos_tolerance_;
