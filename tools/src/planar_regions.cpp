@@ -188,12 +188,19 @@ class PlanarRegionSetBuilder {
         const auto around = topo_.faces_of(e);
         // The common case, an edge between f and one other face: whether it
         // bounds the region needs no counting unless both are in it.
+        // And inside a region: when g runs along the edge the other way (one
+        // corner each, as the edge lists each face once), the two cancel.
         if (around.size() == 2 && around[0] != around[1]) {
           const Index g = around[0] == f ? around[1] : around[0];
           if (region_of_face_[g] != id) {
             half_edges_.push_back({a, b});
             continue;
           }
+          const auto gv = mesh_.face(g);
+          const std::size_t gbase = mesh_.first_corner(g);
+          std::size_t j = 0;
+          while (j < gv.size() && topo_.corner_edge[gbase + j] != e) ++j;
+          if (j < gv.size() && gv[j] == b) continue;
         }
         int net = 0;
         bool first_forward_is_this = false, seen_forward = false;
