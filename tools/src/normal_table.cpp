@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -12,17 +13,12 @@ namespace tools {
 
 namespace {
 
-// Cell coordinates take kAxisBits each of a 32-bit key; the top bits stay
-// zero, so the all-ones key never names a cell.
+// Cell coordinates take kAxisBits each; a brick key the top kAxisBits - 2
+// of each, 24 bits, so the all-ones key never names a brick.
 constexpr std::uint32_t kEmptyKey = ~std::uint32_t(0);
 constexpr int kAxisBits = 10;
 constexpr std::int64_t kAxisOffset = std::int64_t(1) << (kAxisBits - 1);
-
-std::uint32_t pack_cell(std::int64_t x, std::int64_t y, std::int64_t z) {
-  const std::uint32_t mask = (std::uint32_t(1) << kAxisBits) - 1;
-  return (std::uint32_t(x + kAxisOffset) & mask) | ((std::uint32_t(y + kAxisOffset) & mask) << kAxisBits) |
-         ((std::uint32_t(z + kAxisOffset) & mask) << (2 * kAxisBits));
-}
+constexpr std::uint32_t kCellsPerBrick = 64;
 
 // splitmix64 finaliser: cell keys of neighbouring directions differ in few
 // bits, and the table size is a power of two, so the low bits must be mixed.
@@ -89,7 +85,7 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   face_vertices_ = mesh.corner_vertices();
   for (Index f = 0; f < faces; ++f) face_start_[f] = static_cast<Index>(mesh.first_corner(f));
   face_start_[faces] = static_cast<Index>(mesh.corner_count());
-  cells_.assign(16, Cell{kEmptyKey, kNone});
+  brick_slots_.assign(16, BrickSlot{kEmptyKey, kNone});
   std::vector<RecentNormal> recent_normals(kRecentSlots, RecentNormal{Vec3(0.0), kNone});
   std::vector<Index> faces_per_entry;
   // The entry count is only known at the end; reserving for the worst case
@@ -98,6 +94,11 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   entry_normal_.reserve(faces);
   faces_per_entry.reserve(faces);
   grid_nodes_.reserve(8 * faces);
+  // Bricks: at most 8 per entry, and about 4 per brick-sized patch of the
+  // sphere (a surface meets a few cubes per cube-face of its area).
+  const double brick = 4.0 * cell_size_, reach = 1.0 + chord_ + brick;
+  const auto shell_bricks = std::size_t(4.0 * 4.0 * std::numbers::pi * reach * reach / (brick * brick)) + 64;
+  cell_first_node_.reserve(std::min(8 * faces, shell_bricks) * kCellsPerBrick);
 
   for (Index f = 0; f < faces; ++f) {
     const Vec3 n = is_unit(normals[f]) ? normals[f] : metadata_face_normal(mesh, f);
@@ -111,7 +112,16 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
     // are only ever appended, so the lowest matching entry for a direction
     // never changes once found (and a new entry is the match for its own normal).
     RecentNormal& recent = recent_normals[recent_slot(n)];
-    Index e = recent.normal == n ? recent.entry : find_unit(n);
+    Index e = recent.entry;
+    if (recent.normal != n) {
+      const Vec3 g = glm::floor(n / cell_size_);
+      const CellRef c = cell_of(g.x, g.y, g.z);
+      if (c.brick_key != last_brick_key_) {
+        last_brick_key_ = c.brick_key;
+        last_brick_ = find_brick(c.brick_key);
+      }
+      e = last_brick_ == kNone ? kNone : lowest_match(cell_first_node_[last_brick_ * kCellsPerBrick + c.cell], n);
+    }
     if (e == kNone) {
       e = static_cast<Index>(entry_normal_.size());
       entry_normal_.push_back(n);
@@ -126,6 +136,7 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   // Give back what the worst case reserved and the table (kept with its component) does not use.
   entry_normal_.shrink_to_fit();
   grid_nodes_.shrink_to_fit();
+  cell_first_node_.shrink_to_fit();
 
   // Faces per entry as compressed rows: one allocation however many normals.
   entry_face_start_.assign(entry_normal_.size() + 1, 0);
@@ -139,39 +150,46 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   entry_face_start_[0] = 0;
 }
 
-std::uint32_t NormalTable::cell_key(const Vec3& p) const {
-  const Vec3 g = glm::floor(p / cell_size_);
-  return pack_cell(std::int64_t(g.x), std::int64_t(g.y), std::int64_t(g.z));
+NormalTable::CellRef NormalTable::cell_of(double x, double y, double z) const {
+  const auto ux = std::uint32_t(std::int64_t(x) + kAxisOffset), uy = std::uint32_t(std::int64_t(y) + kAxisOffset),
+             uz = std::uint32_t(std::int64_t(z) + kAxisOffset);
+  const int brick_bits = kAxisBits - 2;
+  return CellRef{(ux >> 2) | ((uy >> 2) << brick_bits) | ((uz >> 2) << (2 * brick_bits)),
+                 (ux & 3) | ((uy & 3) << 2) | ((uz & 3) << 4)};
 }
 
-const NormalTable::Cell* NormalTable::find_cell(std::uint32_t key) const {
-  const std::size_t mask = cells_.size() - 1;
+NormalTable::Index NormalTable::find_brick(std::uint32_t key) const {
+  const std::size_t mask = brick_slots_.size() - 1;
   for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
-    if (cells_[i].key == key) return &cells_[i];
-    if (cells_[i].key == kEmptyKey) return nullptr;
+    if (brick_slots_[i].key == key) return brick_slots_[i].brick;
+    if (brick_slots_[i].key == kEmptyKey) return kNone;
   }
 }
 
-NormalTable::Cell& NormalTable::find_or_add_cell(std::uint32_t key) {
-  if (2 * (used_cells_ + 1) > cells_.size()) {
-    std::vector<Cell> old = std::move(cells_);
-    cells_.assign(old.size() * 2, Cell{kEmptyKey, kNone});
-    const std::size_t mask = cells_.size() - 1;
-    for (const Cell& c : old) {
-      if (c.key == kEmptyKey) continue;
-      std::size_t i = mix(c.key) & mask;
-      while (cells_[i].key != kEmptyKey) i = (i + 1) & mask;
-      cells_[i] = c;
+NormalTable::Index NormalTable::find_or_add_brick(std::uint32_t key) {
+  if (key == last_brick_key_ && last_brick_ != kNone) return last_brick_;
+  const Index bricks = static_cast<Index>(cell_first_node_.size() / kCellsPerBrick);
+  if (2 * (bricks + 1) > brick_slots_.size()) {
+    std::vector<BrickSlot> old = std::move(brick_slots_);
+    brick_slots_.assign(old.size() * 2, BrickSlot{kEmptyKey, kNone});
+    const std::size_t mask = brick_slots_.size() - 1;
+    for (const BrickSlot& b : old) {
+      if (b.key == kEmptyKey) continue;
+      std::size_t i = mix(b.key) & mask;
+      while (brick_slots_[i].key != kEmptyKey) i = (i + 1) & mask;
+      brick_slots_[i] = b;
     }
   }
-  const std::size_t mask = cells_.size() - 1;
+  const std::size_t mask = brick_slots_.size() - 1;
   std::size_t i = mix(key) & mask;
-  while (cells_[i].key != kEmptyKey && cells_[i].key != key) i = (i + 1) & mask;
-  if (cells_[i].key == kEmptyKey) {
-    cells_[i] = Cell{key, kNone};
-    ++used_cells_;
+  while (brick_slots_[i].key != kEmptyKey && brick_slots_[i].key != key) i = (i + 1) & mask;
+  if (brick_slots_[i].key == kEmptyKey) {
+    brick_slots_[i] = BrickSlot{key, bricks};
+    cell_first_node_.resize(cell_first_node_.size() + kCellsPerBrick, kNone);
   }
-  return cells_[i];
+  last_brick_key_ = key;
+  last_brick_ = brick_slots_[i].brick;
+  return last_brick_;
 }
 
 void NormalTable::insert_into_grid(Index entry) {
@@ -180,20 +198,26 @@ void NormalTable::insert_into_grid(Index entry) {
   for (double x = lo.x; x <= hi.x; ++x)
     for (double y = lo.y; y <= hi.y; ++y)
       for (double z = lo.z; z <= hi.z; ++z) {
-        Cell& cell = find_or_add_cell(pack_cell(std::int64_t(x), std::int64_t(y), std::int64_t(z)));
-        grid_nodes_.push_back(GridNode{entry, cell.first_node});
-        cell.first_node = static_cast<Index>(grid_nodes_.size() - 1);
+        const CellRef c = cell_of(x, y, z);
+        Index& first = cell_first_node_[find_or_add_brick(c.brick_key) * kCellsPerBrick + c.cell];
+        grid_nodes_.push_back(GridNode{entry, first});
+        first = static_cast<Index>(grid_nodes_.size() - 1);
       }
 }
 
-NormalTable::Index NormalTable::find_unit(const Vec3& n) const {
-  const Cell* cell = find_cell(cell_key(n));
-  if (!cell) return kNone;
+NormalTable::Index NormalTable::lowest_match(Index first_node, const Vec3& n) const {
   // The list runs from the newest entry down; the answer is the lowest match.
   Index best = kNone;
-  for (Index i = cell->first_node; i != kNone; i = grid_nodes_[i].next)
+  for (Index i = first_node; i != kNone; i = grid_nodes_[i].next)
     if (glm::dot(entry_normal_[grid_nodes_[i].entry], n) >= cos_tolerance_) best = grid_nodes_[i].entry;
   return best;
+}
+
+NormalTable::Index NormalTable::find_unit(const Vec3& n) const {
+  const Vec3 g = glm::floor(n / cell_size_);
+  const CellRef c = cell_of(g.x, g.y, g.z);
+  const Index brick = find_brick(c.brick_key);
+  return brick == kNone ? kNone : lowest_match(cell_first_node_[brick * kCellsPerBrick + c.cell], n);
 }
 
 NormalTable::Index NormalTable::find(const Vec3& n) const {

@@ -79,24 +79,29 @@ class NormalTable {
   [[nodiscard]] double tolerance() const { return tolerance_; }
 
  private:
-  // The hash grid: cubic cells over the unit sphere's bounding box, each
-  // listing every entry whose tolerance ball reaches into it. A query then
-  // reads a single cell. Kept small (8-byte cells and nodes): on curved
-  // models there is nearly an entry per face, and the grid is written anew
-  // for every table.
-  struct Cell {
+  // The grid: cubic cells over the unit sphere's bounding box, each listing
+  // every entry whose tolerance ball reaches into it, so that a query reads
+  // a single cell. Cells are stored in bricks of 4x4x4 found by a hash on the
+  // brick: normals of neighbouring faces mostly share a brick and its cache
+  // lines, and the last brick used is remembered while building.
+  struct BrickSlot {
     std::uint32_t key;
-    Index first_node;
+    Index brick;
   };
   struct GridNode {
     Index entry;
     Index next;  // next node of the same cell (entries descending)
   };
+  struct CellRef {
+    std::uint32_t brick_key;
+    std::uint32_t cell;  // within the brick, 0..63
+  };
+  [[nodiscard]] CellRef cell_of(double x, double y, double z) const;
+  [[nodiscard]] Index find_brick(std::uint32_t key) const;
+  Index find_or_add_brick(std::uint32_t key);
+  [[nodiscard]] Index lowest_match(Index first_node, const Vec3& n) const;
   [[nodiscard]] Index find_unit(const Vec3& n) const;
   void insert_into_grid(Index entry);
-  [[nodiscard]] std::uint32_t cell_key(const Vec3& p) const;
-  [[nodiscard]] const Cell* find_cell(std::uint32_t key) const;
-  Cell& find_or_add_cell(std::uint32_t key);
 
   double tolerance_;
   double cos_tolerance_;
@@ -109,10 +114,11 @@ class NormalTable {
   std::size_t degenerate_faces_ = 0;
   std::vector<Index> face_start_;
   std::vector<Index> face_vertices_;
-  // Open addressing, power-of-two size, load at most 1/2.
-  std::vector<Cell> cells_;
-  std::size_t used_cells_ = 0;
+  std::vector<BrickSlot> brick_slots_;  // open addressing, power-of-two size, load at most 1/2
+  std::vector<Index> cell_first_node_;  // 64 cells per brick
   std::vector<GridNode> grid_nodes_;
+  std::uint32_t last_brick_key_ = ~std::uint32_t(0);  // while building
+  Index last_brick_ = kNone;
   std::vector<Vec3> entry_normal_;  // representatives
 };
 
