@@ -139,7 +139,9 @@ TEST(NormalTable, HashGridMatchesBruteForceGreedyGrouping) {
   // Clustered random normals around a few directions, so that many faces fall
   // near cell borders and several entries compete for one face.
   std::mt19937 rng(7);
-  for (double tolerance : {0.5 * kDeg, 5.0 * kDeg}) {
+  // 0.01 degrees is below the grid's floor on the cell size (cells wider than
+  // needed), 45 degrees the largest tolerance allowed.
+  for (double tolerance : {0.01 * kDeg, 0.5 * kDeg, 5.0 * kDeg, 45.0 * kDeg}) {
     PolygonMesh m;
     std::vector<Vec3> centres;
     for (int c = 0; c < 12; ++c) centres.push_back(random_unit(rng));

@@ -106,6 +106,39 @@ TEST(PlanarRegions, GrowFromAnyFaceGivesTheSameRegion) {
   }
 }
 
+// The set's views, its owning copies and grow_planar_region agree, on a mesh
+// with a holed region, single-face regions and many-face regions.
+TEST(PlanarRegions, SetViewsMatchOwningCopiesAndGrownRegions) {
+  PolygonMesh m = flat_cells({{0, 0}, {1, 0}, {2, 0}, {0, 1}, {2, 1}, {0, 2}, {1, 2}, {2, 2}});
+  m.append(cylinder(12));
+  m.append(split_box(3, 2, 2));
+  const auto topo = tools::build_edge_topology(m);
+  const tools::PlanarRegionSet regions = tools::find_planar_regions(m, topo);
+  ASSERT_EQ(regions.size(), 1u + 14u + 6u);
+  std::size_t visited = 0, faces = 0;
+  for (const auto view : regions) {
+    const std::size_t r = visited++;
+    const PlanarRegion copy = regions.region(r);
+    EXPECT_TRUE(std::ranges::equal(view.faces, copy.faces));
+    ASSERT_EQ(view.boundary_loops.size(), copy.boundary_loops.size());
+    for (std::size_t i = 0; i < copy.boundary_loops.size(); ++i)
+      EXPECT_TRUE(std::ranges::equal(view.boundary_loops[i], copy.boundary_loops[i]));
+    EXPECT_EQ(view.normal, copy.normal);
+    EXPECT_EQ(view.area, copy.area);
+    for (Index f : view.faces) EXPECT_EQ(regions.region_of_face(f), r);
+    faces += view.faces.size();
+
+    const PlanarRegion grown = tools::grow_planar_region(m, topo, view.faces.back());
+    EXPECT_EQ(grown.faces, copy.faces) << "region " << r;
+    EXPECT_EQ(grown.boundary_loops, copy.boundary_loops) << "region " << r;
+    EXPECT_NEAR(grown.area, copy.area, 1e-12 * std::max(1.0, copy.area));
+  }
+  EXPECT_EQ(visited, regions.size());
+  EXPECT_EQ(faces, m.face_count());
+  EXPECT_EQ(regions.region_of_faces().size(), m.face_count());
+  EXPECT_EQ(regions[0].boundary_loops.size(), 2u);  // the ring and its hole
+}
+
 TEST(PlanarRegions, LShapedRegion) {
   const PolygonMesh m = flat_cells({{0, 0}, {1, 0}, {2, 0}, {0, 1}, {0, 2}});
   const auto regions = regions_of(m);
