@@ -88,12 +88,14 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   brick_slots_.assign(16, BrickSlot{kEmptyKey, kNone});
   std::vector<RecentNormal> recent_normals(kRecentSlots, RecentNormal{Vec3(0.0), kNone});
   std::vector<Index> faces_per_entry;
-  // The entry count is only known at the end; reserving for the worst case
-  // (every face its own normal, in up to 8 cells) costs address space only,
-  // while growing would copy these arrays repeatedly onto freshly faulted pages.
+  // The entry count is only known at the end. Reserving for nearly the worst
+  // case (every face its own normal, in 3.4 cells on average) costs address
+  // space, while growing would copy these arrays repeatedly onto freshly
+  // faulted pages, and shrinking them afterwards would copy them once more:
+  // the table keeps the spare capacity, pages never touched that hold no memory.
   entry_normal_.reserve(faces);
   faces_per_entry.reserve(faces);
-  grid_nodes_.reserve(8 * faces);
+  grid_nodes_.reserve(4 * faces);
   // Bricks: at most 8 per entry, and about 4 per brick-sized patch of the
   // sphere (a surface meets a few cubes per cube-face of its area).
   const double brick = 4.0 * cell_size_, reach = 1.0 + chord_ + brick;
@@ -132,11 +134,6 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
     ++faces_per_entry[e];
     entry_of_face_[f] = e;
   }
-
-  // Give back what the worst case reserved and the table (kept with its component) does not use.
-  entry_normal_.shrink_to_fit();
-  grid_nodes_.shrink_to_fit();
-  cell_first_node_.shrink_to_fit();
 
   // Faces per entry as compressed rows: one allocation however many normals.
   entry_face_start_.assign(entry_normal_.size() + 1, 0);
