@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -12,18 +13,16 @@ namespace tools {
 
 namespace {
 
-constexpr std::uint64_t kEmptyKey = ~std::uint64_t(0);
-constexpr int kAxisBits = 21;
+// Cell coordinates take kAxisBits each; a brick key the top kAxisBits - 2
+// of each, 24 bits, so the all-ones key never names a brick.
+constexpr std::uint32_t kEmptyKey = ~std::uint32_t(0);
+constexpr int kAxisBits = 10;
 constexpr std::int64_t kAxisOffset = std::int64_t(1) << (kAxisBits - 1);
-
-std::uint64_t pack_cell(std::int64_t x, std::int64_t y, std::int64_t z) {
-  const std::uint64_t mask = (std::uint64_t(1) << kAxisBits) - 1;
-  return (std::uint64_t(x + kAxisOffset) & mask) | ((std::uint64_t(y + kAxisOffset) & mask) << kAxisBits) |
-         ((std::uint64_t(z + kAxisOffset) & mask) << (2 * kAxisBits));
-}
+constexpr std::uint32_t kCellsPerBrick = 64;
 
 // splitmix64 finaliser: cell keys of neighbouring directions differ in few
 // bits, and the table size is a power of two, so the low bits must be mixed.
+// (Also hashes the bits of recently seen normals.)
 std::uint64_t mix(std::uint64_t k) {
   k ^= k >> 30;
   k *= 0xbf58476d1ce4e5b9ULL;
@@ -67,14 +66,16 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
     throw std::invalid_argument("normal tolerance must be in (0, pi/4] radians, got " +
                                 std::to_string(tolerance_radians));
   cos_tolerance_ = std::cos(tolerance_radians);
-  // Unit vectors within the tolerance are at most `chord` apart. With cells
-  // four chords wide, a query reaches a neighbouring cell along an axis only
-  // when it lies within a chord of that side, so it looks at 1 to 8 cells (3.4
-  // on average) and never misses a candidate. The slack covers rounding; the
-  // floor on the cell size keeps cell coordinates within kAxisBits.
-  const double chord = 2.0 * std::sin(0.5 * tolerance_radians) * (1.0 + 1e-6) + 1e-12;
-  cell_size_ = std::max(4.0 * chord, 8.0 / double(kAxisOffset));
-  reach_ = chord / cell_size_;
+  // Unit vectors within the tolerance are at most `chord` apart. An entry is
+  // listed in every cell its ball of radius chord reaches; with cells four
+  // chords wide that is 1 to 8 cells (3.4 on average), paid once per entry,
+  // while each of the far more numerous queries reads one cell. The slack
+  // covers rounding. The floor on the cell size keeps cell coordinates within
+  // kAxisBits (entries reach to 1 + chord < 1.77 from the origin); below it,
+  // for tolerances under 0.06 degrees, cells are wider than needed, which
+  // lengthens the lists but loses nothing.
+  chord_ = 2.0 * std::sin(0.5 * tolerance_radians) * (1.0 + 1e-6) + 1e-12;
+  cell_size_ = std::max(4.0 * chord_, 2.0 / double(kAxisOffset - 12));
 
   const std::size_t faces = mesh.face_count();
   const auto& normals = mesh.face_normals();
@@ -84,9 +85,22 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   face_vertices_ = mesh.corner_vertices();
   for (Index f = 0; f < faces; ++f) face_start_[f] = static_cast<Index>(mesh.first_corner(f));
   face_start_[faces] = static_cast<Index>(mesh.corner_count());
-  cells_.assign(16, Cell{kEmptyKey, kNone});
+  brick_slots_.assign(16, BrickSlot{kEmptyKey, kNone});
   std::vector<RecentNormal> recent_normals(kRecentSlots, RecentNormal{Vec3(0.0), kNone});
   std::vector<Index> faces_per_entry;
+  // The entry count is only known at the end. Reserving for nearly the worst
+  // case (every face its own normal, in 3.4 cells on average) costs address
+  // space, while growing would copy these arrays repeatedly onto freshly
+  // faulted pages, and shrinking them afterwards would copy them once more:
+  // the table keeps the spare capacity, pages never touched that hold no memory.
+  entry_normal_.reserve(faces);
+  faces_per_entry.reserve(faces);
+  grid_nodes_.reserve(4 * faces);
+  // Bricks: at most 8 per entry, and about 4 per brick-sized patch of the
+  // sphere (a surface meets a few cubes per cube-face of its area).
+  const double brick = 4.0 * cell_size_, reach = 1.0 + chord_ + brick;
+  const auto shell_bricks = std::size_t(4.0 * 4.0 * std::numbers::pi * reach * reach / (brick * brick)) + 64;
+  cell_first_node_.reserve(std::min(8 * faces, shell_bricks) * kCellsPerBrick);
 
   for (Index f = 0; f < faces; ++f) {
     const Vec3 n = is_unit(normals[f]) ? normals[f] : metadata_face_normal(mesh, f);
@@ -100,11 +114,19 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
     // are only ever appended, so the lowest matching entry for a direction
     // never changes once found (and a new entry is the match for its own normal).
     RecentNormal& recent = recent_normals[recent_slot(n)];
-    Index e = recent.normal == n ? recent.entry : find_unit(n);
+    Index e = recent.entry;
+    if (recent.normal != n) {
+      const Vec3 g = glm::floor(n / cell_size_);
+      const CellRef c = cell_of(g.x, g.y, g.z);
+      if (c.brick_key != last_brick_key_) {
+        last_brick_key_ = c.brick_key;
+        last_brick_ = find_brick(c.brick_key);
+      }
+      e = last_brick_ == kNone ? kNone : lowest_match(cell_first_node_[last_brick_ * kCellsPerBrick + c.cell], n);
+    }
     if (e == kNone) {
       e = static_cast<Index>(entry_normal_.size());
       entry_normal_.push_back(n);
-      next_in_cell_.push_back(kNone);
       faces_per_entry.push_back(0);
       insert_into_grid(e);
     }
@@ -125,70 +147,74 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   entry_face_start_[0] = 0;
 }
 
-const NormalTable::Cell* NormalTable::find_cell(std::uint64_t key) const {
-  const std::size_t mask = cells_.size() - 1;
+NormalTable::CellRef NormalTable::cell_of(double x, double y, double z) const {
+  const auto ux = std::uint32_t(std::int64_t(x) + kAxisOffset), uy = std::uint32_t(std::int64_t(y) + kAxisOffset),
+             uz = std::uint32_t(std::int64_t(z) + kAxisOffset);
+  const int brick_bits = kAxisBits - 2;
+  return CellRef{(ux >> 2) | ((uy >> 2) << brick_bits) | ((uz >> 2) << (2 * brick_bits)),
+                 (ux & 3) | ((uy & 3) << 2) | ((uz & 3) << 4)};
+}
+
+NormalTable::Index NormalTable::find_brick(std::uint32_t key) const {
+  const std::size_t mask = brick_slots_.size() - 1;
   for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
-    if (cells_[i].key == key) return &cells_[i];
-    if (cells_[i].key == kEmptyKey) return nullptr;
+    if (brick_slots_[i].key == key) return brick_slots_[i].brick;
+    if (brick_slots_[i].key == kEmptyKey) return kNone;
   }
+}
+
+NormalTable::Index NormalTable::find_or_add_brick(std::uint32_t key) {
+  if (key == last_brick_key_ && last_brick_ != kNone) return last_brick_;
+  const Index bricks = static_cast<Index>(cell_first_node_.size() / kCellsPerBrick);
+  if (2 * (bricks + 1) > brick_slots_.size()) {
+    std::vector<BrickSlot> old = std::move(brick_slots_);
+    brick_slots_.assign(old.size() * 2, BrickSlot{kEmptyKey, kNone});
+    const std::size_t mask = brick_slots_.size() - 1;
+    for (const BrickSlot& b : old) {
+      if (b.key == kEmptyKey) continue;
+      std::size_t i = mix(b.key) & mask;
+      while (brick_slots_[i].key != kEmptyKey) i = (i + 1) & mask;
+      brick_slots_[i] = b;
+    }
+  }
+  const std::size_t mask = brick_slots_.size() - 1;
+  std::size_t i = mix(key) & mask;
+  while (brick_slots_[i].key != kEmptyKey && brick_slots_[i].key != key) i = (i + 1) & mask;
+  if (brick_slots_[i].key == kEmptyKey) {
+    brick_slots_[i] = BrickSlot{key, bricks};
+    cell_first_node_.resize(cell_first_node_.size() + kCellsPerBrick, kNone);
+  }
+  last_brick_key_ = key;
+  last_brick_ = brick_slots_[i].brick;
+  return last_brick_;
 }
 
 void NormalTable::insert_into_grid(Index entry) {
-  // Keep the load factor at most 1/2 so probe sequences stay short.
-  if (2 * (used_cells_ + 1) > cells_.size()) {
-    std::vector<Cell> old = std::move(cells_);
-    cells_.assign(old.size() * 2, Cell{kEmptyKey, kNone});
-    const std::size_t mask = cells_.size() - 1;
-    for (const Cell& c : old) {
-      if (c.key == kEmptyKey) continue;
-      std::size_t i = mix(c.key) & mask;
-      while (cells_[i].key != kEmptyKey) i = (i + 1) & mask;
-      cells_[i] = c;
-    }
-  }
-  const Vec3 g = glm::floor(entry_normal_[entry] / cell_size_);
-  const std::uint64_t key = pack_cell(std::int64_t(g.x), std::int64_t(g.y), std::int64_t(g.z));
-  const std::size_t mask = cells_.size() - 1;
-  std::size_t i = mix(key) & mask;
-  while (cells_[i].key != kEmptyKey && cells_[i].key != key) i = (i + 1) & mask;
-  // Entries are created in increasing index order; appending keeps each
-  // cell's chain ascending, so the first match found in a cell is its lowest.
-  if (cells_[i].key == kEmptyKey) {
-    cells_[i] = Cell{key, entry};
-    ++used_cells_;
-    return;
-  }
-  Index last = cells_[i].first_entry;
-  while (next_in_cell_[last] != kNone) last = next_in_cell_[last];
-  next_in_cell_[last] = entry;
+  const Vec3& n = entry_normal_[entry];
+  const Vec3 lo = glm::floor((n - chord_) / cell_size_), hi = glm::floor((n + chord_) / cell_size_);
+  for (double x = lo.x; x <= hi.x; ++x)
+    for (double y = lo.y; y <= hi.y; ++y)
+      for (double z = lo.z; z <= hi.z; ++z) {
+        const CellRef c = cell_of(x, y, z);
+        Index& first = cell_first_node_[find_or_add_brick(c.brick_key) * kCellsPerBrick + c.cell];
+        grid_nodes_.push_back(GridNode{entry, first});
+        first = static_cast<Index>(grid_nodes_.size() - 1);
+      }
+}
+
+NormalTable::Index NormalTable::lowest_match(Index first_node, const Vec3& n) const {
+  // The list runs from the newest entry down; the answer is the lowest match.
+  Index best = kNone;
+  for (Index i = first_node; i != kNone; i = grid_nodes_[i].next)
+    if (glm::dot(entry_normal_[grid_nodes_[i].entry], n) >= cos_tolerance_) best = grid_nodes_[i].entry;
+  return best;
 }
 
 NormalTable::Index NormalTable::find_unit(const Vec3& n) const {
-  const Vec3 scaled = n / cell_size_;
-  const Vec3 g = glm::floor(scaled);
-  const Vec3 frac = scaled - g;
-  // Per axis: the own cell, plus the neighbour on a side within reach.
-  std::int64_t axis[3][2];
-  int count[3];
-  for (int a = 0; a < 3; ++a) {
-    axis[a][0] = std::int64_t(g[a]);
-    count[a] = 1;
-    if (frac[a] < reach_) axis[a][count[a]++] = axis[a][0] - 1;
-    else if (frac[a] > 1.0 - reach_) axis[a][count[a]++] = axis[a][0] + 1;
-  }
-  Index best = kNone;
-  for (int i = 0; i < count[0]; ++i)
-    for (int j = 0; j < count[1]; ++j)
-      for (int k = 0; k < count[2]; ++k) {
-        const Cell* cell = find_cell(pack_cell(axis[0][i], axis[1][j], axis[2][k]));
-        if (!cell) continue;
-        for (Index e = cell->first_entry; e != kNone && e < best; e = next_in_cell_[e])
-          if (glm::dot(entry_normal_[e], n) >= cos_tolerance_) {
-            best = e;
-            break;
-          }
-      }
-  return best;
+  const Vec3 g = glm::floor(n / cell_size_);
+  const CellRef c = cell_of(g.x, g.y, g.z);
+  const Index brick = find_brick(c.brick_key);
+  return brick == kNone ? kNone : lowest_match(cell_first_node_[brick * kCellsPerBrick + c.cell], n);
 }
 
 NormalTable::Index NormalTable::find(const Vec3& n) const {

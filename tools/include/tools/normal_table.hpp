@@ -79,18 +79,34 @@ class NormalTable {
   [[nodiscard]] double tolerance() const { return tolerance_; }
 
  private:
-  struct Cell {
-    std::uint64_t key;
-    Index first_entry;
+  // The grid: cubic cells over the unit sphere's bounding box, each listing
+  // every entry whose tolerance ball reaches into it, so that a query reads
+  // a single cell. Cells are stored in bricks of 4x4x4 found by a hash on the
+  // brick: normals of neighbouring faces mostly share a brick and its cache
+  // lines, and the last brick used is remembered while building.
+  struct BrickSlot {
+    std::uint32_t key;
+    Index brick;
   };
+  struct GridNode {
+    Index entry;
+    Index next;  // next node of the same cell (entries descending)
+  };
+  struct CellRef {
+    std::uint32_t brick_key;
+    std::uint32_t cell;  // within the brick, 0..63
+  };
+  [[nodiscard]] CellRef cell_of(double x, double y, double z) const;
+  [[nodiscard]] Index find_brick(std::uint32_t key) const;
+  Index find_or_add_brick(std::uint32_t key);
+  [[nodiscard]] Index lowest_match(Index first_node, const Vec3& n) const;
   [[nodiscard]] Index find_unit(const Vec3& n) const;
   void insert_into_grid(Index entry);
-  [[nodiscard]] const Cell* find_cell(std::uint64_t key) const;
 
   double tolerance_;
   double cos_tolerance_;
   double cell_size_;
-  double reach_;  // query reach in cell widths
+  double chord_;  // distance between unit vectors the tolerance apart (with slack)
   std::vector<Index> entry_face_start_{0};  // faces of entry e: entry_faces_[start[e], start[e+1])
   std::vector<Index> entry_faces_;
   std::vector<Index> entry_of_face_;
@@ -98,12 +114,12 @@ class NormalTable {
   std::size_t degenerate_faces_ = 0;
   std::vector<Index> face_start_;
   std::vector<Index> face_vertices_;
-  // Hash grid on the unit sphere (open addressing, power-of-two size): cell
-  // key -> first entry in that cell; next_in_cell_ chains entries per cell.
-  std::vector<Cell> cells_;
-  std::size_t used_cells_ = 0;
-  std::vector<Index> next_in_cell_;
-  std::vector<Vec3> entry_normal_;  // representatives, packed for the grid's dot products
+  std::vector<BrickSlot> brick_slots_;  // open addressing, power-of-two size, load at most 1/2
+  std::vector<Index> cell_first_node_;  // 64 cells per brick
+  std::vector<GridNode> grid_nodes_;
+  std::uint32_t last_brick_key_ = ~std::uint32_t(0);  // while building
+  Index last_brick_ = kNone;
+  std::vector<Vec3> entry_normal_;  // representatives
 };
 
 }  // namespace tools
