@@ -75,7 +75,7 @@ if(ARCHCOLLAGE_BENCHMARKS)
       ARCHCOLLAGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
     target_compile_definitions(archcollage_bench PRIVATE ARCHCOLLAGE_EXE="$<TARGET_FILE:archcollage>")
     add_dependencies(archcollage_bench archcollage)
-    target_link_libraries(archcollage_bench PRIVATE app_core benchmark::benchmark_main GTest::gtest)
+    target_link_libraries(archcollage_bench PRIVATE app_core benchmark::benchmark GTest::gtest)
     # CGAL's clip is the baseline bench_cut.cpp compares the plane cut with.
     find_package(CGAL REQUIRED)
     target_link_libraries(archcollage_bench PRIVATE CGAL::CGAL)
