@@ -67,15 +67,17 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
                                 std::to_string(tolerance_radians));
   cos_tolerance_ = std::cos(tolerance_radians);
   // Unit vectors within the tolerance are at most `chord` apart. An entry is
-  // listed in every cell its ball of radius chord reaches; with cells four
-  // chords wide that is 1 to 8 cells (3.4 on average), paid once per entry,
-  // while each of the far more numerous queries reads one cell. The slack
-  // covers rounding. The floor on the cell size keeps cell coordinates within
-  // kAxisBits (entries reach to 1 + chord < 1.77 from the origin); below it,
-  // for tolerances under 0.06 degrees, cells are wider than needed, which
-  // lengthens the lists but loses nothing.
+  // listed in every cell its ball of radius chord reaches; with cells six
+  // chords wide that is 1 to 8 cells (2.4 on average), paid once per entry,
+  // while each of the far more numerous queries reads one cell. (Four chords
+  // make shorter lists but more listings: on a sphere of 25k distinct
+  // normals the table took 3.0 ms against 2.65, eight chords 2.6 but slower
+  // on real models.) The slack covers rounding. The floor on the cell size
+  // keeps cell coordinates within kAxisBits (entries reach to 1 + chord < 1.77
+  // from the origin); below it, for tolerances under 0.04 degrees, cells are
+  // wider than needed, which lengthens the lists but loses nothing.
   chord_ = 2.0 * std::sin(0.5 * tolerance_radians) * (1.0 + 1e-6) + 1e-12;
-  cell_size_ = std::max(4.0 * chord_, 2.0 / double(kAxisOffset - 12));
+  cell_size_ = std::max(6.0 * chord_, 2.0 / double(kAxisOffset - 12));
 
   const std::size_t faces = mesh.face_count();
   const auto& normals = mesh.face_normals();
@@ -89,7 +91,7 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   std::vector<RecentNormal> recent_normals(kRecentSlots, RecentNormal{Vec3(0.0), kNone});
   std::vector<Index> faces_per_entry;
   // The entry count is only known at the end. Reserving for nearly the worst
-  // case (every face its own normal, in 3.4 cells on average) costs address
+  // case (every face its own normal, in 2.4 cells on average) costs address
   // space, while growing would copy these arrays repeatedly onto freshly
   // faulted pages, and shrinking them afterwards would copy them once more:
   // the table keeps the spare capacity, pages never touched that hold no memory.
