@@ -88,7 +88,7 @@ class Composer {
       tools::SnapOptions options;
       if (action.size() > 2 && action[2] == "no-resize") options.auto_resize = tools::AutoResize::off;
       const tools::SnapResult r = snap_instances(doc_, *master, id, options);
-      undo_.apply(set_transform(id, r.slave_transform));
+      undo_.apply(move_with_slaves(id, r.slave_transform));
       last_snap_ = snap_result_json(r);
       say("snapped instance " + std::to_string(id) + " onto " + std::to_string(*master) + " (faces cover " +
           std::to_string(int(100 * r.fit.master_covered)) + "% / " + std::to_string(int(100 * r.fit.slave_covered)) +
@@ -100,7 +100,7 @@ class Composer {
       const auto v = parse_numbers("move", arg(2), 3);
       tools::Transform t = doc_.instance(id).transform;
       t.translation = {v[0], v[1], v[2]};
-      undo_.apply(set_transform(id, t));
+      undo_.apply(move_with_slaves(id, t));
     } else if (verb == "turn") {
       // Turn about the instance's own centroid, so it stays where it is.
       const InstanceId id = instance(1);
@@ -112,7 +112,7 @@ class Composer {
       const tools::Vec3 c = doc_.world_centroid(id);
       t.rotation = glm::normalize(q * t.rotation);
       t.translation = c + q * (t.translation - c);
-      undo_.apply(set_transform(id, t));
+      undo_.apply(move_with_slaves(id, t));
     } else if (verb == "scale") {
       // Scale about the centre of the instance's bottom, so it stays standing where it is.
       const InstanceId id = instance(1);
@@ -123,7 +123,7 @@ class Composer {
       tools::Transform t = doc_.instance(id).transform;
       t.scale *= s;
       t.translation = anchor + s * (t.translation - anchor);
-      undo_.apply(set_transform(id, t));
+      undo_.apply(move_with_slaves(id, t));
     } else if (verb == "paint") {
       if (!paint_colour(arg(2))) {
         std::string names;

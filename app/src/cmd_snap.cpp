@@ -93,7 +93,7 @@ int run_snap(const ParsedArgs& args) {
   tools::SnapOptions options;
   if (args.flag("no-resize")) options.auto_resize = tools::AutoResize::off;
   const tools::SnapResult result = snap_instances(doc, master_id, slave_id, options);
-  undo.apply(set_transform(slave_id, result.slave_transform));
+  undo.apply(move_with_slaves(slave_id, result.slave_transform));
   undo.apply(make_master(master_id));
 
   if (is_composition_file(*out))

@@ -27,6 +27,26 @@ std::vector<InstanceId> Composition::slaves_of(InstanceId master) const {
   return out;
 }
 
+std::vector<InstanceId> descendants_of(const CompositionState& state, InstanceId id) {
+  std::vector<InstanceId> out{id};
+  // Breadth first over the forest; check_forest keeps it free of cycles.
+  for (std::size_t next = 0; next < out.size(); ++next)
+    for (const Instance& i : state.instances)
+      if (i.master == out[next]) out.push_back(i.id);
+  out.erase(out.begin());
+  return out;
+}
+
+tools::Transform carried_pose(const tools::Transform& master_from, const tools::Transform& master_to,
+                              const tools::Transform& slave) {
+  if (master_from.has_uniform_scale() && master_to.has_uniform_scale())
+    return tools::compose(tools::compose(master_to, tools::inverse(master_from)), slave);
+  tools::Transform t = slave;
+  t.translation = master_to.apply_point(master_from.apply_inverse_point(slave.translation));
+  t.rotation = glm::normalize(master_to.rotation * glm::conjugate(master_from.rotation) * slave.rotation);
+  return t;
+}
+
 std::string Composition::add_asset(ComponentAsset asset) {
   if (!asset.mesh) throw CompositionError("component '" + asset.name + "' has no mesh");
   if (asset.hash.empty()) asset.hash = tools::content_hash(tools::encode_mesh_blob(*asset.mesh));

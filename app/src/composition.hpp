@@ -88,6 +88,18 @@ class Composition {
   std::map<std::string, ComponentAsset> assets_;
 };
 
+/// Every instance below `id` in the master/slave forest (its slaves, their
+/// slaves, ...), parents before children; not `id` itself.
+[[nodiscard]] std::vector<InstanceId> descendants_of(const CompositionState& state, InstanceId id);
+
+/// Where a slave goes when its master moves from `master_from` to `master_to`:
+/// carried along as if fixed to the master, so snapped stacks stay snapped.
+/// With uniform scales the slave follows exactly (scaled with the master too);
+/// where a non-uniform scale changes, the slave follows the master's motion
+/// of its origin and its turn, keeping its own scale.
+[[nodiscard]] tools::Transform carried_pose(const tools::Transform& master_from, const tools::Transform& master_to,
+                                            const tools::Transform& slave);
+
 /// Applies a transform to every vertex of a copy of the mesh.
 [[nodiscard]] tools::PolygonMesh transformed(const tools::PolygonMesh& mesh, const tools::Transform& t);
 

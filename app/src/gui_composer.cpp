@@ -193,7 +193,7 @@ void Composer::snap_to_master(InstanceId id) {
   const Instance& slave = doc_->instance(id);
   if (!slave.master) throw CompositionError("instance " + std::to_string(id) + " has no master to snap onto");
   const tools::SnapResult r = snap_instances(*doc_, *slave.master, id, snap_options_);
-  Command c = set_transform(id, r.slave_transform);
+  Command c = move_with_slaves(id, r.slave_transform);
   c.name = "Snap " + slave.name + " onto " + doc_->instance(*slave.master).name;
   apply(c);
 }
@@ -234,6 +234,16 @@ void Composer::begin_drag() {
   if (!selected_) throw CompositionError("nothing is selected to drag");
   const Instance& i = doc_->instance(*selected_);
   drag_ = Drag{i.id, i.transform, i.transform, std::nullopt};
+  drag_->followers = descendants_of(doc_->state(), i.id);
+}
+
+tools::Transform Composer::shown_pose(const Instance& inst) const {
+  if (!drag_) return inst.transform;
+  const tools::Transform& dragged = drag_->snap ? drag_->snap->snap.slave_transform : drag_->tentative;
+  if (drag_->id == inst.id) return dragged;
+  if (std::find(drag_->followers.begin(), drag_->followers.end(), inst.id) != drag_->followers.end())
+    return carried_pose(drag_->start, dragged, inst.transform);
+  return inst.transform;
 }
 
 void Composer::drag_to(const tools::Vec3& offset) {
@@ -258,7 +268,7 @@ void Composer::end_drag() {
   drag_.reset();
   const tools::Transform final_pose = d.snap ? d.snap->snap.slave_transform : d.tentative;
   if (final_pose == d.start) return;
-  Command c = set_transform(d.id, final_pose);
+  Command c = move_with_slaves(d.id, final_pose);
   const Instance& i = doc_->instance(d.id);
   c.name = d.snap ? "Snap " + i.name + " onto " + doc_->instance(*i.master).name : "Move " + i.name;
   apply(c);
@@ -397,8 +407,7 @@ void Composer::update_scene() {
   const auto& state = doc_->state();
   for (const Instance& inst : doc_->instances()) {
     Geometry& g = geometry(inst.id);
-    tools::Transform pose = inst.transform;
-    if (drag_ && drag_->id == inst.id) pose = drag_->snap ? drag_->snap->snap.slave_transform : drag_->tentative;
+    const tools::Transform pose = shown_pose(inst);
     const glm::mat4 model(pose.matrix());
     const bool master = state.active_master == inst.id;
     const bool picked = selected_ == inst.id;
@@ -424,11 +433,7 @@ void Composer::update_scene() {
   // Centroid lines between each master and slave (paper Figure 8).
   for (const auto& [m, s] : doc_->master_slave_pairs()) {
     auto centroid = [&](InstanceId id) {
-      const Instance& i = doc_->instance(id);
-      const tools::Transform& t = drag_ && drag_->id == id
-                                      ? (drag_->snap ? drag_->snap->snap.slave_transform : drag_->tentative)
-                                      : i.transform;
-      return to_glm(t.apply_point(doc_->mesh_of(id).vertex_centroid()));
+      return to_glm(shown_pose(doc_->instance(id)).apply_point(doc_->mesh_of(id).vertex_centroid()));
     };
     scene_.lines.push_back({centroid(m), kCentroidLine});
     scene_.lines.push_back({centroid(s), kCentroidLine});

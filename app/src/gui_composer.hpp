@@ -104,6 +104,9 @@ class Composer {
   bool confirm_close();
 
  private:
+  /// Where the instance is drawn now: during a drag, the dragged one at its
+  /// tentative (or snapped) pose and its slaves carried along with it.
+  [[nodiscard]] tools::Transform shown_pose(const Instance& inst) const;
   struct Geometry;  // per instance: local mesh, snap component (BVH), GPU batches
   struct Drag {
     InstanceId id;
@@ -115,6 +118,7 @@ class Composer {
     bool vertical = false;
     tools::Vec3 grab_point{0.0};
     tools::Vec3 plane_normal{0.0, 1.0, 0.0};
+    std::vector<InstanceId> followers;  // its slaves, all the way down: they move with it
   };
   struct Deform {
     InstanceId id;

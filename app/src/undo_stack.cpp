@@ -74,6 +74,18 @@ Command set_transform(InstanceId id, const tools::Transform& transform) {
   return {"Move instance " + std::to_string(id), [=](CompositionState& s) { find_in(s, id).transform = transform; }};
 }
 
+Command move_with_slaves(InstanceId id, const tools::Transform& transform) {
+  return {"Move instance " + std::to_string(id), [=](CompositionState& s) {
+            Instance& moved = find_in(s, id);
+            const tools::Transform from = moved.transform;
+            moved.transform = transform;
+            for (InstanceId d : descendants_of(s, id)) {
+              Instance& slave = find_in(s, d);
+              slave.transform = carried_pose(from, transform, slave.transform);
+            }
+          }};
+}
+
 Command make_master(InstanceId id) {
   return {"Make instance " + std::to_string(id) + " the master", [=](CompositionState& s) {
             (void)find_in(s, id);

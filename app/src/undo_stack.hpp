@@ -57,6 +57,9 @@ Command add_instance(const std::string& component_hash, const std::string& name,
 /// Removes an instance; its slaves are handed to its own master.
 Command remove_instance(InstanceId id);
 Command set_transform(InstanceId id, const tools::Transform& transform);
+/// Moves an instance and carries its whole subtree of slaves along (see
+/// carried_pose), so that a stack of snapped parts moves, turns and snaps as one.
+Command move_with_slaves(InstanceId id, const tools::Transform& transform);
 /// Makes `id` the active master: the next loaded instance becomes its slave.
 Command make_master(InstanceId id);
 /// Links `slave` under `master` (or detaches it with nullopt).

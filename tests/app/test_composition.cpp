@@ -164,3 +164,55 @@ TEST(Composition, DamagedFilesGiveClearErrors) {
   expect_error("damaged.archcollage", damaged, "hash");
   EXPECT_THROW((void)load_composition(dir / "missing.archcollage"), tools::FileError);
 }
+
+// A stack A <- B <- C (C is B's slave, B is A's): moving B carries C along as
+// if fixed to it, leaves A where it is, and one undo puts both back.
+TEST(Composition, MovingAnInstanceCarriesItsSlavesAlong) {
+  Composition doc;
+  UndoStack undo(doc);
+  const auto house = add_building(doc, "gabled-house");
+  undo.apply(add_instance(house, "A", at(0, 0, 0)));
+  undo.apply(add_instance(house, "B", at(0, 10, 0)));
+  undo.apply(add_instance(house, "C", at(1, 20, 2)));
+  const InstanceId a = doc.instances()[0].id, b = doc.instances()[1].id, c = doc.instances()[2].id;
+  ASSERT_EQ(doc.instance(c).master, b);
+  EXPECT_EQ(descendants_of(doc.state(), a), (std::vector<InstanceId>{b, c}));
+  const CompositionState before = doc.state();
+  // C's corner relative to B, in B's frame, before the move.
+  const tools::Vec3 corner = doc.mesh_of(c).bounding_box().max;
+  const tools::Vec3 in_b = doc.instance(b).transform.apply_inverse_point(doc.instance(c).transform.apply_point(corner));
+
+  tools::Transform moved = doc.instance(b).transform;
+  moved.translation = {5, 12, -3};
+  moved.rotation = glm::angleAxis(0.7, glm::normalize(tools::Vec3(0.2, 1, 0.1)));
+  undo.apply(move_with_slaves(b, moved));
+  EXPECT_EQ(doc.instance(b).transform, moved);
+  EXPECT_EQ(doc.instance(a).transform, before.instances[0].transform) << "the master does not follow its slave";
+  const tools::Vec3 now_in_b =
+      doc.instance(b).transform.apply_inverse_point(doc.instance(c).transform.apply_point(corner));
+  EXPECT_LT(glm::length(now_in_b - in_b), 1e-9) << "the slave came loose from the part it sits on";
+  EXPECT_NE(doc.instance(c).transform, before.instances[2].transform);
+
+  undo.undo();
+  EXPECT_EQ(doc.state(), before) << "one undo puts the whole stack back";
+}
+
+TEST(Composition, CarriedPoseFollowsNonUniformlyScaledMasters) {
+  // Uniform scales: the slave follows exactly, scale included.
+  const tools::Transform from = at(1, 2, 3);
+  tools::Transform to = at(4, 0, 0);
+  to.rotation = glm::angleAxis(1.1, tools::Vec3(0, 1, 0));
+  to.scale = tools::Vec3(2.0);
+  const tools::Transform slave = at(1, 5, 3);
+  const tools::Transform carried = carried_pose(from, to, slave);
+  const tools::Vec3 p(0.3, -0.2, 0.5);
+  const tools::Vec3 expected = to.apply_point(from.apply_inverse_point(slave.apply_point(p)));
+  EXPECT_LT(glm::length(carried.apply_point(p) - expected), 1e-12);
+
+  // A non-uniform scale change: the slave's origin follows the master, its scale stays.
+  tools::Transform stretched = from;
+  stretched.scale = {1, 3, 1};
+  const tools::Transform carried2 = carried_pose(from, stretched, slave);
+  EXPECT_LT(glm::length(carried2.translation - tools::Vec3(1, 2 + 3 * 3, 3)), 1e-12);
+  EXPECT_EQ(carried2.scale, slave.scale);
+}

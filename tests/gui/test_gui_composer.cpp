@@ -121,6 +121,36 @@ TEST(GuiComposer, DraggedPartSnapsOntoItsMaster) {
   EXPECT_EQ(image.height, 600u);
 }
 
+// Dragging a master carries the part snapped onto it: the stack moves as one,
+// in one undoable step, and the part stays snapped.
+TEST(GuiComposer, DraggingAMasterCarriesItsSlave) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_carry");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const auto snapped = dir / "snapped.archcollage", moved = dir / "moved.archcollage",
+             undone = dir / "undone.archcollage";
+  // Instance 1 is the bottom part, 2 the central part (its slave).
+  write(dir / "carry.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                               "\ndrag 0.01 0 0.01\nrelease\nsave " + snapped.string() +
+                               "\nselect 1\ndrag 3 0 -2\nrelease\nsave " + moved.string() + "\nundo\nsave " +
+                               undone.string() + "\n");
+  const auto r = run(gui(dir / "carry.txt", dir / "carry.png"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+
+  const app::Composition before = app::load_composition(snapped), after = app::load_composition(moved);
+  const app::InstanceId base = before.instances()[0].id, part = before.instances()[1].id;
+  ASSERT_EQ(before.instance(part).master, base);
+  const tools::Vec3 shift = after.instance(base).transform.translation - before.instance(base).transform.translation;
+  EXPECT_LT(glm::length(shift - tools::Vec3(3, 0, -2)), 1e-9);
+  const tools::Vec3 carried = after.instance(part).transform.translation - before.instance(part).transform.translation;
+  EXPECT_LT(glm::length(carried - shift), 1e-9) << "the slave was left behind";
+  const double size = parts.bottom_mesh.bounding_box().diagonal();
+  EXPECT_LT(glm::length(app::snap_instances(after, base, part).translation), 1e-6 * size) << "no longer snapped";
+  EXPECT_EQ(app::load_composition(undone).state(), before.state()) << "one undo did not put the stack back";
+}
+
 // Texture mode draws every part in its paint (cement when it has none); the
 // paints are stored in the instances and both parts show in the window.
 TEST(GuiComposer, TextureModePaintsBothParts) {
