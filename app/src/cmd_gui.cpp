@@ -61,7 +61,6 @@ int run_gui(const ParsedArgs& args) {
 
     int settle = 0;  // frames drawn after the script, before the final screenshot
     bool capture_requested = false;
-    engine::Camera camera_before_typing = window.camera();
     bool closing = false;  // closed by the script or the screenshot: no question asked
     auto close = [&](engine::Window& w) {
       closing = true;
@@ -70,10 +69,6 @@ int run_gui(const ParsedArgs& args) {
     window.run(composer.scene(), [&](engine::Window& w) {
       if (!closing && glfwWindowShouldClose(w.glfw_window()) && !composer.confirm_close())
         glfwSetWindowShouldClose(w.glfw_window(), GLFW_FALSE);
-      // The window's own keys (F, 0-5) move the camera even while a text
-      // field has the keyboard: undo that, so typing a path leaves the view be.
-      if (ImGui::GetIO().WantTextInput) w.camera() = camera_before_typing;
-      else camera_before_typing = w.camera();
       double x = 0, y = 0;
       glfwGetCursorPos(w.glfw_window(), &x, &y);
       composer.mouse_moved({float(x), float(y)});

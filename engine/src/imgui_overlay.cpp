@@ -92,6 +92,7 @@ ImGuiOverlay::ImGuiOverlay(const Context& context, Window& window) : context_(co
       ImGui_ImplVulkan_SetMinImageCount(std::max(2u, uint32_t(w.swapchain().images().size())));
     };
     window.mouse_captured = [] { return ImGui::GetIO().WantCaptureMouse; };
+    window.keyboard_captured = [] { return ImGui::GetIO().WantCaptureKeyboard; };
   } catch (...) {
     release();
     throw;
@@ -105,6 +106,7 @@ void ImGuiOverlay::release() {
   window_.overlay = nullptr;
   window_.on_swapchain_recreated = nullptr;
   window_.mouse_captured = nullptr;
+  window_.keyboard_captured = nullptr;
   if (backend_vulkan_) ImGui_ImplVulkan_Shutdown();
   if (backend_glfw_) ImGui_ImplGlfw_Shutdown();
   backend_vulkan_ = backend_glfw_ = false;

@@ -351,7 +351,8 @@ void Window::on_framebuffer_event(GLFWwindow* w, int, int) { self(w).framebuffer
 
 void Window::on_key_event(GLFWwindow* w, int key, int, int action, int mods) {
   Window& win = self(w);
-  if (action == GLFW_PRESS) {
+  const bool captured = win.keyboard_captured && win.keyboard_captured();
+  if (action == GLFW_PRESS && !captured) {
     switch (key) {
       case GLFW_KEY_F:
         if (win.running_scene_) win.camera_.frame(win.running_scene_->bounds(), win.aspect());

@@ -13,6 +13,8 @@
 #include <cstdlib>
 #include <thread>
 
+#include <unistd.h>
+
 using namespace engine;
 
 namespace {
@@ -194,3 +196,30 @@ TEST_F(WindowTest, ImGuiOverlayDrawsOverTheScene) {
 }
 
 }  // namespace
+
+// The window's view keys (here 5: top view) turn the camera, but not while
+// keyboard_captured says the keyboard is someone else's (a text field).
+TEST_F(WindowTest, ViewKeysAreIgnoredWhileTheKeyboardIsCaptured) {
+  if (std::system("command -v xdotool >/dev/null 2>&1") != 0) GTEST_SKIP() << "xdotool is not installed";
+  GpuMesh cube(context(), make_box(glm::vec3(-1), glm::vec3(1)));
+  const Scene scene = red_cube_scene(cube);
+  const std::string title = "archcollage-key-test-" + std::to_string(::getpid());
+  Window window(context(), {.title = title, .width = 200, .height = 150});
+  window.camera().set_preset(ViewPreset::Iso);
+  const float iso_pitch = window.camera().pitch;
+  auto press_5 = [&] {
+    render_until(window, scene, [] { return false; });  // mapped and drawing
+    const std::string cmd = "xdotool search --sync --name '" + title + "' | head -1 | xargs -I{} xdotool key --window {} 5";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+  };
+  bool captured = true;
+  window.keyboard_captured = [&] { return captured; };
+  press_5();
+  render_until(window, scene, [] { return false; });
+  EXPECT_EQ(window.camera().pitch, iso_pitch) << "a captured key moved the camera";
+
+  captured = false;
+  press_5();
+  render_until(window, scene, [&] { return window.camera().pitch != iso_pitch; });
+  EXPECT_NE(window.camera().pitch, iso_pitch) << "the view key did nothing";
+}

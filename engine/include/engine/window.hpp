@@ -85,6 +85,9 @@ class Window final : public RenderTarget {
   std::function<void(const Window&)> on_swapchain_recreated;
   /// When it returns true the camera ignores the mouse (e.g. ImGui::GetIO().WantCaptureMouse).
   std::function<bool()> mouse_captured;
+  /// When it returns true the window's own keys (F, 0-5) are left alone
+  /// (e.g. ImGui::GetIO().WantCaptureKeyboard while a text field is typed in).
+  std::function<bool()> keyboard_captured;
   /// Mouse buttons and keys, after the camera controls saw them (GLFW action/mods values).
   std::function<void(MouseButton, bool pressed, glm::vec2 cursor, int mods)> on_mouse_button;
   std::function<void(int key, int action, int mods)> on_key;
