@@ -78,6 +78,9 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   // wider than needed, which lengthens the lists but loses nothing.
   chord_ = 2.0 * std::sin(0.5 * tolerance_radians) * (1.0 + 1e-6) + 1e-12;
   cell_size_ = std::max(6.0 * chord_, 2.0 / double(kAxisOffset - 12));
+  // Cells by multiplication (division is several times slower); x -> floor(x * c)
+  // is monotone, so an entry's ball and a query inside it still meet in a cell.
+  inverse_cell_size_ = 1.0 / cell_size_;
 
   const std::size_t faces = mesh.face_count();
   const auto& normals = mesh.face_normals();
@@ -118,7 +121,7 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
     RecentNormal& recent = recent_normals[recent_slot(n)];
     Index e = recent.entry;
     if (recent.normal != n) {
-      const Vec3 g = glm::floor(n / cell_size_);
+      const Vec3 g = glm::floor(n * inverse_cell_size_);
       const CellRef c = cell_of(g.x, g.y, g.z);
       if (c.brick_key != last_brick_key_) {
         last_brick_key_ = c.brick_key;
@@ -193,7 +196,7 @@ NormalTable::Index NormalTable::find_or_add_brick(std::uint32_t key) {
 
 void NormalTable::insert_into_grid(Index entry) {
   const Vec3& n = entry_normal_[entry];
-  const Vec3 lo = glm::floor((n - chord_) / cell_size_), hi = glm::floor((n + chord_) / cell_size_);
+  const Vec3 lo = glm::floor((n - chord_) * inverse_cell_size_), hi = glm::floor((n + chord_) * inverse_cell_size_);
   for (double x = lo.x; x <= hi.x; ++x)
     for (double y = lo.y; y <= hi.y; ++y)
       for (double z = lo.z; z <= hi.z; ++z) {
@@ -213,7 +216,7 @@ NormalTable::Index NormalTable::lowest_match(Index first_node, const Vec3& n) co
 }
 
 NormalTable::Index NormalTable::find_unit(const Vec3& n) const {
-  const Vec3 g = glm::floor(n / cell_size_);
+  const Vec3 g = glm::floor(n * inverse_cell_size_);
   const CellRef c = cell_of(g.x, g.y, g.z);
   const Index brick = find_brick(c.brick_key);
   return brick == kNone ? kNone : lowest_match(cell_first_node_[brick * kCellsPerBrick + c.cell], n);

@@ -106,6 +106,7 @@ class NormalTable {
   double tolerance_;
   double cos_tolerance_;
   double cell_size_;
+  double inverse_cell_size_;
   double chord_;  // distance between unit vectors the tolerance apart (with slack)
   std::vector<Index> entry_face_start_{0};  // faces of entry e: entry_faces_[start[e], start[e+1])
   std::vector<Index> entry_faces_;
