@@ -157,6 +157,8 @@ class Cutter {
   // --- stage 2: classify faces, split straddling ones --------------------------
   void split_faces();
   void split_polygon(Index face, const AugmentedCorner* corners, std::size_t count);
+  void split_triangle(Index face, const AugmentedCorner* corners);
+  AugmentedCorner cut_corner(const AugmentedCorner& a, const AugmentedCorner& b);
   void split_simple(Index face, const Scratch<AugmentedCorner>& loop);
   Index cut_vertex(Index a, Index b);
   void record_in_plane_edges(const AugmentedCorner* loop, std::size_t count, int side, Index material);
@@ -230,7 +232,8 @@ class Cutter {
   std::array<std::size_t, 2> whole_faces_{0, 0}, whole_corners_{0, 0};  // unsplit faces by class
   Scratch<Piece> pieces_{&arena_};
   Scratch<Index> piece_vertex_{&arena_};
-  Scratch<Vec2> piece_uv_{&arena_};
+  Scratch<Vec2> piece_uv_{&arena_};  // only when the mesh has UVs
+  const bool has_uvs_ = mesh_.has_uvs();
   Scratch<AugmentedCorner> scratch_{&arena_};
 
   detail::FlatKeyMap<Index> cut_vertex_of_edge_;
@@ -321,12 +324,12 @@ void Cutter::split_simple(Index face, const Scratch<AugmentedCorner>& loop) {
     for (const AugmentedCorner& c : loop)
       if (c.sign != excluded) {
         piece_vertex_.push_back(c.vertex);
-        piece_uv_.push_back(c.uv);
+        if (has_uvs_) piece_uv_.push_back(c.uv);
       }
     const auto end = static_cast<std::uint32_t>(piece_vertex_.size());
     if (end - start < 3) {
       piece_vertex_.resize(start);
-      piece_uv_.resize(start);
+      if (has_uvs_) piece_uv_.resize(start);
       continue;
     }
     pieces_.push_back({face, start, end, side});
@@ -340,6 +343,15 @@ void Cutter::split_simple(Index face, const Scratch<AugmentedCorner>& loop) {
   }
 }
 
+AugmentedCorner Cutter::cut_corner(const AugmentedCorner& a, const AugmentedCorner& b) {
+  // The parameter from the lower id, as cut_vertex places the point.
+  const Index lo = std::min(a.vertex, b.vertex);
+  const double d_lo = distance(lo);
+  const double t_lo = d_lo / (d_lo - distance(std::max(a.vertex, b.vertex)));
+  const double t = lo == a.vertex ? t_lo : 1.0 - t_lo;
+  return {cut_vertex(a.vertex, b.vertex), 0, a.uv + t * (b.uv - a.uv)};
+}
+
 void Cutter::split_polygon(Index face, const AugmentedCorner* corners, std::size_t count) {
   // Insert one cut vertex on every edge whose ends lie on opposite sides.
   scratch_.clear();
@@ -347,20 +359,59 @@ void Cutter::split_polygon(Index face, const AugmentedCorner* corners, std::size
     const AugmentedCorner& a = corners[i];
     const AugmentedCorner& b = corners[(i + 1) % count];
     scratch_.push_back(a);
-    if (a.sign * b.sign < 0) {
-      const Index lo = std::min(a.vertex, b.vertex);
-      const double d_lo = distance(lo);
-      const double t_lo = d_lo / (d_lo - distance(std::max(a.vertex, b.vertex)));
-      const double t = lo == a.vertex ? t_lo : 1.0 - t_lo;
-      scratch_.push_back({cut_vertex(a.vertex, b.vertex), 0, a.uv + t * (b.uv - a.uv)});
-    }
+    if (a.sign * b.sign < 0) scratch_.push_back(cut_corner(a, b));
   }
   split_simple(face, scratch_);
+}
+
+// The common case, a triangle with no corner on the plane, without the
+// general path's scans: one corner alone on its side, two cut vertices x (on
+// the edge leaving it) and y (on the edge arriving at it), a triangle piece
+// (lone corner, x, y) and a quad piece, and one in-plane edge, x -> y on the
+// lone corner's side and y -> x on the other. Pieces come out exactly as
+// split_polygon would make them.
+void Cutter::split_triangle(Index face, const AugmentedCorner* c) {
+  const int k = c[0].sign == c[1].sign ? 2 : (c[0].sign == c[2].sign ? 1 : 0);  // the lone corner
+  const AugmentedCorner x = cut_corner(c[k], c[(k + 1) % 3]), y = cut_corner(c[(k + 2) % 3], c[k]);
+  // The loop from corner 0 with the cut vertices in place.
+  AugmentedCorner loop[5];
+  std::size_t n = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (i == k) loop[n++] = y;  // y sits just before the lone corner
+    loop[n++] = c[i];
+    if (i == k) loop[n++] = x;
+  }
+  // Corner 0 being the lone one puts y last: rotate it there.
+  if (k == 0) std::rotate(loop, loop + 1, loop + 5);
+  const int lone_side = c[k].sign > 0 ? kFrontSide : kBackSide;
+  for (int side : {kFrontSide, kBackSide}) {
+    const int excluded = side == kFrontSide ? -1 : 1;
+    const auto start = static_cast<std::uint32_t>(piece_vertex_.size());
+    for (const AugmentedCorner& a : loop)
+      if (a.sign != excluded) {
+        piece_vertex_.push_back(a.vertex);
+        if (has_uvs_) piece_uv_.push_back(a.uv);
+      }
+    pieces_.push_back({face, start, static_cast<std::uint32_t>(piece_vertex_.size()), side});
+  }
+  const Index material = mesh_.face_material(face);
+  InPlaneEdge& e = in_plane_edges_[edge_key(x.vertex, y.vertex)];
+  ++e.uses[lone_side][x.vertex < y.vertex ? 0 : 1];
+  ++e.uses[1 - lone_side][y.vertex < x.vertex ? 0 : 1];
+  for (int side : {kFrontSide, kBackSide})
+    if (e.material[side] == kNone) e.material[side] = material;
 }
 
 void Cutter::split_faces() {
   const std::size_t face_count = mesh_.face_count();
   face_class_.resize(face_count);
+  // Room for the pieces of about as many faces as the edge maps expect, so
+  // that growing these arrays (each growth a copy in the arena) is rare.
+  const std::size_t expected = expected_cut_edges(mesh_);
+  pieces_.reserve(2 * expected);
+  piece_vertex_.reserve(8 * expected);
+  if (has_uvs_) piece_uv_.reserve(8 * expected);
+  extra_position_.reserve(expected);
   const bool has_uvs = mesh_.has_uvs();
   const auto& uvs = mesh_.corner_uvs();
   Scratch<AugmentedCorner> corners(&arena_);
@@ -401,6 +452,12 @@ void Cutter::split_faces() {
 
     face_class_[f] = kSplit;
     const std::size_t base = mesh_.first_corner(f);
+    if (verts.size() == 3 && !(seen & 2u)) {
+      AugmentedCorner t[3];
+      for (int i = 0; i < 3; ++i) t[i] = {verts[i], sign_[verts[i]], has_uvs ? uvs[base + i] : Vec2(0.0)};
+      split_triangle(f, t);
+      continue;
+    }
     corners.clear();
     for (std::size_t i = 0; i < verts.size(); ++i)
       corners.push_back({verts[i], sign_[verts[i]], has_uvs ? uvs[base + i] : Vec2(0.0)});
