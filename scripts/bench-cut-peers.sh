@@ -2,7 +2,7 @@
 # The cut benchmark side by side with its peers, on the same inputs in one run:
 # our cut with caps, the one-pass floor and CGAL's clip (Google Benchmark), and
 # Blender 3.4's bisect + fill (installed from Debian when missing).
-# Usage: scripts/bench-cut-peers.sh BUILD_DIR
+# Usage: scripts/bench-cut-peers.sh BUILD_DIR   (times in milliseconds, 3 significant digits)
 set -euo pipefail
 build_dir=${1:-build/default}
 if ! command -v blender >/dev/null; then
@@ -29,7 +29,7 @@ for b in ours["benchmarks"]:
 for line in open(sys.argv[2]):
     b = json.loads(line)
     rows.setdefault(b["name"], {})["blender"] = b["ms"] if b["ok"] else None
-def f(v): return "fails" if v is None else ("-" if v == "" else f"{v:.2f}")
+def f(v): return "fails" if v is None else ("-" if v == "" else f"{v:.3g}")
 print(f"{'input':40} {'floor':>8} {'caps':>8} {'CGAL clip':>10} {'Blender':>9} {'vs floor':>8} {'vs faster peer':>14}")
 for name, r in rows.items():
     caps, floor = r.get("caps"), r.get("floor")
