@@ -160,7 +160,7 @@ class Cutter {
   void split_triangle(Index face, const AugmentedCorner* corners);
   AugmentedCorner cut_corner(const AugmentedCorner& a, const AugmentedCorner& b);
   void split_simple(Index face, const Scratch<AugmentedCorner>& loop);
-  Index cut_vertex(Index a, Index b);
+  Index cut_vertex(Index a, Index b, double t_lo);
   void record_in_plane_edges(const AugmentedCorner* loop, std::size_t count, int side, Index material);
   // --- stage 3: intersection curves --------------------------------------------
   void build_curves();
@@ -289,16 +289,14 @@ void Cutter::classify_vertices() {
   }
 }
 
-Index Cutter::cut_vertex(Index a, Index b) {
+// t_lo: where the plane crosses the edge, from its lower id (so both faces of
+// the edge compute the same point).
+Index Cutter::cut_vertex(Index a, Index b, double t_lo) {
   auto [id, inserted] = cut_vertex_of_edge_.try_emplace(edge_key(a, b), vertex_count_ + Index(extra_position_.size()));
   if (inserted) {
-    // From the lower id, so both faces of the edge compute the same point.
-    const Index lo = std::min(a, b), hi = std::max(a, b);
-    const double d_lo = distance(lo);
-    const double t = d_lo / (d_lo - distance(hi));
-    const Vec3& p = mesh_.position(lo);
-    const Vec3& q = mesh_.position(hi);
-    Vec3 x = p + t * (q - p);
+    const Vec3& p = mesh_.position(std::min(a, b));
+    const Vec3& q = mesh_.position(std::max(a, b));
+    Vec3 x = p + t_lo * (q - p);
     x -= glm::dot(x - frame_.origin, frame_.n) * frame_.n;  // onto the plane, against rounding
     extra_position_.push_back(x);
   }
@@ -349,7 +347,7 @@ AugmentedCorner Cutter::cut_corner(const AugmentedCorner& a, const AugmentedCorn
   const double d_lo = distance(lo);
   const double t_lo = d_lo / (d_lo - distance(std::max(a.vertex, b.vertex)));
   const double t = lo == a.vertex ? t_lo : 1.0 - t_lo;
-  return {cut_vertex(a.vertex, b.vertex), 0, a.uv + t * (b.uv - a.uv)};
+  return {cut_vertex(a.vertex, b.vertex, t_lo), 0, a.uv + t * (b.uv - a.uv)};
 }
 
 void Cutter::split_polygon(Index face, const AugmentedCorner* corners, std::size_t count) {
@@ -875,7 +873,8 @@ void Cutter::assemble(CutResult& result) {
       if (id == kNone) id = vertices[side]++;
       c[i] = id;
     }
-    if (r.uvs) std::copy(uv, uv + count, r.uvs + corner[side]);
+    if (r.uvs)  // a loop, not std::copy: faces are a few corners, a memmove call costs more
+      for (std::size_t i = 0; i < count; ++i) r.uvs[corner[side] + i] = uv[i];
     corner[side] += count;
     const std::size_t k = face[side]++;
     r.face_end[k] = static_cast<Index>(corner[side]);
