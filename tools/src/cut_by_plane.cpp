@@ -160,6 +160,8 @@ class Cutter {
   void split_triangle(Index face, const AugmentedCorner* corners);
   AugmentedCorner cut_corner(const AugmentedCorner& a, const AugmentedCorner& b);
   void split_simple(Index face, const Scratch<AugmentedCorner>& loop);
+  /// Appends the loop's corners on `side` (and on the plane) to the piece arrays; returns where they start.
+  std::uint32_t append_piece_corners(const AugmentedCorner* loop, std::size_t count, int side);
   Index cut_vertex(Index a, Index b, double t_lo);
   void record_in_plane_edges(const AugmentedCorner* loop, std::size_t count, int side, Index material);
   // --- stage 3: intersection curves --------------------------------------------
@@ -314,16 +316,21 @@ void Cutter::record_in_plane_edges(const AugmentedCorner* loop, std::size_t coun
   }
 }
 
+std::uint32_t Cutter::append_piece_corners(const AugmentedCorner* loop, std::size_t count, int side) {
+  const int excluded = side == kFrontSide ? -1 : 1;
+  const auto start = static_cast<std::uint32_t>(piece_vertex_.size());
+  for (std::size_t i = 0; i < count; ++i)
+    if (loop[i].sign != excluded) {
+      piece_vertex_.push_back(loop[i].vertex);
+      if (has_uvs_) piece_uv_.push_back(loop[i].uv);
+    }
+  return start;
+}
+
 void Cutter::split_simple(Index face, const Scratch<AugmentedCorner>& loop) {
   const Index material = mesh_.face_material(face);
   for (int side : {kFrontSide, kBackSide}) {
-    const int excluded = side == kFrontSide ? -1 : 1;
-    const auto start = static_cast<std::uint32_t>(piece_vertex_.size());
-    for (const AugmentedCorner& c : loop)
-      if (c.sign != excluded) {
-        piece_vertex_.push_back(c.vertex);
-        if (has_uvs_) piece_uv_.push_back(c.uv);
-      }
+    const std::uint32_t start = append_piece_corners(loop.data(), loop.size(), side);
     const auto end = static_cast<std::uint32_t>(piece_vertex_.size());
     if (end - start < 3) {
       piece_vertex_.resize(start);
@@ -383,13 +390,7 @@ void Cutter::split_triangle(Index face, const AugmentedCorner* c) {
   if (k == 0) std::rotate(loop, loop + 1, loop + 5);
   const int lone_side = c[k].sign > 0 ? kFrontSide : kBackSide;
   for (int side : {kFrontSide, kBackSide}) {
-    const int excluded = side == kFrontSide ? -1 : 1;
-    const auto start = static_cast<std::uint32_t>(piece_vertex_.size());
-    for (const AugmentedCorner& a : loop)
-      if (a.sign != excluded) {
-        piece_vertex_.push_back(a.vertex);
-        if (has_uvs_) piece_uv_.push_back(a.uv);
-      }
+    const std::uint32_t start = append_piece_corners(loop, 5, side);
     pieces_.push_back({face, start, static_cast<std::uint32_t>(piece_vertex_.size()), side});
   }
   const Index material = mesh_.face_material(face);
