@@ -77,15 +77,22 @@ void mark_nesting(Cdt& cdt) {
 
 bool inside(const Cdt& cdt, Cdt::Face_handle f) { return !cdt.is_infinite(f) && f->info().nesting % 2 == 1; }
 
-bool has_repeated_vertex(std::vector<Index> v) {
-  std::sort(v.begin(), v.end());
-  return std::adjacent_find(v.begin(), v.end()) != v.end();
+bool has_repeated_vertex(std::span<const Index> v) {
+  if (v.size() <= 32) {  // the usual loop: comparing pairs beats copying and sorting
+    for (std::size_t i = 0; i < v.size(); ++i)
+      for (std::size_t j = i + 1; j < v.size(); ++j)
+        if (v[i] == v[j]) return true;
+    return false;
+  }
+  std::vector<Index> sorted(v.begin(), v.end());
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 
 }  // namespace
 
 // Winding number of the loop around q (Sunday's crossing rule).
-int winding_number(const std::vector<Vec2>& loop, const Vec2& q) {
+int winding_number(std::span<const Vec2> loop, const Vec2& q) {
   int w = 0;
   for (std::size_t i = 0; i < loop.size(); ++i) {
     const Vec2& a = loop[i];
@@ -105,22 +112,31 @@ namespace {
 // Loops whose bounding boxes overlap, transitively (closed boxes: loops that
 // touch share a group). Loops in different groups cannot touch, cross or
 // nest, so each group is capped on its own.
-std::vector<std::vector<std::uint32_t>> overlapping_groups(const std::vector<CapLoop>& loops) {
+struct LoopGroups {
+  std::pmr::vector<std::uint32_t> start, loops;  // group g: loops[start[g], start[g + 1])
+  [[nodiscard]] std::size_t size() const { return start.size() - 1; }
+  [[nodiscard]] std::span<const std::uint32_t> operator[](std::size_t g) const {
+    return {loops.data() + start[g], start[g + 1] - start[g]};
+  }
+};
+
+LoopGroups overlapping_groups(std::span<const CapLoop> loops, std::pmr::memory_resource* scratch) {
   struct Box {
     Vec2 min{1e300}, max{-1e300};
   };
-  std::vector<Box> boxes(loops.size());
-  for (std::size_t l = 0; l < loops.size(); ++l)
+  const auto n = static_cast<std::uint32_t>(loops.size());
+  std::pmr::vector<Box> boxes(n, scratch);
+  for (std::uint32_t l = 0; l < n; ++l)
     for (const Vec2& p : loops[l].points) boxes[l].min = glm::min(boxes[l].min, p), boxes[l].max = glm::max(boxes[l].max, p);
-  std::vector<std::uint32_t> parent(loops.size()), by_min_x(loops.size());
-  for (std::uint32_t l = 0; l < loops.size(); ++l) parent[l] = by_min_x[l] = l;
+  std::pmr::vector<std::uint32_t> parent(n, scratch), by_min_x(n, scratch);
+  for (std::uint32_t l = 0; l < n; ++l) parent[l] = by_min_x[l] = l;
   auto find = [&](std::uint32_t x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
   std::sort(by_min_x.begin(), by_min_x.end(), [&](auto a, auto b) { return boxes[a].min.x < boxes[b].min.x; });
   // Sweep along x; `active` holds the boxes the sweep line is still inside.
-  std::vector<std::uint32_t> active;
+  std::pmr::vector<std::uint32_t> active(scratch);
   for (std::uint32_t l : by_min_x) {
     const Box& b = boxes[l];
     std::erase_if(active, [&](std::uint32_t a) { return boxes[a].max.x < b.min.x; });
@@ -128,19 +144,25 @@ std::vector<std::vector<std::uint32_t>> overlapping_groups(const std::vector<Cap
       if (boxes[a].min.y <= b.max.y && b.min.y <= boxes[a].max.y) parent[find(a)] = find(l);
     active.push_back(l);
   }
-  std::vector<std::vector<std::uint32_t>> groups;
-  std::vector<std::uint32_t> group_of_root(loops.size(), ~0u);
-  for (std::uint32_t l = 0; l < loops.size(); ++l) {
+  // Groups numbered in order of their first loop, loops ascending within each.
+  std::pmr::vector<std::uint32_t> group_of_root(n, ~0u, scratch), group(n, scratch);
+  std::uint32_t groups = 0;
+  for (std::uint32_t l = 0; l < n; ++l) {
     std::uint32_t& g = group_of_root[find(l)];
-    if (g == ~0u) g = static_cast<std::uint32_t>(groups.size()), groups.emplace_back();
-    groups[g].push_back(l);
+    if (g == ~0u) g = groups++;
+    group[l] = g;
   }
-  return groups;
+  LoopGroups out{std::pmr::vector<std::uint32_t>(groups + 1, 0, scratch), std::pmr::vector<std::uint32_t>(n, scratch)};
+  for (std::uint32_t l = 0; l < n; ++l) ++out.start[group[l] + 1];
+  for (std::uint32_t g = 0; g < groups; ++g) out.start[g + 1] += out.start[g];
+  std::pmr::vector<std::uint32_t> fill(out.start.begin(), out.start.end() - 1, scratch);
+  for (std::uint32_t l = 0; l < n; ++l) out.loops[fill[group[l]]++] = l;
+  return out;
 }
 
 // Whether two edges of a loop meet anywhere but at the vertex that adjacent
 // edges share (exact predicates). Edge i runs from point i to point i + 1.
-bool edges_meet(const std::vector<Vec2>& p, std::size_t i, std::size_t j) {
+bool edges_meet(std::span<const Vec2> p, std::size_t i, std::size_t j) {
   const std::size_t n = p.size();
   if (i > j) std::swap(i, j);
   const auto at = [&](std::size_t k) { return Kernel::Point_2(p[k % n].x, p[k % n].y); };
@@ -167,7 +189,7 @@ bool edges_meet(const std::vector<Vec2>& p, std::size_t i, std::size_t j) {
 // cut makes; a loop whose edges would fill the grid too densely is reported
 // not simple, and the caller takes the general path, which is always right.
 bool is_simple_loop(const CapLoop& loop) {
-  const std::vector<Vec2>& p = loop.points;
+  const std::span<const Vec2> p = loop.points;
   const std::size_t n = p.size();
   if (n < 3 || has_repeated_vertex(loop.vertices)) return false;
   if (n <= 24) {
@@ -215,7 +237,7 @@ bool is_simple_loop(const CapLoop& loop) {
 
 // The general case for loops that may touch, cross or nest: one constrained
 // triangulation of all of them, regions by flood fill, winding per region.
-void triangulate_group(const std::vector<CapLoop>& loops, const std::vector<std::uint32_t>& group, Index& next_id,
+void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint32_t> group, Index& next_id,
                        CapFaces& out) {
   Cdt cdt;
   std::unordered_map<std::uint64_t, std::uint32_t> loop_of_edge;
@@ -341,10 +363,12 @@ void triangulate_group(const std::vector<CapLoop>& loops, const std::vector<std:
 
 }  // namespace
 
-CapFaces triangulate_caps(const std::vector<CapLoop>& loops, Index first_new_id) {
+CapFaces triangulate_caps(std::span<const CapLoop> loops, Index first_new_id, std::pmr::memory_resource* scratch) {
   CapFaces out;
   Index next_id = first_new_id;
-  for (const std::vector<std::uint32_t>& group : overlapping_groups(loops)) {
+  const LoopGroups groups = overlapping_groups(loops, scratch);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const std::span<const std::uint32_t> group = groups[g];
     // A loop alone in its part of the plane encloses one region, wound
     // around once: when it is simple, it is the cap as it stands.
     if (group.size() == 1 && is_simple_loop(loops[group[0]])) {

@@ -4,7 +4,10 @@
 
 #include <array>
 #include <cstdint>
+#include <memory_resource>
 #include <vector>
+
+#include <span>
 
 #include "tools/polygon_mesh.hpp"
 
@@ -13,9 +16,10 @@ namespace tools::detail {
 using Index = PolygonMesh::Index;
 
 /// One closed loop of mesh vertex ids and their coordinates in the plane.
+/// (pmr vectors: the cut builds its loops in its arena.)
 struct CapLoop {
-  std::vector<Index> vertices;
-  std::vector<Vec2> points;  ///< same length as vertices
+  std::pmr::vector<Index> vertices;
+  std::pmr::vector<Vec2> points;  ///< same length as vertices
 };
 
 /// Cap polygons for a set of loops lying in one plane.
@@ -35,7 +39,9 @@ struct CapFaces {
 /// for consistently oriented loops, the even/odd nesting by containment).
 /// Faces run the way the loops around them do. A region bounded by one simple
 /// loop becomes that loop as one polygon, other regions triangles.
-CapFaces triangulate_caps(const std::vector<CapLoop>& loops, Index first_new_id);
+/// Scratch arrays come from `scratch` (the cut's arena).
+CapFaces triangulate_caps(std::span<const CapLoop> loops, Index first_new_id,
+                          std::pmr::memory_resource* scratch = std::pmr::get_default_resource());
 
 /// Triangulates one simple polygon (e.g. a non-convex face the plane crosses
 /// several times), as index triples into `points`. Empty if it is not simple.

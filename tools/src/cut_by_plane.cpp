@@ -649,13 +649,12 @@ void Cutter::make_caps() {
     return ~0u;
   };
 
-  std::vector<detail::CapLoop> loops;
-  std::vector<std::array<Index, 2>> loop_material;
+  Scratch<detail::CapLoop> loops(&arena_);
+  Scratch<std::array<Index, 2>> loop_material(&arena_);
   auto add_loop = [&](const Index* verts, std::size_t count, const std::array<Index, 2>& material) {
     if (count < 3) return;  // there and back along one edge: encloses nothing
-    detail::CapLoop loop;
-    loop.vertices.assign(verts, verts + count);
-    for (std::size_t i = 0; i < count; ++i) loop.points.push_back(frame_.to_2d(position_of(verts[i])));
+    detail::CapLoop loop{Scratch<Index>(verts, verts + count, &arena_), Scratch<Vec2>(count, &arena_)};
+    for (std::size_t i = 0; i < count; ++i) loop.points[i] = frame_.to_2d(position_of(verts[i]));
     loops.push_back(std::move(loop));
     loop_material.push_back(material);
   };
@@ -750,7 +749,7 @@ void Cutter::make_caps() {
   // The loops run as the front cap must (against the front's faces); the
   // back cap is the same polygons reversed, sharing any added points.
   const Index first_new = vertex_count_ + static_cast<Index>(extra_position_.size());
-  detail::CapFaces caps = detail::triangulate_caps(loops, first_new);
+  detail::CapFaces caps = detail::triangulate_caps(loops, first_new, &arena_);
   for (const Vec2& q : caps.new_points) extra_position_.push_back(frame_.to_3d(q));
   report_.cap_crossings = caps.new_points.size();
   report_.cap_touching_points = caps.touching_points;
