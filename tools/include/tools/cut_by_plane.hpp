@@ -114,16 +114,18 @@ struct CutResult {
 /// - Faces lying in the plane belong to neither cut interior: one whose normal
 ///   points against `plane.normal` goes to the front (it faces away from the
 ///   front part, as the front's cap would), otherwise to the back.
-/// - Caps: the loops are triangulated together by an exact-predicate
-///   constrained Delaunay triangulation, and an area is capped where the
-///   oriented loops wind around it (nonzero winding). For consistently
+/// - Caps: an area is capped where the oriented loops wind around it
+///   (nonzero winding). Loops whose bounding boxes overlap are triangulated
+///   together by an exact-predicate constrained Delaunay triangulation; a
+///   loop alone is its own cap once an exact test proves it simple (the
+///   same result, without the triangulation). For consistently
 ///   oriented input that is the even/odd nesting by 2D containment (a hole's
 ///   loop runs the other way); for overlapping parts it caps their union, and
 ///   caps always run against the walls they close. A cap region bounded by one
 ///   simple loop is stored as that loop, one n-gon; a region with holes (or
 ///   touching loops) as its triangles. Front caps face -normal, back caps
 ///   +normal (for outward-oriented input); they take the material of a face
-///   they border. Front and back caps are mirror images of one triangulation.
+///   they border. Front and back caps are mirror images of each other.
 /// - Bounded plane: only curves wholly inside the rectangle are cut. The
 ///   surface region they cut off goes to its side; every region not bounded
 ///   by such a curve stays whole (faces not split) and goes with the side its
