@@ -75,8 +75,14 @@ class PlanarRegionSetBuilder {
     // them every time would cost more than the rest of a small region search.
     const std::vector<Vec3>& stored = mesh.face_normals();
     normals_ = stored.data();
+    // A stored unit normal is what metadata_face_normal returns: only the
+    // others need the call.
+    auto unit = [](const Vec3& n) {
+      const double len2 = glm::dot(n, n);
+      return std::abs(len2 - 1.0) < 1e-6;  // false for NaN
+    };
     for (Index f = 0; f < mesh.face_count(); ++f)
-      if (metadata_face_normal(mesh, f) != stored[f]) {
+      if (!unit(stored[f]) && metadata_face_normal(mesh, f) != stored[f]) {
         own_normals_.resize(mesh.face_count());
         for (Index g = 0; g < mesh.face_count(); ++g) own_normals_[g] = metadata_face_normal(mesh, g);
         normals_ = own_normals_.data();
@@ -162,10 +168,10 @@ class PlanarRegionSetBuilder {
     faces.push_back(seed);
     for (std::size_t next = 0; next < faces.size(); ++next) {
       const Index f = faces[next];
-      const std::size_t base = mesh_.first_corner(f);
-      for (std::size_t i = 0; i < mesh_.valence(f); ++i)
+      const std::size_t base = mesh_.first_corner(f), valence = mesh_.valence(f);
+      for (std::size_t i = 0; i < valence; ++i)
         for (Index g : topo_.faces_of(topo_.corner_edge[base + i]))
-          if (joins(g)) {
+          if (g != f && joins(g)) {
             region_of_face_[g] = id;
             faces.push_back(g);
           }
