@@ -46,16 +46,16 @@ std::size_t recent_slot(const Vec3& n) {
   return mix(bits[0] ^ (bits[1] * 0x9e3779b97f4a7c15ULL) ^ (bits[2] * 0xc2b2ae3d27d4eb4fULL)) % kRecentSlots;
 }
 
-bool is_unit(const Vec3& n) {
+}  // namespace
+
+bool is_unit_normal(const Vec3& n) {
   const double len2 = glm::dot(n, n);
   return std::isfinite(len2) && std::abs(len2 - 1.0) < 1e-6;
 }
 
-}  // namespace
-
 Vec3 metadata_face_normal(const PolygonMesh& mesh, PolygonMesh::Index face) {
   const Vec3& stored = mesh.face_normal(face);
-  if (is_unit(stored)) return stored;
+  if (is_unit_normal(stored)) return stored;
   const Vec3 n = newell_vector(mesh, face);
   const double len = glm::length(n);
   return len > 0.0 && std::isfinite(len) ? n / len : Vec3(0.0);
@@ -108,7 +108,7 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   cell_first_node_.reserve(std::min(8 * faces, shell_bricks) * kCellsPerBrick);
 
   for (Index f = 0; f < faces; ++f) {
-    const Vec3 n = is_unit(normals[f]) ? normals[f] : metadata_face_normal(mesh, f);
+    const Vec3 n = is_unit_normal(normals[f]) ? normals[f] : metadata_face_normal(mesh, f);
     face_normal_[f] = n;
     if (n == Vec3(0.0)) {
       ++degenerate_faces_;

@@ -77,12 +77,8 @@ class PlanarRegionSetBuilder {
     normals_ = stored.data();
     // A stored unit normal is what metadata_face_normal returns: only the
     // others need the call.
-    auto unit = [](const Vec3& n) {
-      const double len2 = glm::dot(n, n);
-      return std::abs(len2 - 1.0) < 1e-6;  // false for NaN
-    };
     for (Index f = 0; f < mesh.face_count(); ++f)
-      if (!unit(stored[f]) && metadata_face_normal(mesh, f) != stored[f]) {
+      if (!is_unit_normal(stored[f]) && metadata_face_normal(mesh, f) != stored[f]) {
         own_normals_.resize(mesh.face_count());
         for (Index g = 0; g < mesh.face_count(); ++g) own_normals_[g] = metadata_face_normal(mesh, g);
         normals_ = own_normals_.data();

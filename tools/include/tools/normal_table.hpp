@@ -24,6 +24,10 @@ inline constexpr double kDefaultNormalToleranceRadians = 0.5 * 3.141592653589793
 /// (0,0,0) for a degenerate face (zero area, or non-finite coordinates).
 [[nodiscard]] Vec3 metadata_face_normal(const PolygonMesh& mesh, PolygonMesh::Index face);
 
+/// Whether n is a finite unit vector (to 1e-6 in squared length): a stored
+/// normal that metadata_face_normal takes as it is.
+[[nodiscard]] bool is_unit_normal(const Vec3& n);
+
 class NormalTable {
  public:
   using Index = PolygonMesh::Index;
