@@ -56,7 +56,7 @@ class Composer {
   void select(std::optional<InstanceId> id);
   void make_master(InstanceId id);
   void swap_with_master(InstanceId id);
-  /// Snaps `id` onto its master (snap_instances), one set_transform.
+  /// Snaps `id` onto its master (snap_instances), one move_with_slaves.
   void snap_to_master(InstanceId id);
   void remove(InstanceId id);
   void undo();
@@ -68,7 +68,7 @@ class Composer {
   void begin_drag();
   /// Tentative translation offset from where the drag began; snaps onto the master when close.
   void drag_to(const tools::Vec3& offset);
-  /// Commits the drag (snapped pose when it snapped) as one set_transform.
+  /// Commits the drag (snapped pose when it snapped) as one move_with_slaves.
   void end_drag();
   [[nodiscard]] bool dragging() const { return drag_.has_value(); }
   [[nodiscard]] bool drag_snapped() const { return drag_ && drag_->snap.has_value(); }

@@ -70,10 +70,6 @@ Command remove_instance(InstanceId id) {
           }};
 }
 
-Command set_transform(InstanceId id, const tools::Transform& transform) {
-  return {"Move instance " + std::to_string(id), [=](CompositionState& s) { find_in(s, id).transform = transform; }};
-}
-
 Command move_with_slaves(InstanceId id, const tools::Transform& transform) {
   return {"Move instance " + std::to_string(id), [=](CompositionState& s) {
             Instance& moved = find_in(s, id);

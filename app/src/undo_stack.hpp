@@ -56,7 +56,6 @@ class UndoStack {
 Command add_instance(const std::string& component_hash, const std::string& name, const tools::Transform& transform);
 /// Removes an instance; its slaves are handed to its own master.
 Command remove_instance(InstanceId id);
-Command set_transform(InstanceId id, const tools::Transform& transform);
 /// Moves an instance and carries its whole subtree of slaves along (see
 /// carried_pose), so that a stack of snapped parts moves, turns and snaps as one.
 Command move_with_slaves(InstanceId id, const tools::Transform& transform);

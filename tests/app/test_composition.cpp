@@ -62,7 +62,7 @@ TEST(Composition, SwapRolesAndRejectCycles) {
   const CompositionState before = doc.state();
   EXPECT_THROW(undo.apply(set_master(b, c)), CompositionError) << "b -> c -> b is a cycle";
   EXPECT_THROW(undo.apply(swap_roles(b)), CompositionError) << "b has no master";
-  EXPECT_THROW(undo.apply(set_transform(99, {})), CompositionError);
+  EXPECT_THROW(undo.apply(move_with_slaves(99, {})), CompositionError);
   EXPECT_EQ(doc.state(), before) << "a refused command leaves the document as it was";
 
   undo.apply(remove_instance(b));
@@ -80,7 +80,7 @@ TEST(Composition, EveryCommandUndoesAndRedoesExactly) {
   tilted.scale = {1.5, 1.5, 1.5};
   const std::vector<Command> commands = {
       add_instance(house, "base", {}),     add_instance(tower, "tower", at(0, 10, 0)),
-      add_instance(house, "wing", at(12, 0, 0)), set_transform(2, tilted),
+      add_instance(house, "wing", at(12, 0, 0)), move_with_slaves(2, tilted),
       make_master(1),                       set_master(3, 1),
       swap_roles(3),                        set_texture(2, "brick"),
       set_deformations(1, nlohmann::json::array({{{"face", 3}, {"offset", {0, 1, 0}}}})),
