@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory_resource>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <glm/geometric.hpp>
@@ -139,15 +140,15 @@ std::size_t expected_cut_edges(const PolygonMesh& mesh) {
 
 class Cutter {
  public:
-  // A plane meets on the order of sqrt(faces) faces of a typical mesh; sizing
-  // the edge maps for that spares most of their rehashing.
+  // The edge maps start small: split_faces sizes them once it has counted
+  // the straddling faces.
   Cutter(const PolygonMesh& mesh, const CutPlane& plane, const CutOptions& options)
       : mesh_(mesh),
         plane_(plane),
         options_(options),
         frame_(make_frame(plane)),
-        cut_vertex_of_edge_(expected_cut_edges(mesh), &arena_),
-        in_plane_edges_(expected_cut_edges(mesh), &arena_) {}
+        cut_vertex_of_edge_(16, &arena_),
+        in_plane_edges_(16, &arena_) {}
 
   CutResult run();
 
@@ -156,6 +157,8 @@ class Cutter {
   void classify_vertices();
   // --- stage 2: classify faces, split straddling ones --------------------------
   void split_faces();
+  template <bool kTriangles>
+  void classify_faces(Scratch<Index>& straddling, std::size_t& straddling_corners);
   void split_polygon(Index face, const AugmentedCorner* corners, std::size_t count);
   void split_triangle(Index face, const AugmentedCorner* corners);
   AugmentedCorner cut_corner(const AugmentedCorner& a, const AugmentedCorner& b);
@@ -401,57 +404,97 @@ void Cutter::split_triangle(Index face, const AugmentedCorner* c) {
     if (e.material[side] == kNone) e.material[side] = material;
 }
 
+// Sorts every face to its side and lists the straddling ones. The loop runs
+// over every face, so it is kept to the sign test; for an all-triangle mesh
+// (the common input) the corners are read three at a time without the face
+// offsets.
+template <bool kTriangles>
+void Cutter::classify_faces(Scratch<Index>& straddling, std::size_t& straddling_corners) {
+  const auto face_count = static_cast<Index>(mesh_.face_count());
+  const Index* corner_vertex = mesh_.corner_vertices().data();
+  // Unsplit faces per side, counted in locals.
+  std::size_t front_faces = 0, front_corners = 0, all_faces = 0, all_corners = 0;
+  for (Index f = 0; f < face_count; ++f) {
+    std::span<const Index> verts;
+    if constexpr (kTriangles)
+      verts = {corner_vertex + 3 * std::size_t(f), 3};
+    else
+      verts = mesh_.face(f);
+    // Bit 0: a corner behind, bit 1: on the plane, bit 2: in front.
+    unsigned seen = 0;
+    if constexpr (kTriangles)
+      seen = (1u << (sign_[verts[0]] + 1)) | (1u << (sign_[verts[1]] + 1)) | (1u << (sign_[verts[2]] + 1));
+    else
+      for (Index v : verts) seen |= 1u << (sign_[v] + 1);
+    const bool front = seen & 4u, back = seen & 1u;
+    if (front && back) {
+      face_class_[f] = kSplit;
+      straddling.push_back(f);
+      straddling_corners += verts.size();
+      continue;
+    }
+    int side;
+    if (front)
+      side = kFrontSide;
+    else if (back)
+      side = kBackSide;
+    else {
+      // In the plane: it faces away from the part behind it, so it closes that part.
+      ++report_.in_plane_faces;
+      side = glm::dot(newell_vector(mesh_, f), frame_.n) < 0.0 ? kFrontSide : kBackSide;
+    }
+    face_class_[f] = static_cast<std::uint8_t>(side);
+    front_faces += side;  // kFrontSide == 1
+    front_corners += side * verts.size();
+    all_corners += verts.size();
+    ++all_faces;
+    if ((seen & 2u) && std::count_if(verts.begin(), verts.end(), [&](Index v) { return sign_[v] == 0; }) >= 2) {
+      AugmentedCorner corners[3];
+      if (verts.size() <= 3) {
+        for (std::size_t i = 0; i < verts.size(); ++i) corners[i] = {verts[i], sign_[verts[i]], {}};
+        record_in_plane_edges(corners, verts.size(), side, mesh_.face_material(f));
+      } else {
+        scratch_.clear();
+        for (Index v : verts) scratch_.push_back({v, sign_[v], {}});
+        record_in_plane_edges(scratch_.data(), scratch_.size(), side, mesh_.face_material(f));
+      }
+    }
+  }
+  whole_faces_ = {all_faces - front_faces, front_faces};
+  whole_corners_ = {all_corners - front_corners, front_corners};
+}
+
 void Cutter::split_faces() {
-  const std::size_t face_count = mesh_.face_count();
-  face_class_.resize(face_count);
-  // Room for the pieces of about as many faces as the edge maps expect, so
-  // that growing these arrays (each growth a copy in the arena) is rare.
-  const std::size_t expected = expected_cut_edges(mesh_);
-  pieces_.reserve(2 * expected);
-  piece_vertex_.reserve(8 * expected);
-  if (has_uvs_) piece_uv_.reserve(8 * expected);
-  extra_position_.reserve(expected);
+  face_class_.resize(mesh_.face_count());
+  Scratch<Index> straddling(&arena_);
+  straddling.reserve(expected_cut_edges(mesh_));
+  std::size_t straddling_corners = 0;
+  if (mesh_.corner_vertices().size() == 3 * mesh_.face_count())  // every face has at least 3
+    classify_faces<true>(straddling, straddling_corners);
+  else
+    classify_faces<false>(straddling, straddling_corners);
+
+  // Now the work is known: each straddling face crosses the plane on about
+  // two edges, each edge shared by two faces, and makes two pieces with two
+  // corners more than it had. Sized for that, the maps and arrays do not grow
+  // (non-convex faces may still make them).
+  const std::size_t n = straddling.size();
+  cut_vertex_of_edge_.reserve(n + 8);
+  in_plane_edges_.reserve(in_plane_edges_.size() + n + 8);
+  pieces_.reserve(2 * n);
+  piece_vertex_.reserve(straddling_corners + 4 * n);
+  if (has_uvs_) piece_uv_.reserve(straddling_corners + 4 * n);
+  extra_position_.reserve(n + 8);
+
   const bool has_uvs = mesh_.has_uvs();
   const auto& uvs = mesh_.corner_uvs();
   Scratch<AugmentedCorner> corners(&arena_);
   Scratch<AugmentedCorner> triangle(3, &arena_);
   std::vector<Vec2> projected;
-
-  // Unsplit faces per side, counted in locals: the loop runs over every face.
-  std::size_t front_faces = 0, front_corners = 0, all_faces = 0, all_corners = 0;
-  for (Index f = 0; f < face_count; ++f) {
+  for (Index f : straddling) {
     const auto verts = mesh_.face(f);
-    // Bit 0: a corner behind, bit 1: on the plane, bit 2: in front.
-    unsigned seen = 0;
-    for (Index v : verts) seen |= 1u << (sign_[v] + 1);
-    const bool front = seen & 4u, back = seen & 1u;
-    if (!(front && back)) {
-      int side;
-      if (front)
-        side = kFrontSide;
-      else if (back)
-        side = kBackSide;
-      else {
-        // In the plane: it faces away from the part behind it, so it closes that part.
-        ++report_.in_plane_faces;
-        side = glm::dot(newell_vector(mesh_, f), frame_.n) < 0.0 ? kFrontSide : kBackSide;
-      }
-      face_class_[f] = static_cast<std::uint8_t>(side);
-      front_faces += side;  // kFrontSide == 1
-      front_corners += side * verts.size();
-      all_corners += verts.size();
-      ++all_faces;
-      if ((seen & 2u) && std::count_if(verts.begin(), verts.end(), [&](Index v) { return sign_[v] == 0; }) >= 2) {
-        corners.clear();
-        for (Index v : verts) corners.push_back({v, sign_[v], {}});
-        record_in_plane_edges(corners.data(), corners.size(), side, mesh_.face_material(f));
-      }
-      continue;
-    }
-
-    face_class_[f] = kSplit;
     const std::size_t base = mesh_.first_corner(f);
-    if (verts.size() == 3 && !(seen & 2u)) {
+    if (verts.size() == 3 && sign_[verts[0]] != 0 && sign_[verts[1]] != 0 && sign_[verts[2]] != 0) {
       AugmentedCorner t[3];
       for (int i = 0; i < 3; ++i) t[i] = {verts[i], sign_[verts[i]], has_uvs ? uvs[base + i] : Vec2(0.0)};
       split_triangle(f, t);
@@ -496,8 +539,6 @@ void Cutter::split_faces() {
       split_polygon(f, triangle.data(), 3);
     }
   }
-  whole_faces_ = {all_faces - front_faces, front_faces};
-  whole_corners_ = {all_corners - front_corners, front_corners};
   total_ids_ = vertex_count_ + static_cast<Index>(extra_position_.size());
   plane_slots_ = plane_originals_ + static_cast<Index>(extra_position_.size());
 }
@@ -896,25 +937,32 @@ CutResult Cutter::run() {
     throw std::invalid_argument("CutOptions::input_is_cap has " + std::to_string(options_.input_is_cap->size()) +
                                 " entries for a mesh of " + std::to_string(mesh_.face_count()) + " faces");
   CutResult result;
-  // One clock reading between stages (each costs tens of nanoseconds, which
-  // shows on a cut of a small model).
+  // One clock reading between stages, and only for inputs large enough that
+  // a reading is small beside a stage.
+  const bool timed = mesh_.face_count() >= CutReport::kTimedStagesMinFaces;
   Clock::time_point t[5];
+  auto mark = [&](int i) {
+    if (timed) t[i] = Clock::now();
+  };
   auto ms = [&](int from) { return std::chrono::duration<double, std::milli>(t[from + 1] - t[from]).count(); };
-  t[0] = Clock::now();
+  const Clock::time_point start = Clock::now();
+  t[0] = start;
   classify_vertices();
-  t[1] = Clock::now();
+  mark(1);
   split_faces();
   build_curves();
   if (plane_.rectangle) assign_regions();
-  t[2] = Clock::now();
+  mark(2);
   make_caps();
-  t[3] = Clock::now();
+  mark(3);
   assemble(result);
-  t[4] = Clock::now();
-  report_.classify_ms = ms(0);
-  report_.split_ms = ms(1);
-  report_.cap_ms = ms(2);
-  report_.assemble_ms = ms(3);
+  mark(4);
+  if (timed) {
+    report_.classify_ms = ms(0);
+    report_.split_ms = ms(1);
+    report_.cap_ms = ms(2);
+    report_.assemble_ms = ms(3);
+  }
 
   for (CurveStatus s : curve_status_) {
     report_.loops_cut += s == CurveStatus::inside;
@@ -927,7 +975,7 @@ CutResult Cutter::run() {
     report_.front_boundary_edges_after = build_edge_topology(result.front).boundary_edge_count();
     report_.back_boundary_edges_after = build_edge_topology(result.back).boundary_edge_count();
   }
-  report_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t[0]).count();
+  report_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   result.report = std::move(report_);
   return result;
 }

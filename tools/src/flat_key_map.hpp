@@ -54,6 +54,12 @@ class FlatKeyMap {
 
   [[nodiscard]] std::size_t size() const { return size_; }
 
+  /// Room for `expected` entries in all without growing.
+  void reserve(std::size_t expected) {
+    const std::size_t capacity = capacity_for(expected);
+    if (capacity > keys_.size()) rehash(capacity);
+  }
+
   /// Calls f(key, value) for every entry, in slot order.
   template <class F>
   void for_each(F&& f) const {

@@ -84,7 +84,11 @@ struct CutReport {
   // CutOptions::count_boundary_edges is false.
   std::size_t boundary_edges_before = 0;
   std::size_t front_boundary_edges_after = 0, back_boundary_edges_after = 0;
-  // Milliseconds.
+  // Milliseconds. The stages are timed for inputs of kTimedStagesMinFaces
+  // faces or more: below that a clock reading (tens of nanoseconds on a
+  // virtual machine) costs as much as a stage, and they stay 0. total_ms is
+  // always measured.
+  static constexpr std::size_t kTimedStagesMinFaces = 4096;
   double classify_ms = 0.0, split_ms = 0.0, cap_ms = 0.0, assemble_ms = 0.0, total_ms = 0.0;
 
   /// Adds another cut's counts, chains and times (several cuts summed, as
