@@ -193,9 +193,30 @@ bool is_simple_loop(const CapLoop& loop) {
   const std::size_t n = p.size();
   if (n < 3 || has_repeated_vertex(loop.vertices)) return false;
   if (n <= 24) {
+    // All pairs, the edges' boxes compared here so that only adjacent or
+    // overlapping pairs pay for the call.
+    Vec2 lo[24], hi[24];
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 &a = p[i], &b = p[i + 1 < n ? i + 1 : 0];
+      lo[i] = glm::min(a, b);
+      hi[i] = glm::max(a, b);
+    }
     for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
+        if (adjacent) {
+          // Adjacent edges fold back only if collinear; a turn the rounded
+          // determinant shows beyond its error bound (Shewchuk's orient2d
+          // bound, with margin) settles it without the exact predicate.
+          const std::size_t first = j == i + 1 ? i : j;
+          const Vec2 &a = p[first], &b = p[(first + 1) % n], &c = p[(first + 2) % n];
+          const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
+          if (std::abs(left - right) > 1e-15 * (std::abs(left) + std::abs(right))) continue;
+        } else if (hi[i].x < lo[j].x || hi[j].x < lo[i].x || hi[i].y < lo[j].y || hi[j].y < lo[i].y) {
+          continue;
+        }
         if (edges_meet(p, i, j)) return false;
+      }
     return true;
   }
   Vec2 lo(1e300), hi(-1e300);
@@ -364,7 +385,7 @@ void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint
 }  // namespace
 
 CapFaces triangulate_caps(std::span<const CapLoop> loops, Index first_new_id, std::pmr::memory_resource* scratch) {
-  CapFaces out;
+  CapFaces out(scratch);
   Index next_id = first_new_id;
   const LoopGroups groups = overlapping_groups(loops, scratch);
   for (std::size_t g = 0; g < groups.size(); ++g) {

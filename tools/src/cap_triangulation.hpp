@@ -24,12 +24,16 @@ struct CapLoop {
 
 /// Cap polygons for a set of loops lying in one plane.
 struct CapFaces {
-  std::vector<Index> corners;           ///< vertex ids, faces back to back
-  std::vector<std::uint32_t> face_start{0};
-  std::vector<std::uint32_t> face_loop;  ///< per face: a loop bounding its region (for the material)
+  /// Arrays from `memory` (the cut's arena).
+  explicit CapFaces(std::pmr::memory_resource* memory = std::pmr::get_default_resource())
+      : corners(memory), face_start(1, 0, memory), face_loop(memory), new_points(memory) {}
+
+  std::pmr::vector<Index> corners;  ///< vertex ids, faces back to back
+  std::pmr::vector<std::uint32_t> face_start;
+  std::pmr::vector<std::uint32_t> face_loop;  ///< per face: a loop bounding its region (for the material)
   /// Points where loops crossed and the triangulation had to add a vertex;
   /// their ids are first_new_id, first_new_id + 1, ...
-  std::vector<Vec2> new_points;
+  std::pmr::vector<Vec2> new_points;
   std::size_t regions = 0;
   /// Points merged with another loop's point, or splitting another loop's edge.
   std::size_t touching_points = 0;

@@ -264,7 +264,7 @@ class Cutter {
 
   // The front's cap polygons (the back's are the same, reversed), and per
   // side (kBackSide, kFrontSide) the material of each loop.
-  detail::CapFaces caps_;
+  detail::CapFaces caps_{&arena_};
   std::array<Scratch<Index>, 2> cap_loop_material_{Scratch<Index>(&arena_), Scratch<Index>(&arena_)};
 };
 
