@@ -156,3 +156,18 @@ TEST(PolygonMesh, BulkWriteRejectsBadRowsAndClears) {
     }
   }
 }
+
+// Trusted rows (the cut's) skip the check in release builds; debug builds,
+// which CI's sanitizer run uses, still check them.
+TEST(PolygonMesh, TrustedBulkWriteIsCheckedInDebugBuilds) {
+  PolygonMesh m;
+  auto rows = write_square_and_triangle(m, false);
+#ifdef NDEBUG
+  m.finish_bulk_write(PolygonMesh::BulkCheck::trusted);
+  EXPECT_EQ(m.face_count(), 2u);
+  (void)rows;
+#else
+  rows.corners[5] = 9;  // no such vertex
+  EXPECT_THROW(m.finish_bulk_write(PolygonMesh::BulkCheck::trusted), std::invalid_argument);
+#endif
+}

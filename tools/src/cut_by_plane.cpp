@@ -928,7 +928,7 @@ void Cutter::assemble(CutResult& result) {
     positions.resize(vertices[side]);
     for (Index id = 0; id < all_ids; ++id)
       if (remap[id][side] != kNone) positions[remap[id][side]] = position_of(id);
-    out[side]->finish_bulk_write();
+    out[side]->finish_bulk_write(PolygonMesh::BulkCheck::trusted);
   }
 }
 

@@ -92,7 +92,12 @@ PolygonMesh::BulkRows PolygonMesh::begin_bulk_write(std::size_t vertices, std::s
           with_uvs ? corner_uv_.data() : nullptr};
 }
 
-void PolygonMesh::finish_bulk_write() {
+void PolygonMesh::finish_bulk_write(BulkCheck check) {
+#ifdef NDEBUG
+  if (check == BulkCheck::trusted) return;
+#else
+  (void)check;
+#endif
   const Index vertices = static_cast<Index>(positions_.size());
   const Index materials = static_cast<Index>(materials_.size());
   // Flags folded with | rather than early exits, so the loops vectorise and

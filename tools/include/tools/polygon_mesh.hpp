@@ -79,10 +79,15 @@ class PolygonMesh {
   /// that numbers vertices as it meets them sizes it last). Nothing is valid
   /// until finish_bulk_write() has checked the rows.
   [[nodiscard]] BulkRows begin_bulk_write(std::size_t vertices, std::size_t faces, std::size_t corners, bool with_uvs);
+  /// How finish_bulk_write() treats the rows: `checked` always validates
+  /// them; `trusted` is for writers whose rows are right by construction and
+  /// whose outputs the tests check (the cut), where validating costs several
+  /// percent of the whole algorithm: it validates in debug builds only.
+  enum class BulkCheck { checked, trusted };
   /// Checks what was written since begin_bulk_write(): faces of at least 3
   /// corners ending in order at corner_count(), vertex and material indices in range.
   /// \throw std::invalid_argument naming the first bad face; the mesh is then cleared.
-  void finish_bulk_write();
+  void finish_bulk_write(BulkCheck check = BulkCheck::checked);
 
   // --- access ---------------------------------------------------------------
   [[nodiscard]] std::size_t vertex_count() const { return positions_.size(); }
