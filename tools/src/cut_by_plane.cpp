@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory_resource>
 #include <span>
 #include <stdexcept>
@@ -279,19 +280,25 @@ void Cutter::classify_vertices() {
   const double eps = options_.plane_tolerance * diagonal_;
   sign_.resize(vertex_count_);
   const Vec3 n = frame_.n, o = frame_.origin;
+  // Branch-free but for the rare vertex on the plane; a non-finite distance
+  // (NaN or infinite coordinates) fails `finite` and is named after the loop.
+  bool finite = true;
   for (Index v = 0; v < vertex_count_; ++v) {
     const Vec3& p = mesh_.position(v);
     const double d = glm::dot(p - o, n);
-    if (!std::isfinite(d))
-      throw std::invalid_argument("cannot cut: vertex " + std::to_string(v) + " has non-finite coordinates");
-    const bool on = std::abs(d) <= eps;
-    sign_[v] = on ? 0 : (d > 0.0 ? 1 : -1);
-    if (on) {
+    finite &= std::abs(d) <= std::numeric_limits<double>::max();
+    const int s = (d > eps) - (d < -eps);
+    sign_[v] = static_cast<std::int8_t>(s);
+    if (s == 0) [[unlikely]] {
       report_.snapped_vertices += d != 0.0;
       plane_slot_of_original_[v] = plane_originals_++;
       plane_original_ids_.push_back(v);
     }
   }
+  if (!finite)
+    for (Index v = 0; v < vertex_count_; ++v)
+      if (!std::isfinite(distance(v)))
+        throw std::invalid_argument("cannot cut: vertex " + std::to_string(v) + " has non-finite coordinates");
 }
 
 // t_lo: where the plane crosses the edge, from its lower id (so both faces of
