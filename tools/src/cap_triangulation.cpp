@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <unordered_map>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -12,6 +11,7 @@
 #include <CGAL/intersections.h>
 #include <glm/common.hpp>
 
+#include "flat_key_map.hpp"
 #include "tools/polygon2d.hpp"
 
 namespace tools::detail {
@@ -261,7 +261,9 @@ bool is_simple_loop(const CapLoop& loop) {
 void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint32_t> group, Index& next_id,
                        CapFaces& out) {
   Cdt cdt;
-  std::unordered_map<std::uint64_t, std::uint32_t> loop_of_edge;
+  std::size_t group_points = 0;
+  for (std::uint32_t l : group) group_points += loops[l].vertices.size();
+  FlatKeyMap<std::uint32_t> loop_of_edge(group_points);
   std::vector<std::vector<Cdt::Vertex_handle>> loop_handles(group.size());  // by position in group
   for (std::size_t g = 0; g < group.size(); ++g) {
     const std::uint32_t l = group[g];
@@ -269,7 +271,10 @@ void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint
     std::vector<Cdt::Vertex_handle>& handles = loop_handles[g];
     handles.reserve(loop.vertices.size());
     for (std::size_t i = 0; i < loop.vertices.size(); ++i) {
-      Cdt::Vertex_handle h = cdt.insert(Kernel::Point_2(loop.points[i].x, loop.points[i].y));
+      // Located from the previous point of the loop, its neighbour: a short
+      // walk instead of one across the triangulation.
+      const Cdt::Face_handle hint = handles.empty() ? Cdt::Face_handle() : handles.back()->face();
+      Cdt::Vertex_handle h = cdt.insert(Kernel::Point_2(loop.points[i].x, loop.points[i].y), hint);
       // Coincident points of different loops (loops touching) share the first id.
       if (h->info().id == kNoId)
         h->info().id = loop.vertices[i];
@@ -282,7 +287,7 @@ void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint
       const auto& b = handles[(i + 1) % handles.size()];
       if (a == b) continue;
       cdt.insert_constraint(a, b);
-      loop_of_edge.emplace(edge_key(a->info().id, b->info().id), l);
+      loop_of_edge.try_emplace(edge_key(a->info().id, b->info().id), l);
     }
   }
   // A constraint that is no single edge now passes through another point.
@@ -349,8 +354,8 @@ void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint
       for (int i = 0; i < 3; ++i) {
         if (!cdt.is_constrained(Cdt::Edge(f, i))) continue;
         const Index a = f->vertex(Cdt::cw(i))->info().id, b = f->vertex(Cdt::ccw(i))->info().id;
-        auto it = loop_of_edge.find(edge_key(a, b));
-        const std::uint32_t l = it == loop_of_edge.end() ? ~0u : it->second;
+        const std::uint32_t* found = loop_of_edge.find(edge_key(a, b));
+        const std::uint32_t l = found ? *found : ~0u;
         if (std::find(bounding.begin(), bounding.end(), l) == bounding.end()) bounding.push_back(l);
       }
     const std::uint32_t material_loop = bounding.empty() || bounding[0] == ~0u ? 0u : bounding[0];
