@@ -10,6 +10,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/intersections.h>
 #include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "flat_key_map.hpp"
 #include "tools/polygon2d.hpp"
@@ -310,6 +311,9 @@ void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint
   // runs the other way), and it also caps overlapping parts as their union.
   std::vector<std::vector<Cdt::Face_handle>> regions;
   std::vector<int> region_winding;
+  std::vector<Vec2> loop_lo(group.size(), Vec2(1e300)), loop_hi(group.size(), Vec2(-1e300));
+  for (std::size_t g = 0; g < group.size(); ++g)
+    for (const Vec2& q : loops[group[g]].points) loop_lo[g] = glm::min(loop_lo[g], q), loop_hi[g] = glm::max(loop_hi[g], q);
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info().region != kUnset) continue;
     const int r = static_cast<int>(regions.size());
@@ -339,7 +343,11 @@ void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint
       const auto& p1 = sample->vertex(1)->point();
       const auto& p2 = sample->vertex(2)->point();
       const Vec2 centre((p0.x() + p1.x() + p2.x()) / 3.0, (p0.y() + p1.y() + p2.y()) / 3.0);
-      for (std::uint32_t l : group) w += winding_number(loops[l].points, centre);
+      // A loop winds around nothing outside its box: most loops of a large
+      // group are skipped there (a group of many loops has many regions).
+      for (std::size_t g = 0; g < group.size(); ++g)
+        if (glm::all(glm::lessThanEqual(loop_lo[g], centre)) && glm::all(glm::lessThanEqual(centre, loop_hi[g])))
+          w += winding_number(loops[group[g]].points, centre);
     }
     region_winding.push_back(w);
   }
