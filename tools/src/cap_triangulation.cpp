@@ -126,6 +126,8 @@ LoopGroups overlapping_groups(std::span<const CapLoop> loops, std::pmr::memory_r
     Vec2 min{1e300}, max{-1e300};
   };
   const auto n = static_cast<std::uint32_t>(loops.size());
+  if (n == 1)  // the usual cut: one loop, one group
+    return {std::pmr::vector<std::uint32_t>({0u, 1u}, scratch), std::pmr::vector<std::uint32_t>(1, 0u, scratch)};
   std::pmr::vector<Box> boxes(n, scratch);
   for (std::uint32_t l = 0; l < n; ++l)
     for (const Vec2& p : loops[l].points) boxes[l].min = glm::min(boxes[l].min, p), boxes[l].max = glm::max(boxes[l].max, p);

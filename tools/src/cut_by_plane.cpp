@@ -486,8 +486,8 @@ void Cutter::split_faces() {
   // corners more than it had. Sized for that, the maps and arrays do not grow
   // (non-convex faces may still make them).
   const std::size_t n = straddling.size();
-  cut_vertex_of_edge_.reserve(n + 8);
-  in_plane_edges_.reserve(in_plane_edges_.size() + n + 8);
+  cut_vertex_of_edge_.reserve(n);
+  in_plane_edges_.reserve(in_plane_edges_.size() + n);
   pieces_.reserve(2 * n);
   piece_vertex_.reserve(straddling_corners + 4 * n);
   if (has_uvs_) piece_uv_.reserve(straddling_corners + 4 * n);
