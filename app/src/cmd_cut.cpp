@@ -69,7 +69,7 @@ int run_cut(const ParsedArgs& args) {
   nlohmann::json chains = nlohmann::json::array();
   for (const auto& c : r.open_chains)
     chains.push_back({{"points", c.points.size()}, {"length", c.length}, {"gap", c.gap}});
-  const nlohmann::json j = {
+  nlohmann::json j = {
       {"loops_cut", r.loops_cut},
       {"loops_skipped", r.loops_skipped},
       {"loops_outside", r.loops_outside},
@@ -83,9 +83,12 @@ int run_cut(const ParsedArgs& args) {
                           {"front_after", r.front_boundary_edges_after},
                           {"back_after", r.back_boundary_edges_after}}},
       {"faces", {{"input", model.mesh.face_count()}, {"front", result.front.face_count()}, {"back", result.back.face_count()}}},
-      {"time_ms", {{"classify", r.classify_ms}, {"split", r.split_ms}, {"cap", r.cap_ms}, {"assemble", r.assemble_ms},
-                   {"total", r.total_ms}}},
+      {"time_ms", {{"total", r.total_ms}}},
   };
+  // The stages are timed for inputs large enough that a clock reading does
+  // not weigh on them (CutReport::kTimedStagesMinFaces); else only the total.
+  if (model.mesh.face_count() >= tools::CutReport::kTimedStagesMinFaces)
+    j["time_ms"].update({{"classify", r.classify_ms}, {"split", r.split_ms}, {"cap", r.cap_ms}, {"assemble", r.assemble_ms}});
   if (args.flag("json")) {
     std::cout << j.dump(2) << "\n";
   } else {

@@ -80,6 +80,10 @@ TEST(Cli, CutWritesTwoClosedParts) {
   EXPECT_EQ(j["caps_made"], 2);
   EXPECT_TRUE(j["open_chains"].empty());
   EXPECT_EQ(j["boundary_edges"]["front_after"], 0);
+  // 12 triangles: too few for stage clocks, so only the total is reported.
+  EXPECT_TRUE(j["time_ms"].contains("total"));
+  EXPECT_GE(j["time_ms"]["total"].get<double>(), 0.0);
+  EXPECT_FALSE(j["time_ms"].contains("classify"));
   for (const char* part : {"top.obj", "bottom.ply"}) {
     const auto info = run("info --json " + quote(dir / part), dir);
     ASSERT_EQ(info.exit_code, 0) << info.err;
