@@ -1,4 +1,5 @@
 // The plane cut with caps on generated meshes whose geometry is known.
+#include <limits>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -412,6 +413,16 @@ TEST(CutByPlane, BadInputsThrowClearErrors) {
   PolygonMesh nan_mesh = box;
   nan_mesh.position(3).y = std::nan("");
   EXPECT_THROW((void)tools::cut_by_plane(nan_mesh, infinite({0, 0.5, 0}, {0, 1, 0})), std::invalid_argument);
+  // An infinite coordinate puts the vertex on a side, not on the plane; it
+  // must still be refused, and the message must name the vertex.
+  PolygonMesh inf_mesh = box;
+  inf_mesh.position(5).x = std::numeric_limits<double>::infinity();
+  try {
+    (void)tools::cut_by_plane(inf_mesh, infinite({0.5, 0, 0}, {1, 0, 0}));
+    ADD_FAILURE() << "infinite coordinate accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 5"), std::string::npos) << e.what();
+  }
   std::vector<bool> wrong_size(2, false);
   tools::CutOptions options;
   options.input_is_cap = &wrong_size;
