@@ -1,8 +1,8 @@
 // The plane cut with caps on generated meshes whose geometry is known.
-#include <limits>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <glm/geometric.hpp>
