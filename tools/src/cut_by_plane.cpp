@@ -456,15 +456,9 @@ void Cutter::classify_faces(Scratch<Index>& straddling, std::size_t& straddling_
     all_corners += verts.size();
     ++all_faces;
     if ((seen & 2u) && std::count_if(verts.begin(), verts.end(), [&](Index v) { return sign_[v] == 0; }) >= 2) {
-      AugmentedCorner corners[3];
-      if (verts.size() <= 3) {
-        for (std::size_t i = 0; i < verts.size(); ++i) corners[i] = {verts[i], sign_[verts[i]], {}};
-        record_in_plane_edges(corners, verts.size(), side, mesh_.face_material(f));
-      } else {
-        scratch_.clear();
-        for (Index v : verts) scratch_.push_back({v, sign_[v], {}});
-        record_in_plane_edges(scratch_.data(), scratch_.size(), side, mesh_.face_material(f));
-      }
+      scratch_.clear();
+      for (Index v : verts) scratch_.push_back({v, sign_[v], {}});
+      record_in_plane_edges(scratch_.data(), scratch_.size(), side, mesh_.face_material(f));
     }
   }
   whole_faces_ = {all_faces - front_faces, front_faces};
@@ -493,7 +487,6 @@ void Cutter::split_faces() {
   if (has_uvs_) piece_uv_.reserve(straddling_corners + 4 * n);
   extra_position_.reserve(n + 8);
 
-  const bool has_uvs = mesh_.has_uvs();
   const auto& uvs = mesh_.corner_uvs();
   Scratch<AugmentedCorner> corners(&arena_);
   Scratch<AugmentedCorner> triangle(3, &arena_);
@@ -503,13 +496,13 @@ void Cutter::split_faces() {
     const std::size_t base = mesh_.first_corner(f);
     if (verts.size() == 3 && sign_[verts[0]] != 0 && sign_[verts[1]] != 0 && sign_[verts[2]] != 0) {
       AugmentedCorner t[3];
-      for (int i = 0; i < 3; ++i) t[i] = {verts[i], sign_[verts[i]], has_uvs ? uvs[base + i] : Vec2(0.0)};
+      for (int i = 0; i < 3; ++i) t[i] = {verts[i], sign_[verts[i]], has_uvs_ ? uvs[base + i] : Vec2(0.0)};
       split_triangle(f, t);
       continue;
     }
     corners.clear();
     for (std::size_t i = 0; i < verts.size(); ++i)
-      corners.push_back({verts[i], sign_[verts[i]], has_uvs ? uvs[base + i] : Vec2(0.0)});
+      corners.push_back({verts[i], sign_[verts[i]], has_uvs_ ? uvs[base + i] : Vec2(0.0)});
 
     // A convex face is crossed once: two sign changes. A non-convex one may be
     // crossed several times; triangulate it first so every piece is simple.

@@ -69,23 +69,27 @@ class PlanarRegionSet {
  public:
   using Index = PolygonMesh::Index;
 
+  /// Iterates a sequence that is indexed by position: yields seq[0], seq[1], ...
+  template <class Seq, class Value>
+  class IndexIterator {
+   public:
+    using value_type = Value;
+    using difference_type = std::ptrdiff_t;
+    IndexIterator() = default;
+    IndexIterator(const Seq* seq, std::size_t i) : seq_(seq), i_(i) {}
+    Value operator*() const { return (*seq_)[i_]; }
+    IndexIterator& operator++() { ++i_; return *this; }
+    IndexIterator operator++(int) { IndexIterator old = *this; ++i_; return old; }
+    bool operator==(const IndexIterator& o) const { return i_ == o.i_; }
+   private:
+    const Seq* seq_ = nullptr;
+    std::size_t i_ = 0;
+  };
+
   /// The boundary loops of one region: loop i is a span of vertex indices.
   class Loops {
    public:
-    class iterator {
-     public:
-      using value_type = std::span<const Index>;
-      using difference_type = std::ptrdiff_t;
-      iterator() = default;
-      iterator(const Loops* loops, std::size_t i) : loops_(loops), i_(i) {}
-      value_type operator*() const { return (*loops_)[i_]; }
-      iterator& operator++() { ++i_; return *this; }
-      iterator operator++(int) { iterator old = *this; ++i_; return old; }
-      bool operator==(const iterator& o) const { return i_ == o.i_; }
-     private:
-      const Loops* loops_ = nullptr;
-      std::size_t i_ = 0;
-    };
+    using iterator = IndexIterator<Loops, std::span<const Index>>;
     Loops() = default;
     Loops(const Index* starts, const Index* vertices, std::size_t count)
         : starts_(starts), vertices_(vertices), count_(count) {}
@@ -114,20 +118,7 @@ class PlanarRegionSet {
     std::size_t dropped_boundary_chains;
   };
 
-  class iterator {
-   public:
-    using value_type = View;
-    using difference_type = std::ptrdiff_t;
-    iterator() = default;
-    iterator(const PlanarRegionSet* set, std::size_t r) : set_(set), r_(r) {}
-    View operator*() const { return (*set_)[r_]; }
-    iterator& operator++() { ++r_; return *this; }
-    iterator operator++(int) { iterator old = *this; ++r_; return old; }
-    bool operator==(const iterator& o) const { return r_ == o.r_; }
-   private:
-    const PlanarRegionSet* set_ = nullptr;
-    std::size_t r_ = 0;
-  };
+  using iterator = IndexIterator<PlanarRegionSet, View>;
 
   [[nodiscard]] std::size_t size() const { return summaries_.size(); }
   [[nodiscard]] bool empty() const { return summaries_.empty(); }
