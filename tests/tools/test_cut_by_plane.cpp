@@ -536,6 +536,50 @@ TEST(CutByPlaneCaps, LongSelfCrossingLoopIsCappedAsItsLobes) {
   expect_figure_eight_caps(outline, 2.0);
 }
 
+// Unwelded input: two vertices at one place, or one a hair past its
+// neighbour along the same wall, so the loop runs out and straight back.
+// Such a loop is still its own cap, one polygon keeping every corner, so the
+// cap shares each wall edge and both parts stay closed.
+void expect_one_polygon_cap(const std::vector<tools::Vec2>& outline, double area) {
+  const PolygonMesh prism = testcorpus::prism(outline, 1.0);
+  const CutResult r = tools::cut_by_plane(prism, infinite({0, 0.5, 0}, {0, 1, 0}));
+  expect_clean_split(prism, r);
+  EXPECT_EQ(r.report.caps_front, 1u);
+  EXPECT_EQ(r.report.cap_faces_front, 1u);
+  EXPECT_EQ(r.report.cap_faces_back, 1u);
+  EXPECT_EQ(r.report.cap_touching_points, 0u);
+  for (PolygonMesh::Index f = 0; f < r.front.face_count(); ++f)
+    if (r.front_is_cap[f]) EXPECT_EQ(r.front.face(f).size(), outline.size());
+  EXPECT_NEAR(cap_area(r.front, r.front_is_cap), area, 1e-12);
+  EXPECT_NEAR(cap_area(r.back, r.back_is_cap), area, 1e-12);
+}
+
+TEST(CutByPlaneCaps, LoopWithTwoVerticesAtOnePlaceIsOnePolygon) {
+  expect_one_polygon_cap({{0, 0}, {2, 0}, {2, 0}, {2, 2}, {0, 2}}, 4.0);
+  // Also where the repeat closes the loop, and on the grid path (30 corners).
+  std::vector<tools::Vec2> long_outline;
+  for (int k = 0; k < 29; ++k) long_outline.push_back({std::cos(k * 2 * M_PI / 29), std::sin(k * 2 * M_PI / 29)});
+  long_outline.push_back(long_outline.front());
+  expect_one_polygon_cap(long_outline, outline_area(long_outline));
+}
+
+TEST(CutByPlaneCaps, LoopRunningOutAndStraightBackIsOnePolygon) {
+  // The top wall runs from (1, 2) past the corner (0, 2) to x = -1e-7 and back.
+  expect_one_polygon_cap({{0, 0}, {2, 0}, {2, 2}, {1, 2}, {-1e-7, 2}, {0, 2}}, 4.0);
+}
+
+TEST(CutByPlaneCaps, SpikeTouchingTheLoopElsewhereTakesTheGeneralPath) {
+  // A U whose inner floor runs back from (1, 1) as far as the outer wall x = 0:
+  // the spike's tip lies on another edge, so the loop is not weakly simple.
+  const std::vector<tools::Vec2> u = {{0, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {0, 1}, {1, 1}, {1, 2}, {0, 2}};
+  const PolygonMesh prism = testcorpus::prism(u, 1.0);
+  const CutResult r = tools::cut_by_plane(prism, infinite({0, 0.5, 0}, {0, 1, 0}));
+  EXPECT_EQ(r.report.loops_capped, 1u);
+  EXPECT_GT(r.report.cap_touching_points, 0u);
+  EXPECT_GT(r.report.cap_faces_front, 1u);  // triangles from the general path
+  EXPECT_NEAR(cap_area(r.front, r.front_is_cap), 5.0, 1e-12);
+}
+
 TEST(CutByPlaneCaps, LoopsTouchingAtABoxCornerAreCappedTogether) {
   // Two prisms side by side sharing an edge line: their loops touch, so they
   // are capped in one triangulation, which reports the shared points.

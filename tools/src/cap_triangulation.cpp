@@ -163,41 +163,54 @@ LoopGroups overlapping_groups(std::span<const CapLoop> loops, std::pmr::memory_r
   return out;
 }
 
-// Whether two edges of a loop meet anywhere but at the vertex that adjacent
-// edges share (exact predicates). Edge i runs from point i to point i + 1.
+// Whether two edges of a loop that share no point meet (exact predicates).
+// Edge i runs from point i to point i + 1.
 bool edges_meet(std::span<const Vec2> p, std::size_t i, std::size_t j) {
   const std::size_t n = p.size();
-  if (i > j) std::swap(i, j);
   const auto at = [&](std::size_t k) { return Kernel::Point_2(p[k % n].x, p[k % n].y); };
-  const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
-  if (!adjacent) {
-    // Disjoint bounding boxes (exact comparisons) settle almost every pair
-    // of a loop without the predicate.
-    const Vec2 &a0 = p[i], &a1 = p[(i + 1) % n], &b0 = p[j], &b1 = p[(j + 1) % n];
-    if (std::max(a0.x, a1.x) < std::min(b0.x, b1.x) || std::max(b0.x, b1.x) < std::min(a0.x, a1.x) ||
-        std::max(a0.y, a1.y) < std::min(b0.y, b1.y) || std::max(b0.y, b1.y) < std::min(a0.y, a1.y))
-      return false;
-    return CGAL::do_intersect(Kernel::Segment_2(at(i), at(i + 1)), Kernel::Segment_2(at(j), at(j + 1)));
-  }
-  // Adjacent edges a-b, b-c meet only at b unless they fold back onto each other.
-  const std::size_t first = j == i + 1 ? i : j;  // a = first, b = first + 1, c = first + 2
-  const auto a = at(first), b = at(first + 1), c = at(first + 2);
-  // orientation() rather than collinear(): it has the fast static filter.
-  return CGAL::orientation(a, b, c) == CGAL::COLLINEAR && !CGAL::collinear_are_strictly_ordered_along_line(a, b, c);
+  // Disjoint bounding boxes (exact comparisons) settle almost every pair of
+  // a loop without the predicate.
+  const Vec2 &a0 = p[i], &a1 = p[(i + 1) % n], &b0 = p[j], &b1 = p[(j + 1) % n];
+  if (std::max(a0.x, a1.x) < std::min(b0.x, b1.x) || std::max(b0.x, b1.x) < std::min(a0.x, a1.x) ||
+      std::max(a0.y, a1.y) < std::min(b0.y, b1.y) || std::max(b0.y, b1.y) < std::min(a0.y, a1.y))
+    return false;
+  return CGAL::do_intersect(Kernel::Segment_2(at(i), at(i + 1)), Kernel::Segment_2(at(j), at(j + 1)));
 }
 
-// True only when the loop is certainly simple: no repeated vertex, no two
-// edges meeting except consecutive ones at their shared vertex. Edges are
-// bucketed in a uniform grid so the test is about linear for the loops a
-// cut makes; a loop whose edges would fill the grid too densely is reported
-// not simple, and the caller takes the general path, which is always right.
-bool is_simple_loop(const CapLoop& loop) {
-  const std::span<const Vec2> p = loop.points;
+enum class Outline {
+  simple,
+  folded,      ///< at some corner the outline runs straight back (or an edge has no length)
+  not_simple,  ///< edges that share no corner meet, or the test gave up
+};
+
+// Whether the outline is certainly simple: consecutive edges meet only at
+// their shared corner, no other two edges meet. Fold-backs are looked for
+// first, as the caller may still accept them. Edges are bucketed in a
+// uniform grid so the test is about linear for the loops a cut makes; an
+// outline whose edges would fill the grid too densely is reported not
+// simple, and the caller takes the general path, which is always right.
+Outline classify_outline(std::span<const Vec2> p) {
   const std::size_t n = p.size();
-  if (n < 3 || has_repeated_vertex(loop.vertices)) return false;
+  if (n < 3) return Outline::not_simple;
+  for (std::size_t i = 0; i < n; ++i) {
+    // Consecutive edges a-b, b-c meet beyond b only if they are collinear and
+    // b is not between a and c. A turn the rounded determinant shows beyond
+    // its error bound (Shewchuk's orient2d bound, with margin) settles it
+    // without the exact predicate.
+    const Vec2 &a = p[i], &b = p[i + 1 < n ? i + 1 : 0], &c = p[i + 2 < n ? i + 2 : i + 2 - n];
+    const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
+    if (std::abs(left - right) > 1e-15 * (std::abs(left) + std::abs(right))) continue;
+    const Kernel::Point_2 pa(a.x, a.y), pb(b.x, b.y), pc(c.x, c.y);
+    // orientation() rather than collinear(): it has the fast static filter.
+    if (CGAL::orientation(pa, pb, pc) == CGAL::COLLINEAR && !CGAL::collinear_are_strictly_ordered_along_line(pa, pb, pc))
+      return Outline::folded;
+  }
+  const auto adjacent = [n](std::size_t i, std::size_t j) {  // i < j
+    return j == i + 1 || (i == 0 && j == n - 1);
+  };
   if (n <= 24) {
-    // All pairs, the edges' boxes compared here so that only adjacent or
-    // overlapping pairs pay for the call.
+    // All pairs, the edges' boxes compared here so that only overlapping
+    // pairs pay for the call.
     Vec2 lo[24], hi[24];
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 &a = p[i], &b = p[i + 1 < n ? i + 1 : 0];
@@ -205,28 +218,17 @@ bool is_simple_loop(const CapLoop& loop) {
       hi[i] = glm::max(a, b);
     }
     for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j) {
-        const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
-        if (adjacent) {
-          // Adjacent edges fold back only if collinear; a turn the rounded
-          // determinant shows beyond its error bound (Shewchuk's orient2d
-          // bound, with margin) settles it without the exact predicate.
-          const std::size_t first = j == i + 1 ? i : j;
-          const Vec2 &a = p[first], &b = p[(first + 1) % n], &c = p[(first + 2) % n];
-          const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
-          if (std::abs(left - right) > 1e-15 * (std::abs(left) + std::abs(right))) continue;
-        } else if (hi[i].x < lo[j].x || hi[j].x < lo[i].x || hi[i].y < lo[j].y || hi[j].y < lo[i].y) {
-          continue;
-        }
-        if (edges_meet(p, i, j)) return false;
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (adjacent(i, j) || hi[i].x < lo[j].x || hi[j].x < lo[i].x || hi[i].y < lo[j].y || hi[j].y < lo[i].y) continue;
+        if (edges_meet(p, i, j)) return Outline::not_simple;
       }
-    return true;
+    return Outline::simple;
   }
   Vec2 lo(1e300), hi(-1e300);
   for (const Vec2& q : p) lo = glm::min(lo, q), hi = glm::max(hi, q);
   const auto cells = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
   const Vec2 size = hi - lo;
-  if (!(size.x > 0.0) || !(size.y > 0.0) || !std::isfinite(size.x + size.y)) return false;
+  if (!(size.x > 0.0) || !(size.y > 0.0) || !std::isfinite(size.x + size.y)) return Outline::not_simple;
   const Vec2 scale = Vec2(static_cast<double>(cells)) / size;
   auto cell_range = [&](std::size_t i, std::size_t& x0, std::size_t& x1, std::size_t& y0, std::size_t& y1) {
     const Vec2 a = (glm::min(p[i], p[(i + 1) % n]) - lo) * scale, b = (glm::max(p[i], p[(i + 1) % n]) - lo) * scale;
@@ -240,7 +242,7 @@ bool is_simple_loop(const CapLoop& loop) {
     std::size_t x0, x1, y0, y1;
     cell_range(i, x0, x1, y0, y1);
     entries += (x1 - x0 + 1) * (y1 - y0 + 1);
-    if (entries > 8 * n) return false;  // long edges across the grid: leave it to the general path
+    if (entries > 8 * n) return Outline::not_simple;  // long edges across the grid: leave it to the general path
     for (std::size_t y = y0; y <= y1; ++y)
       for (std::size_t x = x0; x <= x1; ++x) ++start[y * cells + x + 1];
   }
@@ -254,9 +256,74 @@ bool is_simple_loop(const CapLoop& loop) {
   }
   for (std::size_t c = 0; c < cells * cells; ++c)
     for (std::uint32_t a = start[c]; a < start[c + 1]; ++a)
-      for (std::uint32_t b = a + 1; b < start[c + 1]; ++b)
-        if (edges_meet(p, edge[a], edge[b])) return false;
+      for (std::uint32_t b = a + 1; b < start[c + 1]; ++b) {
+        const std::uint32_t i = std::min(edge[a], edge[b]), j = std::max(edge[a], edge[b]);
+        if (!adjacent(i, j) && edges_meet(p, i, j)) return Outline::not_simple;
+      }
+  return Outline::simple;
+}
+
+// Unwelded input leaves two flaws in a loop that enclose no area: corners
+// at one place (a zero-length edge), and a corner a hair past its neighbour
+// on the same line, where the loop runs out and straight back (a spike of no
+// width). An outline whose only flaws are these is weakly simple: with them
+// taken out it is simple, and no spike meets the rest. The cap then is the
+// loop with every corner kept, so it shares each of the walls' edges exactly.
+bool is_weakly_simple_outline(std::span<const Vec2> p) {
+  std::vector<Kernel::Point_2> d;  // corners, repeats taken as one
+  d.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p[i] != p[(i + 1) % p.size()]) d.emplace_back(p[i].x, p[i].y);
+  const std::size_t m = d.size();
+  if (m < 3) return false;
+  const auto at = [&](std::size_t i) -> const Kernel::Point_2& { return d[i % m]; };
+  struct Spike {
+    Kernel::Point_2 base, tip;
+  };
+  std::vector<Spike> spikes;
+  std::vector<bool> is_spike(m, false);
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto &a = at(i + m - 1), &b = d[i], &c = at(i + 1);
+    if (CGAL::orientation(a, b, c) != CGAL::COLLINEAR || CGAL::collinear_are_ordered_along_line(a, b, c)) continue;
+    if (a == c || (i > 0 && is_spike[i - 1]) || (i == m - 1 && is_spike[0])) return false;  // folds more than once
+    is_spike[i] = true;
+    spikes.push_back({CGAL::collinear_are_ordered_along_line(b, a, c) ? a : c, b});
+  }
+  std::vector<Vec2> rest;
+  for (std::size_t i = 0; i < m; ++i)
+    if (!is_spike[i]) rest.emplace_back(d[i].x(), d[i].y());
+  if (classify_outline(rest) != Outline::simple) return false;
+  for (std::size_t s = 0; s < spikes.size(); ++s) {
+    const Kernel::Segment_2 spike(spikes[s].base, spikes[s].tip);
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+      const Kernel::Point_2 e0(rest[i].x, rest[i].y), e1(rest[(i + 1) % rest.size()].x, rest[(i + 1) % rest.size()].y);
+      if (e0 == spike.source() || e1 == spike.source()) {
+        // An edge from the base meets the spike only there, unless it runs along it.
+        const Kernel::Point_2& other = e0 == spike.source() ? e1 : e0;
+        if (CGAL::orientation(other, spike.source(), spike.target()) == CGAL::COLLINEAR &&
+            !CGAL::collinear_are_strictly_ordered_along_line(other, spike.source(), spike.target()))
+          return false;
+      } else if (CGAL::do_intersect(spike, Kernel::Segment_2(e0, e1))) {
+        return false;
+      }
+    }
+    for (std::size_t t = s + 1; t < spikes.size(); ++t)
+      if (CGAL::do_intersect(spike, Kernel::Segment_2(spikes[t].base, spikes[t].tip))) return false;
+  }
   return true;
+}
+
+// True only when the loop is certainly (weakly) simple, so that it can be its
+// own cap as one polygon: no vertex twice, and the outline simple but for the
+// flaws above.
+bool is_simple_loop(const CapLoop& loop) {
+  if (loop.points.size() < 3 || has_repeated_vertex(loop.vertices)) return false;
+  switch (classify_outline(loop.points)) {
+    case Outline::simple: return true;
+    case Outline::folded: return is_weakly_simple_outline(loop.points);
+    case Outline::not_simple: return false;
+  }
+  return false;
 }
 
 // The general case for loops that may touch, cross or nest: one constrained

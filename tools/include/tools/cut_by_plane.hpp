@@ -122,7 +122,10 @@ struct CutResult {
 ///   (nonzero winding). Loops whose bounding boxes overlap are triangulated
 ///   together by an exact-predicate constrained Delaunay triangulation; a
 ///   loop alone is its own cap once an exact test proves it simple (the
-///   same result, without the triangulation). For consistently
+///   same result, without the triangulation), or simple but for the flaws
+///   unwelded input leaves: corners at one place, or a corner a hair past its
+///   neighbour where the loop runs straight back. That cap keeps every corner,
+///   so it shares each wall edge exactly. For consistently
 ///   oriented input that is the even/odd nesting by 2D containment (a hole's
 ///   loop runs the other way); for overlapping parts it caps their union, and
 ///   caps always run against the walls they close. A cap region bounded by one
