@@ -177,6 +177,26 @@ bool edges_meet(std::span<const Vec2> p, std::size_t i, std::size_t j) {
   return CGAL::do_intersect(Kernel::Segment_2(at(i), at(i + 1)), Kernel::Segment_2(at(j), at(j + 1)));
 }
 
+// How an outline goes on at corner b, coming from a and leaving for c (exact).
+enum class Corner { turns, straight, folds };
+Corner corner_at(const Vec2& a, const Vec2& b, const Vec2& c) {
+  // A turn the rounded determinant shows beyond its error bound (Shewchuk's
+  // orient2d bound, with margin) needs no exact predicate.
+  const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
+  if (std::abs(left - right) > 1e-15 * (std::abs(left) + std::abs(right))) return Corner::turns;
+  // Corners on one axis-parallel line (walls cut square, the usual case) are
+  // collinear for certain, and comparisons order them exactly.
+  const bool along_x = a.y == b.y && b.y == c.y, along_y = a.x == b.x && b.x == c.x;
+  if (along_x || along_y) {
+    const double pa = along_x ? a.x : a.y, pb = along_x ? b.x : b.y, pc = along_x ? c.x : c.y;
+    return (pa < pb && pb < pc) || (pc < pb && pb < pa) ? Corner::straight : Corner::folds;
+  }
+  const Kernel::Point_2 pa(a.x, a.y), pb(b.x, b.y), pc(c.x, c.y);
+  // orientation() rather than collinear(): it has the fast static filter.
+  if (CGAL::orientation(pa, pb, pc) != CGAL::COLLINEAR) return Corner::turns;
+  return CGAL::collinear_are_strictly_ordered_along_line(pa, pb, pc) ? Corner::straight : Corner::folds;
+}
+
 enum class Outline {
   simple,
   folded,      ///< at some corner the outline runs straight back (or an edge has no length)
@@ -192,19 +212,9 @@ enum class Outline {
 Outline classify_outline(std::span<const Vec2> p) {
   const std::size_t n = p.size();
   if (n < 3) return Outline::not_simple;
-  for (std::size_t i = 0; i < n; ++i) {
-    // Consecutive edges a-b, b-c meet beyond b only if they are collinear and
-    // b is not between a and c. A turn the rounded determinant shows beyond
-    // its error bound (Shewchuk's orient2d bound, with margin) settles it
-    // without the exact predicate.
-    const Vec2 &a = p[i], &b = p[i + 1 < n ? i + 1 : 0], &c = p[i + 2 < n ? i + 2 : i + 2 - n];
-    const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
-    if (std::abs(left - right) > 1e-15 * (std::abs(left) + std::abs(right))) continue;
-    const Kernel::Point_2 pa(a.x, a.y), pb(b.x, b.y), pc(c.x, c.y);
-    // orientation() rather than collinear(): it has the fast static filter.
-    if (CGAL::orientation(pa, pb, pc) == CGAL::COLLINEAR && !CGAL::collinear_are_strictly_ordered_along_line(pa, pb, pc))
+  for (std::size_t i = 0; i < n; ++i)
+    if (corner_at(p[i], p[i + 1 < n ? i + 1 : 0], p[i + 2 < n ? i + 2 : i + 2 - n]) == Corner::folds)
       return Outline::folded;
-  }
   const auto adjacent = [n](std::size_t i, std::size_t j) {  // i < j
     return j == i + 1 || (i == 0 && j == n - 1);
   };
@@ -270,28 +280,33 @@ Outline classify_outline(std::span<const Vec2> p) {
 // taken out it is simple, and no spike meets the rest. The cap then is the
 // loop with every corner kept, so it shares each of the walls' edges exactly.
 bool is_weakly_simple_outline(std::span<const Vec2> p) {
-  std::vector<Kernel::Point_2> d;  // corners, repeats taken as one
+  std::vector<Vec2> d;  // corners, repeats taken as one
   d.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p[i] != p[(i + 1) % p.size()]) d.emplace_back(p[i].x, p[i].y);
+    if (p[i] != p[(i + 1) % p.size()]) d.push_back(p[i]);
   const std::size_t m = d.size();
   if (m < 3) return false;
-  const auto at = [&](std::size_t i) -> const Kernel::Point_2& { return d[i % m]; };
   struct Spike {
     Kernel::Point_2 base, tip;
   };
   std::vector<Spike> spikes;
   std::vector<bool> is_spike(m, false);
   for (std::size_t i = 0; i < m; ++i) {
-    const auto &a = at(i + m - 1), &b = d[i], &c = at(i + 1);
-    if (CGAL::orientation(a, b, c) != CGAL::COLLINEAR || CGAL::collinear_are_ordered_along_line(a, b, c)) continue;
+    const Vec2 &a = d[(i + m - 1) % m], &b = d[i], &c = d[(i + 1) % m];
+    if (corner_at(a, b, c) != Corner::folds) continue;
     if (a == c || (i > 0 && is_spike[i - 1]) || (i == m - 1 && is_spike[0])) return false;  // folds more than once
     is_spike[i] = true;
-    spikes.push_back({CGAL::collinear_are_ordered_along_line(b, a, c) ? a : c, b});
+    // The spike runs from the nearer neighbour (collinear points: ordered by
+    // the coordinate in which they differ).
+    const bool by_x = b.x != c.x;
+    const double pa = by_x ? a.x : a.y, pb = by_x ? b.x : b.y, pc = by_x ? c.x : c.y;
+    const bool a_between = (pb < pa && pa < pc) || (pc < pa && pa < pb);
+    const Vec2& base = a_between ? a : c;
+    spikes.push_back({Kernel::Point_2(base.x, base.y), Kernel::Point_2(b.x, b.y)});
   }
   std::vector<Vec2> rest;
   for (std::size_t i = 0; i < m; ++i)
-    if (!is_spike[i]) rest.emplace_back(d[i].x(), d[i].y());
+    if (!is_spike[i]) rest.push_back(d[i]);
   if (classify_outline(rest) != Outline::simple) return false;
   for (std::size_t s = 0; s < spikes.size(); ++s) {
     const Kernel::Segment_2 spike(spikes[s].base, spikes[s].tip);
