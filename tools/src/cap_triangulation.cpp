@@ -1,6 +1,7 @@
 #include "cap_triangulation.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <deque>
 
@@ -279,8 +280,8 @@ Outline classify_outline(std::span<const Vec2> p) {
 // width). An outline whose only flaws are these is weakly simple: with them
 // taken out it is simple, and no spike meets the rest. The cap then is the
 // loop with every corner kept, so it shares each of the walls' edges exactly.
-bool is_weakly_simple_outline(std::span<const Vec2> p) {
-  std::vector<Vec2> d;  // corners, repeats taken as one
+bool is_weakly_simple_outline(std::span<const Vec2> p, std::pmr::memory_resource* scratch) {
+  std::pmr::vector<Vec2> d(scratch);  // corners, repeats taken as one
   d.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p[i] != p[(i + 1) % p.size()]) d.push_back(p[i]);
@@ -289,13 +290,13 @@ bool is_weakly_simple_outline(std::span<const Vec2> p) {
   struct Spike {
     Kernel::Point_2 base, tip;
   };
-  std::vector<Spike> spikes;
-  std::vector<bool> is_spike(m, false);
+  std::pmr::vector<Spike> spikes(scratch);
+  std::pmr::vector<std::uint8_t> is_spike(m, 0, scratch);
   for (std::size_t i = 0; i < m; ++i) {
     const Vec2 &a = d[(i + m - 1) % m], &b = d[i], &c = d[(i + 1) % m];
     if (corner_at(a, b, c) != Corner::folds) continue;
     if (a == c || (i > 0 && is_spike[i - 1]) || (i == m - 1 && is_spike[0])) return false;  // folds more than once
-    is_spike[i] = true;
+    is_spike[i] = 1;
     // The spike runs from the nearer neighbour (collinear points: ordered by
     // the coordinate in which they differ).
     const bool by_x = b.x != c.x;
@@ -304,7 +305,8 @@ bool is_weakly_simple_outline(std::span<const Vec2> p) {
     const Vec2& base = a_between ? a : c;
     spikes.push_back({Kernel::Point_2(base.x, base.y), Kernel::Point_2(b.x, b.y)});
   }
-  std::vector<Vec2> rest;
+  std::pmr::vector<Vec2> rest(scratch);
+  rest.reserve(m - spikes.size());
   for (std::size_t i = 0; i < m; ++i)
     if (!is_spike[i]) rest.push_back(d[i]);
   if (classify_outline(rest) != Outline::simple) return false;
@@ -331,11 +333,12 @@ bool is_weakly_simple_outline(std::span<const Vec2> p) {
 // True only when the loop is certainly (weakly) simple, so that it can be its
 // own cap as one polygon: no vertex twice, and the outline simple but for the
 // flaws above.
-bool is_simple_loop(const CapLoop& loop) {
-  if (loop.points.size() < 3 || has_repeated_vertex(loop.vertices)) return false;
+bool is_simple_loop(const CapLoop& loop, std::pmr::memory_resource* scratch) {
+  assert(!loop.distinct_vertices || !has_repeated_vertex(loop.vertices));  // the caller's promise (debug builds)
+  if (loop.points.size() < 3 || (!loop.distinct_vertices && has_repeated_vertex(loop.vertices))) return false;
   switch (classify_outline(loop.points)) {
     case Outline::simple: return true;
-    case Outline::folded: return is_weakly_simple_outline(loop.points);
+    case Outline::folded: return is_weakly_simple_outline(loop.points, scratch);
     case Outline::not_simple: return false;
   }
   return false;
@@ -456,7 +459,7 @@ void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint
     // with no added points; then the loop itself is the cap, kept as one face.
     const bool single_polygon = bounding.size() == 1 && bounding[0] != ~0u &&
                                 region.size() + 2 == loops[bounding[0]].vertices.size() &&
-                                !has_repeated_vertex(loops[bounding[0]].vertices);
+                                (loops[bounding[0]].distinct_vertices || !has_repeated_vertex(loops[bounding[0]].vertices));
     if (single_polygon) {
       const CapLoop& loop = loops[bounding[0]];
       out.corners.insert(out.corners.end(), loop.vertices.begin(), loop.vertices.end());
@@ -489,7 +492,7 @@ CapFaces triangulate_caps(std::span<const CapLoop> loops, Index first_new_id, st
     const std::span<const std::uint32_t> group = groups[g];
     // A loop alone in its part of the plane encloses one region, wound
     // around once: when it is simple, it is the cap as it stands.
-    if (group.size() == 1 && is_simple_loop(loops[group[0]])) {
+    if (group.size() == 1 && is_simple_loop(loops[group[0]], scratch)) {
       const CapLoop& loop = loops[group[0]];
       out.corners.insert(out.corners.end(), loop.vertices.begin(), loop.vertices.end());
       out.face_start.push_back(static_cast<std::uint32_t>(out.corners.size()));

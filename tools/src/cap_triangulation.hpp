@@ -20,6 +20,9 @@ using Index = PolygonMesh::Index;
 struct CapLoop {
   std::pmr::vector<Index> vertices;
   std::pmr::vector<Vec2> points;  ///< same length as vertices
+  /// Set by a caller that knows no vertex comes twice (a loop walked until
+  /// its first repeat); otherwise the caps check.
+  bool distinct_vertices = false;
 };
 
 /// Cap polygons for a set of loops lying in one plane.

@@ -692,9 +692,10 @@ void Cutter::make_caps() {
 
   Scratch<detail::CapLoop> loops(&arena_);
   Scratch<std::array<Index, 2>> loop_material(&arena_);
-  auto add_loop = [&](const Index* verts, std::size_t count, const std::array<Index, 2>& material) {
+  auto add_loop = [&](const Index* verts, std::size_t count, const std::array<Index, 2>& material,
+                      bool distinct_vertices = false) {
     if (count < 3) return;  // there and back along one edge: encloses nothing
-    detail::CapLoop loop{Scratch<Index>(verts, verts + count, &arena_), Scratch<Vec2>(count, &arena_)};
+    detail::CapLoop loop{Scratch<Index>(verts, verts + count, &arena_), Scratch<Vec2>(count, &arena_), distinct_vertices};
     for (std::size_t i = 0; i < count; ++i) loop.points[i] = frame_.to_2d(position_of(verts[i]));
     loops.push_back(std::move(loop));
     loop_material.push_back(material);
@@ -715,11 +716,12 @@ void Cutter::make_caps() {
     if (!(tol > 0.0) || chains.size() > 4096) return;
     for (std::size_t i = 0; i < chains.size(); ++i) {
       auto& c = chains[i].vertices;
+      bool joined = false;  // a walked chain has no vertex twice; joined to another, it may
       while (!c.empty()) {
         const Vec3 end = position_of(c.back());
         if (c.size() >= 3 && glm::length(position_of(c.front()) - end) <= tol) {
           ++report_.gaps_bridged;
-          close_loop(c.data(), c.size(), chains[i].material);
+          close_loop(c.data(), c.size(), chains[i].material, !joined);
           c.clear();
           break;
         }
@@ -734,6 +736,7 @@ void Cutter::make_caps() {
         ++report_.gaps_bridged;
         auto& next = chains[best].vertices;
         c.insert(c.end(), next.begin() + (next.front() == c.back() ? 1 : 0), next.end());
+        joined = true;
         next.clear();
       }
     }
@@ -764,7 +767,7 @@ void Cutter::make_caps() {
         continue;
       }
       const std::size_t i = at;
-      add_loop(&chain[i], chain.size() - i, edge_material[e]);
+      add_loop(&chain[i], chain.size() - i, edge_material[e], true);  // from a vertex back to it, none twice
       for (std::size_t k = i + 1; k < chain.size(); ++k) position_in_chain[plane_slot(chain[k])] = kNotInChain;
       chain.resize(i + 1);
     }
