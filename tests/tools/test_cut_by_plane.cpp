@@ -549,7 +549,9 @@ void expect_one_polygon_cap(const std::vector<tools::Vec2>& outline, double area
   EXPECT_EQ(r.report.cap_faces_back, 1u);
   EXPECT_EQ(r.report.cap_touching_points, 0u);
   for (PolygonMesh::Index f = 0; f < r.front.face_count(); ++f)
-    if (r.front_is_cap[f]) EXPECT_EQ(r.front.face(f).size(), outline.size());
+    if (r.front_is_cap[f]) {
+      EXPECT_EQ(r.front.face(f).size(), outline.size());
+    }
   EXPECT_NEAR(cap_area(r.front, r.front_is_cap), area, 1e-12);
   EXPECT_NEAR(cap_area(r.back, r.back_is_cap), area, 1e-12);
 }
