@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -200,7 +201,38 @@ TEST(CutByPlane, NonConvexFacesCrossedManyTimes) {
   EXPECT_EQ(r.report.caps_back, 4u);
 }
 
-TEST(CutByPlane, UvsAreInterpolatedAndCapsGetPlaneCoordinates) {
+// Cap texture coordinates continue the walls': around one corner where they
+// equal a wall's, the plane coordinates at the walls' scale along the cut.
+// Checks that every cap is such a similarity (|uv_i - uv_j| = scale |p_i - p_j|)
+// and shares a corner's coordinates with a wall; returns the scale.
+double expect_caps_continue_the_walls(const PolygonMesh& m, const std::vector<bool>& is_cap) {
+  std::multimap<PolygonMesh::Index, tools::Vec2> wall_uv;  // vertex -> uvs of wall corners there
+  for (PolygonMesh::Index f = 0; f < m.face_count(); ++f)
+    if (!is_cap[f])
+      for (std::size_t i = 0; i < m.valence(f); ++i) wall_uv.emplace(m.face(f)[i], m.corner_uvs()[m.first_corner(f) + i]);
+  double scale = -1.0;
+  for (PolygonMesh::Index f = 0; f < m.face_count(); ++f) {
+    if (!is_cap[f]) continue;
+    const std::size_t base = m.first_corner(f), n = m.valence(f);
+    bool anchored = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const tools::Vec2 uv = m.corner_uvs()[base + i];
+      const auto [lo, hi] = wall_uv.equal_range(m.face(f)[i]);
+      for (auto it = lo; it != hi; ++it) anchored |= glm::length(it->second - uv) < 1e-12;
+      for (std::size_t j = 0; j < i; ++j) {
+        const double d = glm::length(m.position(m.face(f)[i]) - m.position(m.face(f)[j]));
+        const double duv = glm::length(uv - m.corner_uvs()[base + j]);
+        if (d < 1e-9) continue;
+        if (scale < 0.0) scale = duv / d;
+        EXPECT_NEAR(duv, scale * d, 1e-12 * (1.0 + duv));
+      }
+    }
+    EXPECT_TRUE(anchored) << "cap face " << f << " shares no corner's coordinates with a wall";
+  }
+  return scale;
+}
+
+TEST(CutByPlane, UvsAreInterpolatedAndCapsContinueTheWallsTexture) {
   PolygonMesh box = testcorpus::box({0, 0, 0}, {2, 2, 2});
   // uv = (x + y, z - y) at every corner: linear, so any split point keeps it.
   std::vector<tools::Vec2> uvs;
@@ -214,19 +246,57 @@ TEST(CutByPlane, UvsAreInterpolatedAndCapsGetPlaneCoordinates) {
     const auto& is_cap = side ? r.front_is_cap : r.back_is_cap;
     ASSERT_TRUE(m.has_uvs());
     for (PolygonMesh::Index f = 0; f < m.face_count(); ++f) {
+      if (is_cap[f]) continue;
       const std::size_t base = m.first_corner(f);
       for (std::size_t i = 0; i < m.valence(f); ++i) {
         const Vec3 p = m.position(m.face(f)[i]);
         const tools::Vec2 uv = m.corner_uvs()[base + i];
-        if (is_cap[f]) {
-          EXPECT_NEAR(glm::length(p - plane.point), glm::length(uv), 1e-12);  // in-plane coordinates about the point
-        } else {
-          EXPECT_NEAR(uv.x, p.x + p.y, 1e-12);
-          EXPECT_NEAR(uv.y, p.z - p.y, 1e-12);
-        }
+        EXPECT_NEAR(uv.x, p.x + p.y, 1e-12);
+        EXPECT_NEAR(uv.y, p.z - p.y, 1e-12);
       }
     }
+    EXPECT_GT(expect_caps_continue_the_walls(m, is_cap), 0.5);  // the field stretches by 1 to 2 per unit
   }
+}
+
+TEST(CutByPlane, CapsOfTiledWallsTakeTheWallsScale) {
+  // Every face tiled at 4 texture units per metre, as brick walls are.
+  PolygonMesh box = testcorpus::box({0, 0, 0}, {2, 3, 1});
+  std::vector<tools::Vec2> uvs;
+  for (PolygonMesh::Index f = 0; f < box.face_count(); ++f) {
+    const Vec3 n = box.face_normal(f);
+    for (auto v : box.face(f)) {
+      const Vec3 p = box.position(v);
+      uvs.push_back(4.0 * (std::abs(n.x) > 0.5 ? tools::Vec2(p.y, p.z) : std::abs(n.y) > 0.5 ? tools::Vec2(p.x, p.z)
+                                                                                            : tools::Vec2(p.x, p.y)));
+    }
+  }
+  box.set_corner_uvs(uvs);
+  const CutResult r = tools::cut_by_plane(box, infinite({0, 1.3, 0}, {0, 1, 0}));
+  EXPECT_NEAR(expect_caps_continue_the_walls(r.front, r.front_is_cap), 4.0, 1e-12);
+  EXPECT_NEAR(expect_caps_continue_the_walls(r.back, r.back_is_cap), 4.0, 1e-12);
+}
+
+TEST(CutByPlane, CapsOfPaletteTexturedWallsTakeAWallsColour) {
+  // Kit models texture each face with one texel of a palette: constant
+  // coordinates per face. A cap gets one wall's texel, not a sweep across
+  // the palette.
+  PolygonMesh box = testcorpus::box({0, 0, 0}, {1, 1, 1});
+  std::vector<tools::Vec2> uvs;
+  for (PolygonMesh::Index f = 0; f < box.face_count(); ++f)
+    for (std::size_t i = 0; i < box.valence(f); ++i) uvs.emplace_back(0.1 * f + 0.05, 0.5);
+  box.set_corner_uvs(uvs);
+  const CutResult r = tools::cut_by_plane(box, infinite({0, 0.4, 0}, {0, 1, 0}));
+  for (PolygonMesh::Index f = 0; f < r.front.face_count(); ++f) {
+    if (!r.front_is_cap[f]) continue;
+    const tools::Vec2 first = r.front.corner_uvs()[r.front.first_corner(f)];
+    EXPECT_EQ(first.y, 0.5);
+    // Some face's texel, not a point between two.
+    const double cell = (first.x - 0.05) / 0.1;
+    EXPECT_NEAR(cell, std::round(cell), 1e-9);
+    for (std::size_t i = 0; i < r.front.valence(f); ++i) EXPECT_EQ(r.front.corner_uvs()[r.front.first_corner(f) + i], first);
+  }
+  EXPECT_DOUBLE_EQ(expect_caps_continue_the_walls(r.front, r.front_is_cap), 0.0);
 }
 
 TEST(CutByPlane, CapsTakeTheMaterialOfTheFacesTheyBorder) {

@@ -97,6 +97,16 @@ struct UnionFind {
 struct InPlaneEdge {
   std::array<std::array<int, 2>, 2> uses{};
   std::array<Index, 2> material{kNone, kNone};
+  // Texture coordinates at its ends (lower id first) on the first face seen
+  // using it: caps continue the walls' texture from there.
+  std::array<Vec2, 2> uv{};
+  bool has_uv = false;
+
+  void note_uvs(Index a, Index b, const Vec2& uv_a, const Vec2& uv_b) {
+    if (has_uv) return;
+    uv = a < b ? std::array<Vec2, 2>{uv_a, uv_b} : std::array<Vec2, 2>{uv_b, uv_a};
+    has_uv = true;
+  }
 };
 
 // A straddling face's part on one side, stored in the piece buffers.
@@ -267,6 +277,14 @@ class Cutter {
   // side (kBackSide, kFrontSide) the material of each loop.
   detail::CapFaces caps_{&arena_};
   std::array<Scratch<Index>, 2> cap_loop_material_{Scratch<Index>(&arena_), Scratch<Index>(&arena_)};
+  // Cap texture coordinates: per loop, a point of it in the plane and the
+  // walls' coordinates there; around it the plane coordinates at the walls'
+  // scale (the same on both sides, so the back cap mirrors the front's).
+  struct CapAnchor {
+    Vec2 point, uv;
+  };
+  Scratch<CapAnchor> cap_loop_anchor_{&arena_};
+  double cap_uv_scale_ = 1.0;
 };
 
 void Cutter::classify_vertices() {
@@ -321,6 +339,7 @@ void Cutter::record_in_plane_edges(const AugmentedCorner* loop, std::size_t coun
     const AugmentedCorner& b = loop[(i + 1) % count];
     if (a.sign != 0 || b.sign != 0 || a.vertex == b.vertex) continue;
     InPlaneEdge& e = in_plane_edges_[edge_key(a.vertex, b.vertex)];
+    if (has_uvs_) e.note_uvs(a.vertex, b.vertex, a.uv, b.uv);
     ++e.uses[side][a.vertex < b.vertex ? 0 : 1];
     if (e.material[side] == kNone) e.material[side] = material;
   }
@@ -352,6 +371,7 @@ void Cutter::split_simple(Index face, const Scratch<AugmentedCorner>& loop) {
       const Index a = piece_vertex_[i], b = piece_vertex_[i + 1 < end ? i + 1 : start];
       if (sign_of(a) != 0 || sign_of(b) != 0 || a == b) continue;
       InPlaneEdge& e = in_plane_edges_[edge_key(a, b)];
+      if (has_uvs_) e.note_uvs(a, b, piece_uv_[i], piece_uv_[i + 1 < end ? i + 1 : start]);
       ++e.uses[side][a < b ? 0 : 1];
       if (e.material[side] == kNone) e.material[side] = material;
     }
@@ -405,6 +425,7 @@ void Cutter::split_triangle(Index face, const AugmentedCorner* c) {
   }
   const Index material = mesh_.face_material(face);
   InPlaneEdge& e = in_plane_edges_[edge_key(x.vertex, y.vertex)];
+  if (has_uvs_) e.note_uvs(x.vertex, y.vertex, x.uv, y.uv);
   ++e.uses[lone_side][x.vertex < y.vertex ? 0 : 1];
   ++e.uses[1 - lone_side][y.vertex < x.vertex ? 0 : 1];
   for (int side : {kFrontSide, kBackSide})
@@ -457,7 +478,8 @@ void Cutter::classify_faces(Scratch<Index>& straddling, std::size_t& straddling_
     ++all_faces;
     if ((seen & 2u) && std::count_if(verts.begin(), verts.end(), [&](Index v) { return sign_[v] == 0; }) >= 2) {
       scratch_.clear();
-      for (Index v : verts) scratch_.push_back({v, sign_[v], {}});
+      const Vec2* uv = has_uvs_ ? &mesh_.corner_uvs()[mesh_.first_corner(f)] : nullptr;
+      for (std::size_t i = 0; i < verts.size(); ++i) scratch_.push_back({verts[i], sign_[verts[i]], uv ? uv[i] : Vec2(0.0)});
       record_in_plane_edges(scratch_.data(), scratch_.size(), side, mesh_.face_material(f));
     }
   }
@@ -662,6 +684,7 @@ void Cutter::make_caps() {
   const int side = kFrontSide;
   Scratch<std::pair<Index, Index>> edges(&arena_);
   Scratch<std::array<Index, 2>> edge_material(&arena_);
+  Scratch<std::array<Vec2, 2>> edge_uv(&arena_);  // at its start and end, when the mesh has UVs
   in_plane_edges_.for_each([&](std::uint64_t key, const InPlaneEdge& e) {
     const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
     if (!on_inside_curve(a)) return;
@@ -671,6 +694,7 @@ void Cutter::make_caps() {
     for (int k = 0; k < std::abs(net); ++k) {
       edges.emplace_back(net > 0 ? b : a, net > 0 ? a : b);
       edge_material.push_back(e.material);
+      if (has_uvs_) edge_uv.push_back(net > 0 ? std::array<Vec2, 2>{e.uv[1], e.uv[0]} : e.uv);  // lower id first in e.uv
     }
   });
   if (edges.empty()) return;
@@ -692,11 +716,14 @@ void Cutter::make_caps() {
 
   Scratch<detail::CapLoop> loops(&arena_);
   Scratch<std::array<Index, 2>> loop_material(&arena_);
+  cap_loop_anchor_.clear();
+  // anchor_uv: the walls' texture coordinates at the loop's first vertex.
   auto add_loop = [&](const Index* verts, std::size_t count, const std::array<Index, 2>& material,
-                      bool distinct_vertices = false) {
+                      const Vec2& anchor_uv, bool distinct_vertices = false) {
     if (count < 3) return;  // there and back along one edge: encloses nothing
     detail::CapLoop loop{Scratch<Index>(verts, verts + count, &arena_), Scratch<Vec2>(count, &arena_), distinct_vertices};
     for (std::size_t i = 0; i < count; ++i) loop.points[i] = frame_.to_2d(position_of(verts[i]));
+    cap_loop_anchor_.push_back({loop.points[0], anchor_uv});
     loops.push_back(std::move(loop));
     loop_material.push_back(material);
   };
@@ -721,7 +748,7 @@ void Cutter::make_caps() {
         const Vec3 end = position_of(c.back());
         if (c.size() >= 3 && glm::length(position_of(c.front()) - end) <= tol) {
           ++report_.gaps_bridged;
-          close_loop(c.data(), c.size(), chains[i].material, !joined);
+          close_loop(c.data(), c.size(), chains[i].material, chains[i].first_uv, !joined);
           c.clear();
           break;
         }
@@ -750,15 +777,18 @@ void Cutter::make_caps() {
   struct Open {
     std::vector<Index> vertices;
     std::array<Index, 2> material;
+    Vec2 first_uv;  // the walls' texture coordinates at vertices[0]
   };
   std::vector<Open> open;
   auto walk = [&](Index from) {
     chain.assign(1, from);
     position_in_chain[plane_slot(from)] = 0;
     std::array<Index, 2> first_material{kNone, kNone};
+    Vec2 first_uv(0.0);
     for (std::uint32_t e = next_edge(from); e != ~0u; e = next_edge(chain.back())) {
       used[e] = 1;
       if (first_material[0] == kNone && first_material[1] == kNone) first_material = edge_material[e];
+      if (has_uvs_ && chain.size() == 1) first_uv = edge_uv[e][0];
       const Index to = edges[e].second;
       std::size_t& at = position_in_chain[plane_slot(to)];
       if (at == kNotInChain) {
@@ -767,12 +797,13 @@ void Cutter::make_caps() {
         continue;
       }
       const std::size_t i = at;
-      add_loop(&chain[i], chain.size() - i, edge_material[e], true);  // from a vertex back to it, none twice
+      // From a vertex back to it, none twice; e arrives at its first vertex.
+      add_loop(&chain[i], chain.size() - i, edge_material[e], has_uvs_ ? edge_uv[e][1] : Vec2(0.0), true);
       for (std::size_t k = i + 1; k < chain.size(); ++k) position_in_chain[plane_slot(chain[k])] = kNotInChain;
       chain.resize(i + 1);
     }
     for (Index v : chain) position_in_chain[plane_slot(v)] = kNotInChain;
-    if (chain.size() > 1) open.push_back({std::vector<Index>(chain.begin(), chain.end()), first_material});
+    if (chain.size() > 1) open.push_back({std::vector<Index>(chain.begin(), chain.end()), first_material, first_uv});
   };
   // Open chains start where more cap edges leave a vertex than arrive; start
   // there first, so what is left is balanced and falls into closed loops.
@@ -789,6 +820,18 @@ void Cutter::make_caps() {
     if (!o.vertices.empty()) report_open(o.vertices);
   report_.loops_capped += loops.size();
   if (loops.empty()) return;
+  if (has_uvs_) {
+    // The walls' texture scale along the cut (texture units per model unit),
+    // which the caps take: a tiled texture goes on at the walls' scale, and a
+    // palette (each face one texel, as many kit models are textured) gives
+    // each cap the plain colour of a wall it borders.
+    double uv_length = 0.0, length = 0.0;
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      uv_length += glm::length(edge_uv[e][1] - edge_uv[e][0]);
+      length += glm::length(position_of(edges[e].second) - position_of(edges[e].first));
+    }
+    cap_uv_scale_ = length > 0.0 && std::isfinite(uv_length / length) ? uv_length / length : 0.0;
+  }
 
   // The loops run as the front cap must (against the front's faces); the
   // back cap is the same polygons reversed, sharing any added points.
@@ -860,8 +903,10 @@ void Cutter::for_each_output_face(bool counting, bool with_cap_uvs, Visit&& visi
       }
       const bool make_uvs = has_uvs && with_cap_uvs;
       if (make_uvs) {
+        const CapAnchor& anchor = cap_loop_anchor_[caps.face_loop[k]];
         cap_uv.clear();
-        for (std::size_t i = 0; i < count; ++i) cap_uv.push_back(frame_.to_2d(position_of(verts[i])));
+        for (std::size_t i = 0; i < count; ++i)
+          cap_uv.push_back(anchor.uv + cap_uv_scale_ * (frame_.to_2d(position_of(verts[i])) - anchor.point));
       }
       const Index material = cap_loop_material_[side][caps.face_loop[k]];
       visit(side, verts, make_uvs ? cap_uv.data() : nullptr, count, material == kNone ? 0 : material,

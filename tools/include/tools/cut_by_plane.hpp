@@ -113,8 +113,11 @@ struct CutResult {
 ///
 /// - Straddling faces are split; each cut edge gets exactly one new vertex,
 ///   keyed by the edge, so walls and caps share vertices and closed input
-///   gives closed output. Split edges interpolate corner UVs; cap corners get
-///   planar UVs: the plane coordinates (in model units) along right/up axes.
+///   gives closed output. Split edges interpolate corner UVs. Caps continue
+///   the walls' texture: plane coordinates at the walls' texture scale along
+///   the cut, equal to a wall's UVs at one corner of each loop (a tiled
+///   texture goes on at its scale; a palette, one texel per face, gives a cap
+///   the plain colour of a wall it borders).
 /// - Faces lying in the plane belong to neither cut interior: one whose normal
 ///   points against `plane.normal` goes to the front (it faces away from the
 ///   front part, as the front's cap would), otherwise to the back.
