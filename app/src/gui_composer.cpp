@@ -10,6 +10,7 @@
 
 #include "composition_geometry.hpp"
 #include "gui_thumbnail.hpp"
+#include "model_source.hpp"
 #include "render_bridge.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/ray_cast.hpp"
@@ -42,6 +43,7 @@ struct Composer::Geometry {
   std::unique_ptr<tools::PolygonMesh> local;  // stable address: the snap component points at it
   tools::SnapComponent snap;
   std::vector<std::unique_ptr<engine::GpuMesh>> gpu;
+  std::vector<const engine::Texture*> gpu_texture;  // per GPU mesh: its material's texture, or null
   std::string error;  // a deformation that no longer applies
 };
 
@@ -66,6 +68,7 @@ void Composer::retire(std::unique_ptr<engine::GpuMesh> mesh) {
 
 void Composer::retire(Geometry& g) {
   for (auto& mesh : g.gpu) retire(std::move(mesh));
+  g.gpu_texture.clear();
   g.gpu.clear();
 }
 
@@ -377,14 +380,36 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
     if (g.local->face_count() > 0) {
       if (paint) {
         g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, to_mesh_data(*g.local, *paint)));
+        g.gpu_texture.push_back(nullptr);
       } else {
-        for (const MaterialBatch& b : to_material_batches(*g.local))
+        // Source colours: each material as the model had it, with its texture
+        // where it names a file (an embedded one, "*N", is drawn in its colour).
+        for (const MaterialBatch& b : to_material_batches(*g.local)) {
           g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, b.data));
+          const std::string& path = g.local->materials()[b.material].texture_path;
+          g.gpu_texture.push_back(g.local->has_uvs() && !path.empty() && path[0] != '*' ? source_texture(path)
+                                                                                         : nullptr);
+        }
       }
     }
     g.colour_key = colour_key;
   }
   return g;
+}
+
+const engine::Texture* Composer::source_texture(const std::string& path) {
+  auto it = source_textures_.find(path);
+  if (it == source_textures_.end()) {
+    std::unique_ptr<engine::Texture> texture;
+    try {
+      const engine::RgbaImage image = load_material_texture(path, {});
+      texture = std::make_unique<engine::Texture>(context_, image.width, image.height, image.pixels);
+    } catch (const std::exception& e) {
+      report("texture not shown: " + std::string(e.what()), true);  // the part keeps its material's colour
+    }
+    it = source_textures_.emplace(path, std::move(texture)).first;
+  }
+  return it->second.get();
 }
 
 void Composer::drop_stale_geometry() {
@@ -411,9 +436,10 @@ void Composer::update_scene() {
     const glm::mat4 model(pose.matrix());
     const bool master = state.active_master == inst.id;
     const bool picked = selected_ == inst.id;
-    auto draw = [&](const engine::GpuMesh* mesh) {
+    auto draw = [&](const engine::GpuMesh* mesh, const engine::Texture* texture) {
       engine::DrawItem item;
       item.mesh = mesh;
+      item.texture = texture;
       item.model = model;
       item.colour = glm::vec4(1.0f);  // no tint: it would falsify the paints of texture mode
       item.wireframe = master || picked;
@@ -421,9 +447,9 @@ void Composer::update_scene() {
       scene_.items.push_back(item);
     };
     if (deform_ && deform_->id == inst.id && deform_->preview)
-      draw(deform_->preview.get());
+      draw(deform_->preview.get(), nullptr);
     else
-      for (const auto& mesh : g.gpu) draw(mesh.get());
+      for (std::size_t k = 0; k < g.gpu.size(); ++k) draw(g.gpu[k].get(), g.gpu_texture[k]);
     const tools::Aabb local = g.local->bounding_box();
     if (!local.empty())
       for (int c = 0; c < 8; ++c)

@@ -167,6 +167,10 @@ class Composer {
   std::optional<std::filesystem::path> path_;
   std::map<InstanceId, std::unique_ptr<Geometry>> geometry_;
   std::vector<std::unique_ptr<engine::GpuMesh>> retired_;  // freed when the next frame begins
+  // The components' own texture files by path, loaded on first use and kept
+  // (never changed, so never retired); null where a file cannot be read.
+  std::map<std::string, std::unique_ptr<engine::Texture>> source_textures_;
+  const engine::Texture* source_texture(const std::string& path);
   engine::Scene scene_;
   std::optional<InstanceId> selected_;
   std::optional<Drag> drag_;

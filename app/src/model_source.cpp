@@ -25,11 +25,7 @@ std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path) {
   return out;
 }
 
-namespace {
-
-/// RGBA8 pixels of a material's texture: an embedded one ("*N") or a file.
-/// \throw std::runtime_error when it cannot be read.
-engine::RgbaImage load_texture(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded) {
+engine::RgbaImage load_material_texture(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded) {
   if (!path.empty() && path[0] == '*') {
     const std::size_t n = std::stoul(path.substr(1));
     if (n >= embedded.size()) throw std::runtime_error("embedded texture " + path + " is not in the file");
@@ -41,8 +37,6 @@ engine::RgbaImage load_texture(const std::string& path, const std::vector<tools:
   }
   return engine::read_image(path);
 }
-
-}  // namespace
 
 DrawableScene make_scene(const engine::Context& context, const std::vector<LoadedDrawable>& drawables, bool wireframe) {
   DrawableScene s;
@@ -58,7 +52,7 @@ DrawableScene make_scene(const engine::Context& context, const std::vector<Loade
         if (it == loaded.end()) {
           const engine::Texture* texture = nullptr;
           try {
-            const engine::RgbaImage image = load_texture(texture_path, d.textures);
+            const engine::RgbaImage image = load_material_texture(texture_path, d.textures);
             s.textures.push_back(std::make_unique<engine::Texture>(context, image.width, image.height, image.pixels));
             texture = s.textures.back().get();
           } catch (const std::exception& e) {

@@ -25,6 +25,12 @@ struct LoadedDrawable {
 /// \throw the importer's or the composition loader's error naming the file.
 [[nodiscard]] std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path);
 
+/// RGBA8 pixels of a material's texture: an embedded one ("*N", from
+/// `embedded`) or a file.
+/// \throw std::runtime_error naming the texture when it cannot be read.
+[[nodiscard]] engine::RgbaImage load_material_texture(const std::string& path,
+                                                      const std::vector<tools::EmbeddedTexture>& embedded);
+
 /// GPU meshes for the drawables plus the scene that draws them, with a ground
 /// grid sized to the model. The meshes must outlive the scene.
 struct DrawableScene {
