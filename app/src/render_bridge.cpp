@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "cli_args.hpp"
+#include "model_source.hpp"
 #include "tools/triangulate.hpp"
 
 namespace app {
@@ -117,11 +118,10 @@ ThumbnailMaker::ThumbnailMaker(engine::Context& context, std::uint32_t width, st
     : context_(context), target_(context, {.width = width, .height = height}) {}
 
 std::vector<std::uint8_t> ThumbnailMaker::operator()(const tools::PolygonMesh& mesh) {
-  const engine::GpuMesh gpu(context_, to_mesh_data(mesh));
-  engine::Scene scene;
-  engine::DrawItem item;
-  item.mesh = &gpu;
-  scene.items.push_back(item);
+  // Drawn as `render` draws a model, each material with its texture file, so
+  // that a textured part looks in the palette as it will in the view.
+  const DrawableScene drawn = make_scene(context_, {LoadedDrawable{"", mesh, {}, std::nullopt}}, false);
+  engine::Scene scene = drawn.scene;
   scene.grid.visible = false;
   engine::Camera camera;
   camera.set_preset(engine::ViewPreset::Iso);

@@ -19,4 +19,11 @@ RunResult run(const std::string& args, const std::filesystem::path& scratch);
 /// Single-quotes a path for the shell.
 std::string quote(const std::filesystem::path& p);
 
+/// Writes box.obj in `dir`: a unit box with a material textured from
+/// box.png, one colour throughout (as a model textured from a file is), so
+/// that a view or thumbnail showing that colour shows the texture.
+/// Returns the OBJ's path.
+std::filesystem::path write_textured_box(const std::filesystem::path& dir, unsigned char r, unsigned char g,
+                                         unsigned char b);
+
 }  // namespace clitest

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "cli_runner.hpp"
+#include "component_library.hpp"
 #include "engine/png.hpp"
 #include "test_support.hpp"
 
@@ -119,4 +120,28 @@ TEST(CliRender, BadModelFilesFailCleanly) {
     EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
   }
+}
+
+// Thumbnails are drawn as the view draws parts: with the model's texture.
+TEST(CliRender, LibraryThumbnailsShowTheModelsTexture) {
+  const auto dir = testsupport::scratch_dir("cli_thumbnail_texture");
+  const auto box = clitest::write_textured_box(dir, 40, 200, 60);
+  const auto r = clitest::run("library add " + clitest::quote(box) + " --cut 0,0.5,0,0,1,0", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+  app::ComponentLibrary library(dir / "library.sqlite");
+  std::size_t checked = 0;
+  for (const auto& c : library.list()) {
+    if (c.model_name != "box") continue;
+    const engine::RgbaImage image = engine::decode_image(library.thumbnail(c.id));
+    std::size_t green = 0;  // clearly the texture's hue, whatever the shading
+    for (std::uint32_t y = 0; y < image.height; ++y)
+      for (std::uint32_t x = 0; x < image.width; ++x) {
+        const auto p = image.at(x, y);
+        green += p[1] > 60 && p[1] > 3 * p[0] && p[1] > 2 * p[2];
+      }
+    EXPECT_GT(green, image.width * image.height / 20) << c.name << ": thumbnail not textured";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2u);
 }

@@ -218,16 +218,8 @@ TEST(GuiComposer, DeformedFaceBulgesAlongItsNormal) {
 TEST(GuiComposer, PartsShowTheirModelsTexture) {
   REQUIRE_DISPLAY();
   const auto dir = testsupport::scratch_dir("gui_source_texture");
-  engine::RgbaImage green{4, 4, {}};
-  for (int i = 0; i < 16; ++i) green.pixels.insert(green.pixels.end(), {40, 200, 60, 255});
-  engine::write_png(dir / "green.png", green);
-  write(dir / "box.mtl", "newmtl painted\nKd 1 1 1\nmap_Kd green.png\n");
-  // A unit box, every corner at the texture's middle.
-  write(dir / "box.obj",
-        "mtllib box.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nvt 0.5 0.5\n"
-        "usemtl painted\nf 1/1 4/1 3/1 2/1\nf 5/1 6/1 7/1 8/1\nf 1/1 2/1 6/1 5/1\nf 2/1 3/1 7/1 6/1\n"
-        "f 3/1 4/1 8/1 7/1\nf 4/1 1/1 5/1 8/1\n");
-  const auto added = run("library add " + quote(dir / "box.obj") + " --cut 0,0.5,0,0,1,0 --no-thumbnails --json", dir);
+  const auto box = clitest::write_textured_box(dir, 40, 200, 60);
+  const auto added = run("library add " + quote(box) + " --cut 0,0.5,0,0,1,0 --no-thumbnails --json", dir);
   ASSERT_EQ(added.exit_code, 0) << added.err;
   const auto components = nlohmann::json::parse(added.out).at("components");
   ASSERT_EQ(components.size(), 2u);
