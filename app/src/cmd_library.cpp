@@ -6,6 +6,7 @@
 #include "component_library.hpp"
 #include "cut_spec.hpp"
 #include "library_ingest.hpp"
+#include "model_source.hpp"
 #include "render_bridge.hpp"
 #include "tools/atomic_file.hpp"
 #include "tools/mesh_io.hpp"
@@ -71,11 +72,22 @@ int run_library_add(const ParsedArgs& args) {
   if (!args.flag("no-thumbnails")) {
     context = make_context({});
     thumbnails = std::make_unique<ThumbnailMaker>(*context);
+    thumbnails->set_embedded_textures(imported.textures);
   }
   IngestReport report;
   NewSourceModel model = ingest(input, thumbnails ? ThumbnailRenderer(std::ref(*thumbnails)) : ThumbnailRenderer(), &report);
-  for (const tools::EmbeddedTexture& t : imported.textures)
-    if (t.compressed()) model.textures.push_back({t.name.empty() ? "embedded." + t.format_hint : t.name, t.bytes});
+  // Every embedded texture, in the file's order: materials name them "*N"
+  // by that order (raw ones stored as PNG).
+  for (std::size_t n = 0; n < imported.textures.size(); ++n) {
+    const tools::EmbeddedTexture& t = imported.textures[n];
+    std::string name = t.name;
+    if (name.empty()) {
+      name = "embedded";
+      name.append(std::to_string(n)).append(".").append(t.compressed() ? t.format_hint : "png");
+    }
+    model.textures.push_back(
+        {name, t.compressed() ? t.bytes : engine::encode_png(load_material_texture("*" + std::to_string(n), imported.textures))});
+  }
   ComponentLibrary library = library_from(args);
   const std::int64_t model_id = library.add(model);
   const auto all = library.list();

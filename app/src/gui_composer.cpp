@@ -382,13 +382,12 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
         g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, to_mesh_data(*g.local, *paint)));
         g.gpu_texture.push_back(nullptr);
       } else {
-        // Source colours: each material as the model had it, with its texture
-        // where it names a file (an embedded one, "*N", is drawn in its colour).
+        // Source colours: each material as the model had it, with its texture.
+        const ComponentAsset& asset = doc_->asset(inst.component);
         for (const MaterialBatch& b : to_material_batches(*g.local)) {
           g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, b.data));
           const std::string& path = g.local->materials()[b.material].texture_path;
-          g.gpu_texture.push_back(g.local->has_uvs() && !path.empty() && path[0] != '*' ? source_texture(path)
-                                                                                         : nullptr);
+          g.gpu_texture.push_back(g.local->has_uvs() && !path.empty() ? source_texture(asset, path) : nullptr);
         }
       }
     }
@@ -397,17 +396,42 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
   return g;
 }
 
-const engine::Texture* Composer::source_texture(const std::string& path) {
-  auto it = source_textures_.find(path);
+// A file, or ("*N") a texture embedded in the component's source model,
+// which the library keeps in the model's order. Embedded ones are taken only
+// from the library the component came from, as it was (same mesh): a
+// composition opened with another library must not borrow its textures.
+const engine::Texture* Composer::source_texture(const ComponentAsset& asset, const std::string& path) {
+  const bool embedded = path[0] == '*';
+  std::optional<std::int64_t> model_id;
+  if (embedded) {
+    if (!asset.library_id) return nullptr;
+    try {
+      const ComponentSummary c = library_.summary(*asset.library_id);
+      if (c.mesh_hash != asset.hash) return nullptr;
+      model_id = c.model_id;
+    } catch (const std::exception&) {
+      return nullptr;  // no longer in this library: drawn in its colour
+    }
+  }
+  const std::string key = embedded ? "model " + std::to_string(*model_id) + " " + path : path;
+  auto it = source_textures_.find(key);
   if (it == source_textures_.end()) {
     std::unique_ptr<engine::Texture> texture;
     try {
-      const engine::RgbaImage image = load_material_texture(path, {});
+      engine::RgbaImage image;
+      if (embedded) {
+        const std::vector<NewTexture> stored = library_.textures(*model_id);
+        const std::size_t n = std::stoul(path.substr(1));
+        if (n >= stored.size()) throw std::runtime_error("embedded texture " + path + " is not in the library");
+        image = engine::decode_image(stored[n].data);
+      } else {
+        image = load_material_texture(path, {});
+      }
       texture = std::make_unique<engine::Texture>(context_, image.width, image.height, image.pixels);
     } catch (const std::exception& e) {
       report("texture not shown: " + std::string(e.what()), true);  // the part keeps its material's colour
     }
-    it = source_textures_.emplace(path, std::move(texture)).first;
+    it = source_textures_.emplace(key, std::move(texture)).first;
   }
   return it->second.get();
 }

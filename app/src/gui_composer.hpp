@@ -170,7 +170,7 @@ class Composer {
   // The components' own texture files by path, loaded on first use and kept
   // (never changed, so never retired); null where a file cannot be read.
   std::map<std::string, std::unique_ptr<engine::Texture>> source_textures_;
-  const engine::Texture* source_texture(const std::string& path);
+  const engine::Texture* source_texture(const ComponentAsset& asset, const std::string& path);
   engine::Scene scene_;
   std::optional<InstanceId> selected_;
   std::optional<Drag> drag_;

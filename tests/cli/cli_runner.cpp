@@ -6,6 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "base64.hpp"
 #include "engine/png.hpp"
 
 namespace clitest {
@@ -46,6 +49,53 @@ std::filesystem::path write_textured_box(const std::filesystem::path& dir, unsig
          "usemtl painted\nf 1/1 4/1 3/1 2/1\nf 5/1 6/1 7/1 8/1\nf 1/1 2/1 6/1 5/1\nf 2/1 3/1 7/1 6/1\n"
          "f 3/1 4/1 8/1 7/1\nf 4/1 1/1 5/1 8/1\n";
   return dir / "box.obj";
+}
+
+std::filesystem::path write_embedded_texture_box(const std::filesystem::path& dir, unsigned char r, unsigned char g,
+                                                 unsigned char b) {
+  engine::RgbaImage image{4, 4, {}};
+  for (int i = 0; i < 16; ++i) image.pixels.insert(image.pixels.end(), {r, g, b, 255});
+  // One buffer: 8 positions, 8 texture coordinates (all the middle), 36 indices.
+  std::vector<std::uint8_t> buffer;
+  auto put = [&](const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const std::uint8_t*>(data);
+    buffer.insert(buffer.end(), bytes, bytes + size);
+  };
+  for (int v = 0; v < 8; ++v) {
+    const float p[3] = {float(v == 1 || v == 2 || v == 5 || v == 6), float(v == 2 || v == 3 || v == 6 || v == 7),
+                        float(v >= 4)};
+    put(p, sizeof p);
+  }
+  for (int v = 0; v < 8; ++v) {
+    const float uv[2] = {0.5f, 0.5f};
+    put(uv, sizeof uv);
+  }
+  const std::uint16_t quads[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  for (const auto& q : quads) {
+    const std::uint16_t tri[6] = {q[0], q[1], q[2], q[0], q[2], q[3]};
+    put(tri, sizeof tri);
+  }
+  const nlohmann::json gltf = {
+      {"asset", {{"version", "2.0"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"material", 0}}}}}}},
+      {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}}},
+      {"textures", {{{"source", 0}}}},
+      {"images", {{{"uri", "data:image/png;base64," + app::base64_encode(engine::encode_png(image))}}}},
+      {"accessors",
+       {{{"bufferView", 0}, {"componentType", 5126}, {"count", 8}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 1}}},
+        {{"bufferView", 1}, {"componentType", 5126}, {"count", 8}, {"type", "VEC2"}},
+        {{"bufferView", 2}, {"componentType", 5123}, {"count", 36}, {"type", "SCALAR"}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 96}},
+        {{"buffer", 0}, {"byteOffset", 96}, {"byteLength", 64}},
+        {{"buffer", 0}, {"byteOffset", 160}, {"byteLength", 72}}}},
+      {"buffers", {{{"byteLength", buffer.size()}, {"uri", "data:application/octet-stream;base64," + app::base64_encode(buffer)}}}},
+  };
+  std::ofstream(dir / "box.gltf") << gltf.dump();
+  return dir / "box.gltf";
 }
 
 }  // namespace clitest

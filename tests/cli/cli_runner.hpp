@@ -25,5 +25,9 @@ std::string quote(const std::filesystem::path& p);
 /// Returns the OBJ's path.
 std::filesystem::path write_textured_box(const std::filesystem::path& dir, unsigned char r, unsigned char g,
                                          unsigned char b);
+/// The same box as box.gltf with its texture embedded in the file (a data
+/// URI, which materials name "*0"), as glTF and FBX downloads often have it.
+std::filesystem::path write_embedded_texture_box(const std::filesystem::path& dir, unsigned char r, unsigned char g,
+                                                 unsigned char b);
 
 }  // namespace clitest

@@ -122,10 +122,12 @@ TEST(CliRender, BadModelFilesFailCleanly) {
   }
 }
 
-// Thumbnails are drawn as the view draws parts: with the model's texture.
-TEST(CliRender, LibraryThumbnailsShowTheModelsTexture) {
-  const auto dir = testsupport::scratch_dir("cli_thumbnail_texture");
-  const auto box = clitest::write_textured_box(dir, 40, 200, 60);
+// Thumbnails are drawn as the view draws parts: with the model's texture,
+// from a file or embedded in the model.
+static void expect_textured_thumbnails(const std::string& test, bool embedded) {
+  const auto dir = testsupport::scratch_dir(test);
+  const auto box = embedded ? clitest::write_embedded_texture_box(dir, 40, 200, 60)
+                            : clitest::write_textured_box(dir, 40, 200, 60);
   const auto r = clitest::run("library add " + clitest::quote(box) + " --cut 0,0.5,0,0,1,0", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
@@ -144,4 +146,9 @@ TEST(CliRender, LibraryThumbnailsShowTheModelsTexture) {
     ++checked;
   }
   EXPECT_EQ(checked, 2u);
+}
+
+TEST(CliRender, LibraryThumbnailsShowTheModelsTexture) { expect_textured_thumbnails("cli_thumbnail_texture", false); }
+TEST(CliRender, LibraryThumbnailsShowTheModelsEmbeddedTexture) {
+  expect_textured_thumbnails("cli_thumbnail_embedded_texture", true);
 }

@@ -215,10 +215,11 @@ TEST(GuiComposer, DeformedFaceBulgesAlongItsNormal) {
 // Undo and redo in the script restore the document exactly as the Edit menu does.
 // A model textured from an image file (as downloaded kit models are): its
 // parts show the texture in the composer, not their material's plain colour.
-TEST(GuiComposer, PartsShowTheirModelsTexture) {
+static void expect_part_shows_texture(const std::string& test, bool embedded) {
   REQUIRE_DISPLAY();
-  const auto dir = testsupport::scratch_dir("gui_source_texture");
-  const auto box = clitest::write_textured_box(dir, 40, 200, 60);
+  const auto dir = testsupport::scratch_dir(test);
+  const auto box = embedded ? clitest::write_embedded_texture_box(dir, 40, 200, 60)
+                            : clitest::write_textured_box(dir, 40, 200, 60);
   const auto added = run("library add " + quote(box) + " --cut 0,0.5,0,0,1,0 --no-thumbnails --json", dir);
   ASSERT_EQ(added.exit_code, 0) << added.err;
   const auto components = nlohmann::json::parse(added.out).at("components");
@@ -231,6 +232,11 @@ TEST(GuiComposer, PartsShowTheirModelsTexture) {
   EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
   EXPECT_GT(pixels_like(engine::read_image(png), 40, 200, 60), 2000u) << "the part is not drawn with its texture";
 }
+
+TEST(GuiComposer, PartsShowTheirModelsTexture) { expect_part_shows_texture("gui_source_texture", false); }
+
+// Embedded textures come from the library, which keeps them with the model.
+TEST(GuiComposer, PartsShowTheirModelsEmbeddedTexture) { expect_part_shows_texture("gui_embedded_texture", true); }
 
 TEST(GuiComposer, UndoAndRedoAddingAPart) {
   REQUIRE_DISPLAY();
