@@ -85,8 +85,7 @@ int run_library_add(const ParsedArgs& args) {
       name = "embedded";
       name.append(std::to_string(n)).append(".").append(t.compressed() ? t.format_hint : "png");
     }
-    model.textures.push_back(
-        {name, t.compressed() ? t.bytes : engine::encode_png(load_material_texture("*" + std::to_string(n), imported.textures))});
+    model.textures.push_back({name, t.compressed() ? t.bytes : engine::encode_png(embedded_texture_image(t))});
   }
   ComponentLibrary library = library_from(args);
   const std::int64_t model_id = library.add(model);

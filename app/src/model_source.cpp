@@ -25,15 +25,18 @@ std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path) {
   return out;
 }
 
+engine::RgbaImage embedded_texture_image(const tools::EmbeddedTexture& t) {
+  if (t.compressed()) return engine::decode_image(t.bytes);
+  engine::RgbaImage image{t.width, t.height, t.bytes};
+  for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4) std::swap(image.pixels[i], image.pixels[i + 2]);
+  return image;
+}
+
 engine::RgbaImage load_material_texture(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded) {
   if (!path.empty() && path[0] == '*') {
     const std::size_t n = std::stoul(path.substr(1));
     if (n >= embedded.size()) throw std::runtime_error("embedded texture " + path + " is not in the file");
-    const tools::EmbeddedTexture& t = embedded[n];
-    if (t.compressed()) return engine::decode_image(t.bytes);
-    engine::RgbaImage image{t.width, t.height, t.bytes};
-    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4) std::swap(image.pixels[i], image.pixels[i + 2]);
-    return image;
+    return embedded_texture_image(embedded[n]);
   }
   return engine::read_image(path);
 }

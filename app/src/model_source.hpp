@@ -25,6 +25,10 @@ struct LoadedDrawable {
 /// \throw the importer's or the composition loader's error naming the file.
 [[nodiscard]] std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path);
 
+/// RGBA8 pixels of a texture embedded in a model file (decoded, or raw BGRA
+/// texels reordered). \throw std::runtime_error when it cannot be decoded.
+[[nodiscard]] engine::RgbaImage embedded_texture_image(const tools::EmbeddedTexture& texture);
+
 /// RGBA8 pixels of a material's texture: an embedded one ("*N", from
 /// `embedded`) or a file.
 /// \throw std::runtime_error naming the texture when it cannot be read.

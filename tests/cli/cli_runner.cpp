@@ -37,41 +37,49 @@ RunResult run(const std::string& args, const std::filesystem::path& scratch) {
   return r;
 }
 
-std::filesystem::path write_textured_box(const std::filesystem::path& dir, unsigned char r, unsigned char g,
-                                         unsigned char b) {
+namespace {
+
+engine::RgbaImage solid_image(unsigned char r, unsigned char g, unsigned char b) {
   engine::RgbaImage image{4, 4, {}};
   for (int i = 0; i < 16; ++i) image.pixels.insert(image.pixels.end(), {r, g, b, 255});
-  engine::write_png(dir / "box.png", image);
+  return image;
+}
+
+// The unit box's faces as quads of corner indices (from 0), wound outwards.
+constexpr std::uint16_t kBoxQuads[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                           {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+// The unit box's corners, as the quads number them.
+constexpr float kBoxCorners[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+
+}  // namespace
+
+std::filesystem::path write_textured_box(const std::filesystem::path& dir, unsigned char r, unsigned char g,
+                                         unsigned char b) {
+  engine::write_png(dir / "box.png", solid_image(r, g, b));
   std::ofstream(dir / "box.mtl") << "newmtl painted\nKd 1 1 1\nmap_Kd box.png\n";
-  // Every corner at the texture's middle; faces wound outwards.
-  std::ofstream(dir / "box.obj")
-      << "mtllib box.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nvt 0.5 0.5\n"
-         "usemtl painted\nf 1/1 4/1 3/1 2/1\nf 5/1 6/1 7/1 8/1\nf 1/1 2/1 6/1 5/1\nf 2/1 3/1 7/1 6/1\n"
-         "f 3/1 4/1 8/1 7/1\nf 4/1 1/1 5/1 8/1\n";
+  // Every corner at the texture's middle.
+  std::ofstream obj(dir / "box.obj");
+  obj << "mtllib box.mtl\n";
+  for (const auto& p : kBoxCorners) obj << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+  obj << "vt 0.5 0.5\nusemtl painted\n";
+  for (const auto& q : kBoxQuads) obj << "f " << q[0] + 1 << "/1 " << q[1] + 1 << "/1 " << q[2] + 1 << "/1 " << q[3] + 1 << "/1\n";
   return dir / "box.obj";
 }
 
 std::filesystem::path write_embedded_texture_box(const std::filesystem::path& dir, unsigned char r, unsigned char g,
                                                  unsigned char b) {
-  engine::RgbaImage image{4, 4, {}};
-  for (int i = 0; i < 16; ++i) image.pixels.insert(image.pixels.end(), {r, g, b, 255});
   // One buffer: 8 positions, 8 texture coordinates (all the middle), 36 indices.
   std::vector<std::uint8_t> buffer;
   auto put = [&](const void* data, std::size_t size) {
     const auto* bytes = static_cast<const std::uint8_t*>(data);
     buffer.insert(buffer.end(), bytes, bytes + size);
   };
-  for (int v = 0; v < 8; ++v) {
-    const float p[3] = {float(v == 1 || v == 2 || v == 5 || v == 6), float(v == 2 || v == 3 || v == 6 || v == 7),
-                        float(v >= 4)};
-    put(p, sizeof p);
-  }
+  put(kBoxCorners, sizeof kBoxCorners);
   for (int v = 0; v < 8; ++v) {
     const float uv[2] = {0.5f, 0.5f};
     put(uv, sizeof uv);
   }
-  const std::uint16_t quads[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  for (const auto& q : quads) {
+  for (const auto& q : kBoxQuads) {
     const std::uint16_t tri[6] = {q[0], q[1], q[2], q[0], q[2], q[3]};
     put(tri, sizeof tri);
   }
@@ -83,7 +91,7 @@ std::filesystem::path write_embedded_texture_box(const std::filesystem::path& di
       {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"material", 0}}}}}}},
       {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}}},
       {"textures", {{{"source", 0}}}},
-      {"images", {{{"uri", "data:image/png;base64," + app::base64_encode(engine::encode_png(image))}}}},
+      {"images", {{{"uri", "data:image/png;base64," + app::base64_encode(engine::encode_png(solid_image(r, g, b)))}}}},
       {"accessors",
        {{{"bufferView", 0}, {"componentType", 5126}, {"count", 8}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 1}}},
         {{"bufferView", 1}, {"componentType", 5126}, {"count", 8}, {"type", "VEC2"}},
