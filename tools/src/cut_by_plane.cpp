@@ -13,6 +13,7 @@
 
 #include "cap_triangulation.hpp"
 #include "flat_key_map.hpp"
+#include "scratch_arena.hpp"
 #include "tools/edge_topology.hpp"
 
 namespace tools {
@@ -20,7 +21,7 @@ namespace {
 
 using Index = PolygonMesh::Index;
 constexpr Index kNone = ~Index(0);
-constexpr std::size_t kNotInChain = ~std::size_t(0);
+constexpr std::uint32_t kNotInChain = ~std::uint32_t(0);
 constexpr int kBackSide = 0;
 constexpr int kFrontSide = 1;
 
@@ -151,15 +152,15 @@ std::size_t expected_cut_edges(const PolygonMesh& mesh) {
 
 class Cutter {
  public:
-  // The edge maps start small: split_faces sizes them once it has counted
+  // The edge maps start empty: split_faces sizes them once it has counted
   // the straddling faces.
   Cutter(const PolygonMesh& mesh, const CutPlane& plane, const CutOptions& options)
       : mesh_(mesh),
         plane_(plane),
         options_(options),
         frame_(make_frame(plane)),
-        cut_vertex_of_edge_(16, &arena_),
-        in_plane_edges_(16, &arena_) {}
+        cut_vertex_of_edge_(0, &arena_),
+        in_plane_edges_(0, &arena_) {}
 
   CutResult run();
 
@@ -225,11 +226,9 @@ class Cutter {
   }
 
   // Every scratch array of the cut comes from this arena, which frees them
-  // all at once when the cut ends; a small cut fits in the inline buffer and
-  // makes no heap allocation for its scratch at all (a hundred otherwise,
-  // which cost more than cutting a small model).
-  alignas(std::max_align_t) std::byte arena_buffer_[16384];
-  std::pmr::monotonic_buffer_resource arena_{arena_buffer_, sizeof arena_buffer_};
+  // all at once when the cut ends; a small cut fits in its inline buffer and
+  // makes no heap allocation for its scratch at all.
+  detail::ScratchArena arena_;
 
   const PolygonMesh& mesh_;
   const CutPlane& plane_;
@@ -261,12 +260,12 @@ class Cutter {
   // plane first (few, so hashed), then the cut vertices (by id).
   Index plane_originals_ = 0;
   Scratch<Index> plane_original_ids_{&arena_};
-  detail::FlatKeyMap<Index> plane_slot_of_original_{16, &arena_};
+  detail::FlatKeyMap<Index> plane_slot_of_original_{0, &arena_};
   Index plane_slots_ = 0;  // originals on the plane + cut vertices (fixed after splitting)
 
   // Curves: connected components of edges where the surface passes the plane.
-  Scratch<Index> curve_of_slot_{&arena_};   // by plane slot, kNone off curves
-  Scratch<Index> curve_vertices_{&arena_};  // the vertex ids of all curves
+  Scratch<Index> curve_of_slot_{&arena_};   // by plane slot, kNone off curves (bounded planes only)
+  Scratch<Index> curve_vertices_{&arena_};  // the vertex ids of all curves (bounded planes only)
   Scratch<CurveStatus> curve_status_{&arena_};
 
   // Bounded planes: which side each surface region goes to.
@@ -300,13 +299,16 @@ void Cutter::classify_vertices() {
   const Vec3 n = frame_.n, o = frame_.origin;
   // Branch-free but for the rare vertex on the plane; a non-finite distance
   // (NaN or infinite coordinates) fails `finite` and is named after the loop.
+  // Through local pointers: a byte store may alias anything, so through the
+  // members every iteration would reload them.
+  const Vec3* position = mesh_.positions().data();
+  std::int8_t* sign = sign_.data();
   bool finite = true;
-  for (Index v = 0; v < vertex_count_; ++v) {
-    const Vec3& p = mesh_.position(v);
-    const double d = glm::dot(p - o, n);
+  for (Index v = 0, count = vertex_count_; v < count; ++v) {
+    const double d = glm::dot(position[v] - o, n);
     finite &= std::abs(d) <= std::numeric_limits<double>::max();
     const int s = (d > eps) - (d < -eps);
-    sign_[v] = static_cast<std::int8_t>(s);
+    sign[v] = static_cast<std::int8_t>(s);
     if (s == 0) [[unlikely]] {
       report_.snapped_vertices += d != 0.0;
       plane_slot_of_original_[v] = plane_originals_++;
@@ -577,6 +579,12 @@ void Cutter::build_curves() {
     uf.unite(a, b);
     on_curve[a] = on_curve[b] = 1;
   });
+  if (!plane_.rectangle) {
+    // Every curve is cut: only their number is wanted (the report's).
+    for (Index s = 0; s < plane_slots_; ++s)
+      if (on_curve[s] && uf.find(s) == s) curve_status_.push_back(CurveStatus::inside);
+    return;
+  }
   curve_of_slot_.assign(plane_slots_, kNone);
   Scratch<Index> curve_of_root(plane_slots_, kNone, &arena_);
   for (Index s = 0; s < plane_slots_; ++s) {
@@ -589,7 +597,7 @@ void Cutter::build_curves() {
     curve_of_slot_[s] = curve_of_root[root];
     curve_vertices_.push_back(s < plane_originals_ ? plane_original_ids_[s] : vertex_count_ + (s - plane_originals_));
   }
-  if (plane_.rectangle) classify_curves_against_rectangle();
+  classify_curves_against_rectangle();
 }
 
 void Cutter::classify_curves_against_rectangle() {
@@ -682,35 +690,55 @@ void Cutter::make_caps() {
   // front faces), and both caps are made from the same loops, so they are
   // mirror images and cancel exactly in any volume sum.
   const int side = kFrontSide;
-  Scratch<std::pair<Index, Index>> edges(&arena_);
-  Scratch<std::array<Index, 2>> edge_material(&arena_);
-  Scratch<std::array<Vec2, 2>> edge_uv(&arena_);  // at its start and end, when the mesh has UVs
+  const bool bounded = plane_.rectangle.has_value();
+  struct CapEdge {
+    Index from, to;
+    Index from_slot, to_slot;  // their plane slots
+    std::array<Index, 2> material;
+    std::array<Vec2, 2> uv;  // the walls' texture coordinates at from and to, when the mesh has UVs
+    bool used = false;
+  };
+  Scratch<CapEdge> edges(&arena_);
+  edges.reserve(in_plane_edges_.size());
   in_plane_edges_.for_each([&](std::uint64_t key, const InPlaneEdge& e) {
     const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
-    if (!on_inside_curve(a)) return;
+    // (An infinite plane cuts every curve, and a cap edge, used on both
+    // sides, lies on one; bounded planes keep the curves wholly inside.)
+    if (bounded && !on_inside_curve(a)) return;
     const int total = e.uses[0][0] + e.uses[1][0] - e.uses[0][1] - e.uses[1][1];
     const int net = e.uses[side][0] - e.uses[side][1];
     if (total != 0 || net == 0) return;
+    const Index sa = plane_slot(a), sb = plane_slot(b);
     for (int k = 0; k < std::abs(net); ++k) {
-      edges.emplace_back(net > 0 ? b : a, net > 0 ? a : b);
-      edge_material.push_back(e.material);
-      if (has_uvs_) edge_uv.push_back(net > 0 ? std::array<Vec2, 2>{e.uv[1], e.uv[0]} : e.uv);  // lower id first in e.uv
+      if (net > 0)  // lower id first in e.uv
+        edges.push_back({b, a, sb, sa, e.material, {e.uv[1], e.uv[0]}});
+      else
+        edges.push_back({a, b, sa, sb, e.material, e.uv});
     }
   });
   if (edges.empty()) return;
-  // Cap edges leaving each vertex, as compressed rows by plane slot; the
-  // walk takes them in order, a cursor per vertex skipping the used ones.
-  Scratch<std::uint32_t> out_start(plane_slots_ + 1, 0, &arena_), out_edge(edges.size(), &arena_);
-  for (const auto& [a, b] : edges) ++out_start[plane_slot(a) + 1];
-  for (Index s = 0; s < plane_slots_; ++s) out_start[s + 1] += out_start[s];
-  Scratch<std::uint32_t> cursor(out_start.begin(), out_start.end() - 1, &arena_);
-  for (std::uint32_t e = 0; e < edges.size(); ++e) out_edge[cursor[plane_slot(edges[e].first)]++] = e;
-  std::copy(out_start.begin(), out_start.end() - 1, cursor.begin());
-  Scratch<std::uint8_t> used(edges.size(), 0, &arena_);
-  auto next_edge = [&](Index from) -> std::uint32_t {
-    const Index s = plane_slot(from);
-    for (; cursor[s] < out_start[s + 1]; ++cursor[s])
-      if (!used[out_edge[cursor[s]]]) return out_edge[cursor[s]];
+  // Per plane slot: the cap edges leaving it, as compressed rows (the walk
+  // takes them in order, a cursor skipping the used ones); out minus in
+  // (open chains start where it is positive); where the walk passed it.
+  struct SlotState {
+    std::uint32_t out_start = 0, cursor = 0;
+    int balance = 0;
+    std::uint32_t position_in_chain = kNotInChain;
+  };
+  Scratch<SlotState> slots(plane_slots_ + 1, &arena_);
+  Scratch<std::uint32_t> out_edge(edges.size(), &arena_);
+  for (const CapEdge& e : edges) {
+    ++slots[e.from_slot + 1].out_start;
+    ++slots[e.from_slot].balance;
+    --slots[e.to_slot].balance;
+  }
+  for (Index s = 0; s < plane_slots_; ++s) slots[s + 1].out_start += slots[s].out_start;
+  for (Index s = 0; s < plane_slots_; ++s) slots[s].cursor = slots[s].out_start;
+  for (std::uint32_t e = 0; e < edges.size(); ++e) out_edge[slots[edges[e].from_slot].cursor++] = e;
+  for (Index s = 0; s < plane_slots_; ++s) slots[s].cursor = slots[s].out_start;
+  auto next_edge = [&](Index s) -> std::uint32_t {
+    for (std::uint32_t& c = slots[s].cursor; c < slots[s + 1].out_start; ++c)
+      if (!edges[out_edge[c]].used) return out_edge[c];
     return ~0u;
   };
 
@@ -772,49 +800,50 @@ void Cutter::make_caps() {
   // to a vertex it passed, the part in between is a closed loop and is cut
   // out, so loops touching at a vertex (or a fin on a loop) stay separate.
   // Every cap vertex is on an inside curve, so plane slots index it.
-  Scratch<Index> chain(&arena_);
-  Scratch<std::size_t> position_in_chain(plane_slots_, kNotInChain, &arena_);
+  Scratch<Index> chain(&arena_);  // vertex ids
+  Scratch<Index> chain_slot(&arena_);  // their plane slots
+  chain.reserve(edges.size() + 1);
+  chain_slot.reserve(edges.size() + 1);
   struct Open {
     std::vector<Index> vertices;
     std::array<Index, 2> material;
     Vec2 first_uv;  // the walls' texture coordinates at vertices[0]
   };
   std::vector<Open> open;
-  auto walk = [&](Index from) {
+  auto walk = [&](Index from, Index from_slot) {
     chain.assign(1, from);
-    position_in_chain[plane_slot(from)] = 0;
+    chain_slot.assign(1, from_slot);
+    slots[from_slot].position_in_chain = 0;
     std::array<Index, 2> first_material{kNone, kNone};
     Vec2 first_uv(0.0);
-    for (std::uint32_t e = next_edge(from); e != ~0u; e = next_edge(chain.back())) {
-      used[e] = 1;
-      if (first_material[0] == kNone && first_material[1] == kNone) first_material = edge_material[e];
-      if (has_uvs_ && chain.size() == 1) first_uv = edge_uv[e][0];
-      const Index to = edges[e].second;
-      std::size_t& at = position_in_chain[plane_slot(to)];
+    for (std::uint32_t e = next_edge(from_slot); e != ~0u; e = next_edge(chain_slot.back())) {
+      CapEdge& edge = edges[e];
+      edge.used = true;
+      if (first_material[0] == kNone && first_material[1] == kNone) first_material = edge.material;
+      if (chain.size() == 1) first_uv = edge.uv[0];
+      std::uint32_t& at = slots[edge.to_slot].position_in_chain;
       if (at == kNotInChain) {
-        at = chain.size();
-        chain.push_back(to);
+        at = static_cast<std::uint32_t>(chain.size());
+        chain.push_back(edge.to);
+        chain_slot.push_back(edge.to_slot);
         continue;
       }
       const std::size_t i = at;
       // From a vertex back to it, none twice; e arrives at its first vertex.
-      add_loop(&chain[i], chain.size() - i, edge_material[e], has_uvs_ ? edge_uv[e][1] : Vec2(0.0), true);
-      for (std::size_t k = i + 1; k < chain.size(); ++k) position_in_chain[plane_slot(chain[k])] = kNotInChain;
+      add_loop(&chain[i], chain.size() - i, edge.material, edge.uv[1], true);
+      for (std::size_t k = i + 1; k < chain.size(); ++k) slots[chain_slot[k]].position_in_chain = kNotInChain;
       chain.resize(i + 1);
+      chain_slot.resize(i + 1);
     }
-    for (Index v : chain) position_in_chain[plane_slot(v)] = kNotInChain;
+    for (Index s : chain_slot) slots[s].position_in_chain = kNotInChain;
     if (chain.size() > 1) open.push_back({std::vector<Index>(chain.begin(), chain.end()), first_material, first_uv});
   };
   // Open chains start where more cap edges leave a vertex than arrive; start
   // there first, so what is left is balanced and falls into closed loops.
-  Scratch<int> balance(plane_slots_, 0, &arena_);  // out - in, by plane slot
-  for (const auto& [a, b] : edges) ++balance[plane_slot(a)], --balance[plane_slot(b)];
-  for (const auto& [a, b] : edges) {
-    (void)b;
-    for (int& out_minus_in = balance[plane_slot(a)]; out_minus_in > 0; --out_minus_in) walk(a);
-  }
-  for (std::uint32_t e = 0; e < edges.size(); ++e)
-    if (!used[e]) walk(edges[e].first);
+  for (const CapEdge& e : edges)
+    for (int& out_minus_in = slots[e.from_slot].balance; out_minus_in > 0; --out_minus_in) walk(e.from, e.from_slot);
+  for (const CapEdge& e : edges)
+    if (!e.used) walk(e.from, e.from_slot);
   bridge_gaps(open, add_loop);
   for (const Open& o : open)
     if (!o.vertices.empty()) report_open(o.vertices);
@@ -826,9 +855,9 @@ void Cutter::make_caps() {
     // palette (each face one texel, as many kit models are textured) gives
     // each cap the plain colour of a wall it borders.
     double uv_length = 0.0, length = 0.0;
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-      uv_length += glm::length(edge_uv[e][1] - edge_uv[e][0]);
-      length += glm::length(position_of(edges[e].second) - position_of(edges[e].first));
+    for (const CapEdge& e : edges) {
+      uv_length += glm::length(e.uv[1] - e.uv[0]);
+      length += glm::length(position_of(e.to) - position_of(e.from));
     }
     cap_uv_scale_ = length > 0.0 && std::isfinite(uv_length / length) ? uv_length / length : 0.0;
   }
@@ -943,7 +972,6 @@ void Cutter::assemble(CutResult& result) {
   std::array<PolygonMesh::BulkRows, 2> rows{};
   std::array<Index*, 2> source_row{};
   for (int side : {kBackSide, kFrontSide}) {
-    out[side]->materials() = mesh_.materials();
     rows[side] = out[side]->begin_bulk_write(0, faces[side], corners[side], mesh_.has_uvs());
     source[side]->resize(faces[side]);
     source_row[side] = source[side]->data();
@@ -984,7 +1012,8 @@ CutResult Cutter::run() {
   if (options_.input_is_cap && options_.input_is_cap->size() != mesh_.face_count())
     throw std::invalid_argument("CutOptions::input_is_cap has " + std::to_string(options_.input_is_cap->size()) +
                                 " entries for a mesh of " + std::to_string(mesh_.face_count()) + " faces");
-  CutResult result;
+  // Both parts take the input's materials (caps take a bordering face's).
+  CutResult result{.front = PolygonMesh(mesh_.materials()), .back = PolygonMesh(mesh_.materials())};
   // One clock reading between stages, and only for inputs large enough that
   // a reading is small beside a stage.
   const bool timed = mesh_.face_count() >= CutReport::kTimedStagesMinFaces;

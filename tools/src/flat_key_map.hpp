@@ -21,22 +21,29 @@ class FlatKeyMap {
   /// The one key that cannot be stored (marks empty slots).
   static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
 
-  /// Arrays come from `memory` (an arena, for scratch maps).
+  /// Arrays come from `memory` (an arena, for scratch maps). With
+  /// `expected` 0 nothing is allocated until the first insertion or reserve:
+  /// a small cut sizes its maps once it knows what it needs.
   explicit FlatKeyMap(std::size_t expected = 16,
                       std::pmr::memory_resource* memory = std::pmr::get_default_resource())
       : keys_(memory), values_(memory) {
-    rehash(capacity_for(expected));
+    if (expected > 0) rehash(capacity_for(expected));
   }
 
   /// The value stored under `key`, default-constructed first if new; second
   /// tells whether it was inserted. The reference is valid until the next insertion.
   /// \pre key != kEmpty
   std::pair<Value&, bool> try_emplace(std::uint64_t key, const Value& initial = Value{}) {
-    if (2 * (size_ + 1) > keys_.size()) rehash(2 * keys_.size());
-    std::size_t slot = home(key);
-    while (keys_[slot] != kEmpty) {
-      if (keys_[slot] == key) return {values_[slot], false};
-      slot = (slot + 1) & mask_;
+    std::size_t slot = 0;
+    if (!keys_.empty()) {
+      for (slot = home(key); keys_[slot] != kEmpty; slot = (slot + 1) & mask_)
+        if (keys_[slot] == key) return {values_[slot], false};
+    }
+    // Grown only when inserting, so a map reserved for n keys takes n
+    // insertions and any number of lookups without rehashing.
+    if (2 * (size_ + 1) > keys_.size()) {
+      rehash(keys_.empty() ? capacity_for(1) : 2 * keys_.size());
+      for (slot = home(key); keys_[slot] != kEmpty;) slot = (slot + 1) & mask_;
     }
     keys_[slot] = key;
     values_[slot] = initial;
@@ -47,6 +54,7 @@ class FlatKeyMap {
 
   /// Null when absent.
   [[nodiscard]] const Value* find(std::uint64_t key) const {
+    if (keys_.empty()) return nullptr;
     for (std::size_t slot = home(key); keys_[slot] != kEmpty; slot = (slot + 1) & mask_)
       if (keys_[slot] == key) return &values_[slot];
     return nullptr;
@@ -56,6 +64,7 @@ class FlatKeyMap {
 
   /// Room for `expected` entries in all without growing.
   void reserve(std::size_t expected) {
+    if (expected == 0) return;
     const std::size_t capacity = capacity_for(expected);
     if (capacity > keys_.size()) rehash(capacity);
   }

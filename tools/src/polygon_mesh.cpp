@@ -37,6 +37,7 @@ PolygonMesh::Index PolygonMesh::add_face(std::span<const Index> vertices, Index 
                                   std::to_string(positions_.size()) + " vertices)");
   if (material >= materials_.size())
     throw std::invalid_argument("face material index " + std::to_string(material) + " is out of range");
+  if (face_start_.empty()) face_start_.push_back(0);
   corner_vertex_.insert(corner_vertex_.end(), vertices.begin(), vertices.end());
   face_start_.push_back(static_cast<Index>(corner_vertex_.size()));
   face_material_.push_back(material);
@@ -56,6 +57,7 @@ void PolygonMesh::append(const PolygonMesh& other) {
   positions_.insert(positions_.end(), other.positions_.begin(), other.positions_.end());
   const Index corner_offset = static_cast<Index>(corner_vertex_.size());
   for (Index c : other.corner_vertex_) corner_vertex_.push_back(c + vertex_offset);
+  if (face_start_.empty() && !other.face_start_.empty()) face_start_.push_back(0);
   for (std::size_t f = 1; f < other.face_start_.size(); ++f) face_start_.push_back(other.face_start_[f] + corner_offset);
   for (Index m : other.face_material_) face_material_.push_back(material_map[m]);
   if (keep_uvs) {
@@ -65,6 +67,10 @@ void PolygonMesh::append(const PolygonMesh& other) {
       corner_uv_.resize(corner_vertex_.size(), Vec2(0.0));
   }
   normals_valid_ = false;
+}
+
+PolygonMesh::PolygonMesh(std::vector<Material> materials) : materials_(std::move(materials)) {
+  if (materials_.empty()) materials_.emplace_back();
 }
 
 void PolygonMesh::clear() { *this = PolygonMesh(); }

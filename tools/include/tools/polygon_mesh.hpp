@@ -50,6 +50,12 @@ class PolygonMesh {
   /// Indices are 32-bit; this one value is never a valid index.
   static constexpr Index kMaxIndex = ~Index(0);
 
+  /// An empty mesh with the one default material.
+  PolygonMesh() = default;
+  /// An empty mesh with these materials (the default one if none), for
+  /// writers that know them up front: no default material made and replaced.
+  explicit PolygonMesh(std::vector<Material> materials);
+
   // --- construction -------------------------------------------------------
   Index add_vertex(const Vec3& p);
   /// Appends a face. \pre at least 3 indices, each < vertex_count().
@@ -145,7 +151,9 @@ class PolygonMesh {
 
  private:
   std::vector<Vec3> positions_;
-  std::vector<Index> face_start_{0};  // face f spans corners [face_start_[f], face_start_[f+1])
+  // Face f spans corners [face_start_[f], face_start_[f+1]); empty, not {0},
+  // while there are no faces, so that an empty mesh allocates nothing here.
+  std::vector<Index> face_start_;
   std::vector<Index> corner_vertex_;
   std::vector<Index> face_material_;
   std::vector<Vec2> corner_uv_;
