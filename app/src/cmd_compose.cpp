@@ -243,7 +243,7 @@ int run_compose(const ParsedArgs& args) {
   if (is_composition_file(*out))
     save_composition(doc, *out);
   else
-    tools::export_mesh(composition_world_mesh(doc), *out);
+    export_composition(doc, *out);
 
   if (args.flag("json")) {
     nlohmann::json instances = nlohmann::json::array();

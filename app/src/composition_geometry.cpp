@@ -1,5 +1,12 @@
 #include "composition_geometry.hpp"
 
+#include <set>
+
+#include "engine/png.hpp"
+#include "paints.hpp"
+#include "tools/atomic_file.hpp"
+#include "tools/mesh_io.hpp"
+
 namespace app {
 
 namespace {
@@ -62,6 +69,36 @@ tools::PolygonMesh composition_world_mesh(const Composition& doc) {
   tools::PolygonMesh out;
   for (const Instance& i : doc.instances()) out.append(instance_world_mesh(doc, i.id));
   return out;
+}
+
+void export_composition(const Composition& doc, const std::filesystem::path& path) {
+  const std::filesystem::path folder_name = path.stem().string() + "-paints";
+  const std::filesystem::path folder = path.parent_path() / folder_name;
+  tools::PolygonMesh mesh;
+  std::set<const Paint*> used;
+  for (const Instance& i : doc.instances()) {
+    const Paint* paint = find_paint(i.texture);
+    if (!paint) {
+      mesh.append(instance_world_mesh(doc, i.id));
+      continue;
+    }
+    used.insert(paint);
+    const std::string image = std::filesystem::absolute(folder / (paint->name + ".png")).string();
+    mesh.append(transformed(painted_mesh(instance_local_mesh(doc, i.id), *paint, image), i.transform));
+  }
+  // The model first: it checks the path and the format, and a failure there
+  // leaves no image folder behind.
+  tools::export_mesh(mesh, path);
+  if (used.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw tools::FileError("cannot create " + folder.string() + " for the paint images: " + ec.message());
+  for (const Paint* paint : used) {
+    const content::PaintImage& image = paint_image(*paint);
+    const std::vector<std::uint8_t> png = engine::encode_png({image.width, image.height, image.rgba});
+    tools::write_file_atomically(folder / (paint->name + ".png"),
+                                 {reinterpret_cast<const char*>(png.data()), png.size()});
+  }
 }
 
 tools::SnapResult snap_instances(const Composition& doc, InstanceId master, InstanceId slave,

@@ -2,6 +2,8 @@
 // applied, and snapping one instance onto its master.
 #pragma once
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "composition.hpp"
@@ -28,6 +30,13 @@ namespace app {
 
 /// Every instance in world space, merged (for export).
 [[nodiscard]] tools::PolygonMesh composition_world_mesh(const Composition& doc);
+
+/// Writes the composition as one model file (any of tools::export_extensions()).
+/// Painted parts keep their paint: texture coordinates as the composer shows
+/// them, and the paint's image as a PNG in a folder beside the model,
+/// "NAME-paints/PAINT.png", which the file refers to by relative path.
+/// \throw tools::MeshIoError (the model) / tools::FileError (an image) naming the file and the problem.
+void export_composition(const Composition& doc, const std::filesystem::path& path);
 
 /// Snaps `slave` onto `master` along their centroid line (paper 3.3.2).
 /// The result's slave_transform is the slave's new placement.

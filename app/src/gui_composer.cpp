@@ -130,7 +130,7 @@ void Composer::save(const std::filesystem::path& path) {
 }
 
 void Composer::export_model(const std::filesystem::path& path) {
-  tools::export_mesh(composition_world_mesh(*doc_), path);
+  export_composition(*doc_, path);
   report("Exported " + path.string());
 }
 
@@ -227,7 +227,7 @@ void Composer::redo() {
 }
 
 void Composer::paint(InstanceId id, const std::string& paint_name) {
-  if (!paint_name.empty() && !paint_colour(paint_name)) throw CompositionError("no paint named '" + paint_name + "'");
+  if (!paint_name.empty() && !find_paint(paint_name)) throw CompositionError("no paint named '" + paint_name + "'");
   apply(set_texture(id, paint_name));
 }
 
@@ -350,7 +350,7 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
   const Instance& inst = doc_->instance(id);
   std::string colour_key = inst.texture;
   if (colour_key.empty() && mode_ == ComposerMode::texture) colour_key = paints().front().name;
-  if (!paint_colour(colour_key)) colour_key.clear();
+  if (!find_paint(colour_key)) colour_key.clear();
 
   auto& slot = geometry_[id];
   if (!slot) slot = std::make_unique<Geometry>();
@@ -376,11 +376,11 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
   }
   if (g.colour_key != colour_key) {
     retire(g);
-    const std::optional<glm::vec4> paint = paint_colour(colour_key);
+    const Paint* paint = find_paint(colour_key);
     if (g.local->face_count() > 0) {
       if (paint) {
-        g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, to_mesh_data(*g.local, *paint)));
-        g.gpu_texture.push_back(nullptr);
+        g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, to_mesh_data(painted_mesh(*g.local, *paint))));
+        g.gpu_texture.push_back(&paint_texture(*paint));
       } else {
         // Source colours: each material as the model had it, with its texture.
         const ComponentAsset& asset = doc_->asset(inst.component);
@@ -434,6 +434,30 @@ const engine::Texture* Composer::source_texture(const ComponentAsset& asset, con
     it = source_textures_.emplace(key, std::move(texture)).first;
   }
   return it->second.get();
+}
+
+const engine::Texture& Composer::paint_texture(const Paint& paint) {
+  std::unique_ptr<engine::Texture>& texture = paint_textures_[paint.name];
+  if (!texture) {
+    const content::PaintImage& image = paint_image(paint);
+    texture = std::make_unique<engine::Texture>(context_, image.width, image.height, image.rgba,
+                                                engine::TextureOptions{.mipmaps = true});
+  }
+  return *texture;
+}
+
+// A corner of the image at about a metre a copy, enough to tell brick from stone.
+const ThumbnailCells& Composer::paint_swatch(const Paint& paint) {
+  auto [it, inserted] = paint_swatches_.try_emplace(paint.name);
+  if (inserted) {
+    const content::PaintImage& image = paint_image(paint);
+    const std::uint32_t side = std::min(image.width, image.height) / 2;
+    engine::RgbaImage corner{side, side, std::vector<std::uint8_t>(std::size_t(side) * side * 4)};
+    for (std::uint32_t y = 0; y < side; ++y)
+      std::copy_n(&image.rgba[std::size_t(y) * image.width * 4], side * 4, &corner.pixels[std::size_t(y) * side * 4]);
+    it->second = make_thumbnail_cells(corner, 20, 20, 2);
+  }
+  return it->second;
 }
 
 void Composer::drop_stale_geometry() {
@@ -855,8 +879,7 @@ void Composer::build_inspector() {
       for (const Paint& p : paints()) {
         if (column++ % 2 == 1) ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f + 8.0f);
         ImGui::PushID(p.name.c_str());
-        ImGui::ColorButton("##c", ImVec4(p.colour.r, p.colour.g, p.colour.b, 1.0f), ImGuiColorEditFlags_NoTooltip,
-                           ImVec2(18, 18));
+        draw_thumbnail(paint_swatch(p));
         ImGui::SameLine();
         if (ImGui::Selectable(p.name.c_str(), current_paint_ == p.name, 0, ImVec2(90.0f, 0.0f)))
           current_paint_ = p.name;

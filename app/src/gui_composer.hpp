@@ -171,6 +171,11 @@ class Composer {
   // (never changed, so never retired); null where a file cannot be read.
   std::map<std::string, std::unique_ptr<engine::Texture>> source_textures_;
   const engine::Texture* source_texture(const ComponentAsset& asset, const std::string& path);
+  // Texture mode's paints, uploaded (with mipmaps: they tile many times) on first use.
+  std::map<std::string, std::unique_ptr<engine::Texture>> paint_textures_;
+  const engine::Texture& paint_texture(const Paint& paint);
+  std::map<std::string, ThumbnailCells> paint_swatches_;  // the palette's samples of each paint
+  const ThumbnailCells& paint_swatch(const Paint& paint);
   engine::Scene scene_;
   std::optional<InstanceId> selected_;
   std::optional<Drag> drag_;

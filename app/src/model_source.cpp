@@ -15,8 +15,13 @@ std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path) {
   std::vector<LoadedDrawable> out;
   if (is_composition_file(path)) {
     const Composition doc = load_composition(path);
-    for (const Instance& i : doc.instances())
-      out.push_back({i.name, instance_world_mesh(doc, i.id), {}, paint_colour(i.texture)});
+    for (const Instance& i : doc.instances()) {
+      const Paint* paint = find_paint(i.texture);
+      // Painted in the part's own frame, as the composer paints it.
+      tools::PolygonMesh mesh = paint ? transformed(painted_mesh(instance_local_mesh(doc, i.id), *paint), i.transform)
+                                      : instance_world_mesh(doc, i.id);
+      out.push_back({i.name, std::move(mesh), {}, paint});
+    }
     if (out.empty()) throw CompositionError(path.string() + ": the composition has no instances to draw");
   } else {
     tools::ImportedModel model = tools::import_mesh(path);
@@ -47,10 +52,19 @@ DrawableScene make_scene(const engine::Context& context, const std::vector<Loade
   for (const LoadedDrawable& d : drawables) {
     box.extend(d.mesh.bounding_box());
     std::map<std::string, const engine::Texture*> loaded;
-    for (MaterialBatch& batch : to_material_batches(d.mesh, d.paint)) {
+    const engine::Texture* paint_texture = nullptr;
+    if (d.paint) {
+      const content::PaintImage& image = paint_image(*d.paint);
+      s.textures.push_back(std::make_unique<engine::Texture>(context, image.width, image.height, image.rgba,
+                                                             engine::TextureOptions{.mipmaps = true}));
+      paint_texture = s.textures.back().get();
+    }
+    for (MaterialBatch& batch : to_material_batches(d.mesh)) {
       engine::DrawItem item;
       const std::string& texture_path = d.mesh.materials()[batch.material].texture_path;
-      if (!d.paint && !texture_path.empty() && d.mesh.has_uvs()) {
+      if (paint_texture) {
+        item.texture = paint_texture;
+      } else if (!texture_path.empty() && d.mesh.has_uvs()) {
         auto it = loaded.find(texture_path);
         if (it == loaded.end()) {
           const engine::Texture* texture = nullptr;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "content/paint_textures.hpp"
 #include "engine/engine.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/polygon_mesh.hpp"
@@ -18,7 +19,8 @@ struct LoadedDrawable {
   std::string name;
   tools::PolygonMesh mesh;                      ///< in world space
   std::vector<tools::EmbeddedTexture> textures;  ///< what materials' "*N" texture paths name
-  std::optional<glm::vec4> paint;                ///< texture-mode paint: replaces the materials
+  /// Texture-mode paint: `mesh` is then painted with it (painted_mesh) and drawn with its image.
+  const content::PaintTexture* paint = nullptr;
 };
 
 /// Loads a model as one drawable, or a composition as one drawable per instance.

@@ -1,23 +1,46 @@
 #include "paints.hpp"
 
+#include <algorithm>
+#include <map>
+#include <mutex>
+
+#include "tools/box_uvs.hpp"
+
 namespace app {
 
-const std::vector<Paint>& paints() {
-  static const std::vector<Paint> all = {
-      {"cement", {0.62f, 0.61f, 0.58f, 1.0f}},     {"brick", {0.66f, 0.33f, 0.25f, 1.0f}},
-      {"stone", {0.78f, 0.75f, 0.68f, 1.0f}},      {"sandstone", {0.84f, 0.72f, 0.52f, 1.0f}},
-      {"marble", {0.93f, 0.92f, 0.90f, 1.0f}},     {"plaster", {0.93f, 0.90f, 0.82f, 1.0f}},
-      {"wood", {0.50f, 0.34f, 0.20f, 1.0f}},       {"roof-tile", {0.55f, 0.22f, 0.16f, 1.0f}},
-      {"slate", {0.30f, 0.32f, 0.36f, 1.0f}},      {"copper", {0.42f, 0.66f, 0.58f, 1.0f}},
-      {"steel", {0.45f, 0.47f, 0.50f, 1.0f}},      {"glass", {0.45f, 0.62f, 0.72f, 1.0f}},
-  };
-  return all;
-}
+const std::vector<Paint>& paints() { return content::paint_textures(); }
+
+const Paint* find_paint(const std::string& name) { return content::find_paint_texture(name); }
 
 std::optional<glm::vec4> paint_colour(const std::string& name) {
-  for (const Paint& p : paints())
-    if (p.name == name) return p.colour;
-  return std::nullopt;
+  const Paint* p = find_paint(name);
+  if (!p) return std::nullopt;
+  return p->colour;
+}
+
+const content::PaintImage& paint_image(const Paint& paint) {
+  static std::mutex mutex;
+  static std::map<std::string, content::PaintImage> images;
+  const std::lock_guard lock(mutex);
+  auto it = images.find(paint.name);
+  if (it == images.end()) it = images.emplace(paint.name, content::make_paint_image(paint.name)).first;
+  return it->second;
+}
+
+tools::PolygonMesh painted_mesh(const tools::PolygonMesh& mesh, const Paint& paint, const std::string& texture_path) {
+  tools::PolygonMesh out = mesh;
+  tools::Material material;
+  material.name = "paint " + paint.name;
+  material.base_color = glm::vec4(1.0f);  // the texture carries the colour
+  material.texture_path = texture_path;
+  out.materials() = {material};
+  for (tools::PolygonMesh::Index f = 0; f < out.face_count(); ++f) out.set_face_material(f, 0);
+  const tools::Vec3 size = mesh.bounding_box().size();
+  const double extent = std::max({size.x, size.y, size.z});
+  double repeat = paint.repeat_size;
+  if (extent > 0.0) repeat = std::clamp(repeat, extent / 64.0, extent);
+  tools::project_box_uvs(out, repeat);
+  return out;
 }
 
 }  // namespace app

@@ -120,7 +120,7 @@ ThumbnailMaker::ThumbnailMaker(engine::Context& context, std::uint32_t width, st
 std::vector<std::uint8_t> ThumbnailMaker::operator()(const tools::PolygonMesh& mesh) {
   // Drawn as `render` draws a model, each material with its texture file, so
   // that a textured part looks in the palette as it will in the view.
-  const DrawableScene drawn = make_scene(context_, {LoadedDrawable{"", mesh, embedded_, std::nullopt}}, false);
+  const DrawableScene drawn = make_scene(context_, {LoadedDrawable{"", mesh, embedded_, nullptr}}, false);
   engine::Scene scene = drawn.scene;
   scene.grid.visible = false;
   engine::Camera camera;

@@ -3,20 +3,25 @@
 #include "engine/buffer.hpp"
 #include "vk_check.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
 namespace engine {
 
 GpuImage::GpuImage(const Context& context, const ImageCreateInfo& info)
-    : device_(context.device()), format_(info.format), extent_(info.extent), aspect_(info.aspect) {
+    : device_(context.device()),
+      format_(info.format),
+      extent_(info.extent),
+      aspect_(info.aspect),
+      mip_levels_(info.mip_levels) {
   if (info.extent.width == 0 || info.extent.height == 0)
     throw std::invalid_argument("engine::GpuImage: width and height must be positive");
   VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   ci.imageType = VK_IMAGE_TYPE_2D;
   ci.format = info.format;
   ci.extent = {info.extent.width, info.extent.height, 1};
-  ci.mipLevels = 1;
+  ci.mipLevels = info.mip_levels;
   ci.arrayLayers = 1;
   ci.samples = info.samples;
   ci.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -40,7 +45,7 @@ GpuImage::GpuImage(const Context& context, const ImageCreateInfo& info)
     vi.image = image_;
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
     vi.format = info.format;
-    vi.subresourceRange = {info.aspect, 0, 1, 0, 1};
+    vi.subresourceRange = {info.aspect, 0, info.mip_levels, 0, 1};
     VK_CHECK(vkCreateImageView(device_, &vi, nullptr, &view_));
   } catch (...) {
     release();
@@ -62,6 +67,7 @@ GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
     format_ = other.format_;
     extent_ = other.extent_;
     aspect_ = other.aspect_;
+    mip_levels_ = other.mip_levels_;
   }
   return *this;
 }
@@ -91,7 +97,7 @@ void transition_images(VkCommandBuffer cmd, std::initializer_list<ImageTransitio
     b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.image = t.image;
-    b.subresourceRange = {t.aspect, 0, 1, 0, 1};
+    b.subresourceRange = {t.aspect, 0, VK_REMAINING_MIP_LEVELS, 0, 1};
   }
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.imageMemoryBarrierCount = count;
@@ -99,26 +105,70 @@ void transition_images(VkCommandBuffer cmd, std::initializer_list<ImageTransitio
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-Texture::Texture(const Context& context, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba, bool repeat)
+namespace {
+
+// The texture's levels, each half the last (box filter, rounding down; an
+// odd last row or column folds into the one before), back to back.
+struct MipChain {
+  std::vector<uint8_t> bytes;
+  std::vector<VkExtent2D> extents;
+  std::vector<std::size_t> offsets;
+};
+MipChain make_mip_chain(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba, bool mipmaps) {
+  MipChain chain;
+  chain.bytes = rgba;
+  chain.extents.push_back({width, height});
+  chain.offsets.push_back(0);
+  while (mipmaps && (width > 1 || height > 1)) {
+    const uint32_t w = std::max(1u, width / 2), h = std::max(1u, height / 2);
+    const std::size_t from = chain.offsets.back(), to = chain.bytes.size();
+    chain.bytes.resize(to + std::size_t(w) * h * 4);
+    for (uint32_t y = 0; y < h; ++y)
+      for (uint32_t x = 0; x < w; ++x)
+        for (int k = 0; k < 4; ++k) {
+          unsigned sum = 0, n = 0;
+          for (uint32_t sy = 2 * y; sy < std::min(height, 2 * y + (y + 1 == h ? 3 : 2)); ++sy)
+            for (uint32_t sx = 2 * x; sx < std::min(width, 2 * x + (x + 1 == w ? 3 : 2)); ++sx, ++n)
+              sum += chain.bytes[from + (std::size_t(sy) * width + sx) * 4 + k];
+          chain.bytes[to + (std::size_t(y) * w + x) * 4 + k] = static_cast<uint8_t>((sum + n / 2) / n);
+        }
+    chain.extents.push_back({w, h});
+    chain.offsets.push_back(to);
+    width = w, height = h;
+  }
+  return chain;
+}
+
+}  // namespace
+
+Texture::Texture(const Context& context, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba,
+                 const TextureOptions& options)
     : device_(context.device()) {
   if (width == 0 || height == 0) throw std::invalid_argument("engine::Texture: width and height must be positive");
   if (rgba.size() != std::size_t(width) * height * 4)
     throw std::invalid_argument("engine::Texture: expected " + std::to_string(std::size_t(width) * height * 4) +
                                 " bytes of RGBA8, got " + std::to_string(rgba.size()));
+  const MipChain chain = make_mip_chain(width, height, rgba, options.mipmaps);
+  const auto levels = static_cast<uint32_t>(chain.extents.size());
   image_ = GpuImage(context, {.extent = {width, height},
                               .format = VK_FORMAT_R8G8B8A8_UNORM,
-                              .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
-  Buffer staging(context, {.size = rgba.size(), .usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT, .host_visible = true});
-  std::memcpy(staging.mapped(), rgba.data(), rgba.size());
+                              .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                              .mip_levels = levels});
+  Buffer staging(context, {.size = chain.bytes.size(), .usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT, .host_visible = true});
+  std::memcpy(staging.mapped(), chain.bytes.data(), chain.bytes.size());
+  std::vector<VkBufferImageCopy> regions(levels);
+  for (uint32_t level = 0; level < levels; ++level) {
+    regions[level].bufferOffset = chain.offsets[level];
+    regions[level].imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    regions[level].imageExtent = {chain.extents[level].width, chain.extents[level].height, 1};
+  }
   context.immediate_submit([&](VkCommandBuffer cmd) {
     transition_images(cmd, {{.image = image_.handle(),
                              .new_layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                              .dst_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
                              .dst_access = VK_ACCESS_2_TRANSFER_WRITE_BIT}});
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {width, height, 1};
-    vkCmdCopyBufferToImage(cmd, staging.handle(), image_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    vkCmdCopyBufferToImage(cmd, staging.handle(), image_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels,
+                           regions.data());
     transition_images(cmd, {{.image = image_.handle(),
                              .old_layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                              .new_layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
@@ -130,10 +180,11 @@ Texture::Texture(const Context& context, uint32_t width, uint32_t height, const 
   VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   si.magFilter = VK_FILTER_LINEAR;
   si.minFilter = VK_FILTER_LINEAR;
-  si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  const VkSamplerAddressMode mode = repeat ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  si.mipmapMode = options.mipmaps ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  const VkSamplerAddressMode mode =
+      options.repeat ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   si.addressModeU = si.addressModeV = si.addressModeW = mode;
-  si.maxLod = 0.0f;
+  si.maxLod = static_cast<float>(levels - 1);
   VK_CHECK(vkCreateSampler(device_, &si, nullptr, &sampler_));
 }
 

@@ -248,7 +248,7 @@ TEST_F(Offscreen, TextureAndVertexColoursModulateTheItemColour) {
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 8; ++x)
       for (int c = 0; c < 4; ++c) rgba[(y * 8 + x) * 4 + c] = (x < 4 || c == 3) ? 255 : 0;
-  Texture texture(context(), 8, 8, rgba, false);
+  Texture texture(context(), 8, 8, rgba, {.repeat = false});
   MeshData data = make_box(glm::vec3(-1), glm::vec3(1), {0, 1, 0, 1});  // green vertices
   GpuMesh cube(context(), data);
   Scene scene = plain_scene();
@@ -261,6 +261,42 @@ TEST_F(Offscreen, TextureAndVertexColoursModulateTheItemColour) {
   EXPECT_GT(left[1], 240);
   EXPECT_LT(left[0], 15);
   EXPECT_LT(luminance(right), 15);
+}
+
+TEST_F(Offscreen, MipmappedPatternsAverageOutInsteadOfAliasing) {
+  // A one-texel checkerboard, 4 to 5 texels to a pixel: sampled at one level
+  // it breaks into moire; from the mip chain it is an even grey.
+  constexpr uint32_t n = 512;
+  std::vector<uint8_t> rgba(std::size_t(n) * n * 4);
+  for (uint32_t y = 0; y < n; ++y)
+    for (uint32_t x = 0; x < n; ++x)
+      for (int c = 0; c < 4; ++c) rgba[(std::size_t(y) * n + x) * 4 + c] = ((x + y) % 2 || c == 3) ? 255 : 0;
+  GpuMesh cube(context(), make_box(glm::vec3(-1), glm::vec3(1)));
+  auto face_statistics = [&](const TextureOptions& options) {
+    Texture texture(context(), n, n, rgba, options);
+    Scene scene = plain_scene();
+    flat_lighting(scene);
+    scene.items.push_back({.mesh = &cube, .colour = {1, 1, 1, 1}, .texture = &texture});
+    const Camera camera = camera_for(scene, ViewPreset::Front);
+    const RgbaImage image = render(scene, camera);
+    // The middle of the front face.
+    const glm::vec2 size(float(image.width), float(image.height));
+    const glm::vec3 a = camera.project({-0.5f, -0.5f, 1.0f}, size), b = camera.project({0.5f, 0.5f, 1.0f}, size);
+    double sum = 0.0, sum2 = 0.0;
+    int count = 0;
+    for (auto y = uint32_t(std::min(a.y, b.y)); y <= uint32_t(std::max(a.y, b.y)); ++y)
+      for (auto x = uint32_t(std::min(a.x, b.x)); x <= uint32_t(std::max(a.x, b.x)); ++x) {
+        const double l = luminance(image.at(x, y));
+        sum += l, sum2 += l * l, ++count;
+      }
+    const double mean = sum / count;
+    return std::pair{mean, std::sqrt(std::max(0.0, sum2 / count - mean * mean))};
+  };
+  const auto [mip_mean, mip_spread] = face_statistics({.mipmaps = true});
+  const auto [plain_mean, plain_spread] = face_statistics({.mipmaps = false});
+  EXPECT_NEAR(mip_mean, 127.5, 20.0);
+  EXPECT_LT(mip_spread, 10.0);
+  EXPECT_GT(plain_spread, 2.0 * mip_spread + 5.0) << "the test pattern should alias without mipmaps";
 }
 
 TEST_F(Offscreen, GridIsDrawnOnTheGroundOnlyWhenEnabled) {

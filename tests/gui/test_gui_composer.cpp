@@ -162,7 +162,8 @@ TEST(GuiComposer, TextureModePaintsBothParts) {
   ASSERT_NE(parts.bottom, 0);
   const auto saved = dir / "painted.archcollage";
   write(dir / "paint.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
-                               "\nsnap\nmode texture\npaint 1 brick\npaint 2 copper\nsave " + saved.string() + "\n");
+                               "\nsnap\nmode texture\npaint 1 brick\npaint 2 copper\nsave " + saved.string() +
+                               "\nexport " + (dir / "painted.obj").string() + "\n");
   const auto png = dir / "paint.png";
   const auto r = run(gui(dir / "paint.txt", png), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -177,6 +178,12 @@ TEST(GuiComposer, TextureModePaintsBothParts) {
   const glm::vec4 brick = *app::paint_colour("brick"), copper = *app::paint_colour("copper");
   EXPECT_GT(pixels_like(image, brick.r, brick.g, brick.b), 500u) << "no brick-coloured part in the window";
   EXPECT_GT(pixels_like(image, copper.r, copper.g, copper.b), 500u) << "no copper-coloured part in the window";
+
+  // File > Export keeps the paints: their images beside the model, which refers to them.
+  for (const char* paint : {"brick", "copper"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "painted-paints" / (std::string(paint) + ".png"))) << paint;
+  const tools::PolygonMesh exported = tools::import_mesh(dir / "painted.obj").mesh;
+  EXPECT_TRUE(exported.has_uvs());
 }
 
 // Deforming the top face pushes its four central control points along the

@@ -14,6 +14,7 @@ struct ImageCreateInfo {
   VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+  uint32_t mip_levels = 1;
   /// Multisampled/depth attachments that never leave the GPU: uses lazily allocated
   /// memory where the device has it (tilers), plain device memory elsewhere.
   bool transient = false;
@@ -35,6 +36,7 @@ class GpuImage {
   VkFormat format() const { return format_; }
   VkExtent2D extent() const { return extent_; }
   VkImageAspectFlags aspect() const { return aspect_; }
+  uint32_t mip_levels() const { return mip_levels_; }
   explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
 
  private:
@@ -46,9 +48,10 @@ class GpuImage {
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkExtent2D extent_{};
   VkImageAspectFlags aspect_ = VK_IMAGE_ASPECT_COLOR_BIT;
+  uint32_t mip_levels_ = 1;
 };
 
-/// One image memory barrier (synchronization2) over the whole image.
+/// One image memory barrier (synchronization2) over the whole image, every mip level.
 struct ImageTransition {
   VkImage image = VK_NULL_HANDLE;
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
@@ -68,12 +71,20 @@ void transition_images(VkCommandBuffer cmd, std::initializer_list<ImageTransitio
 /// and window captures alike.
 void record_readback(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer);
 
+struct TextureOptions {
+  bool repeat = true;  ///< wrap coordinates outside [0, 1] (else clamp to the edge)
+  /// Sample from a mip chain (box-filtered on the CPU): for patterns tiled
+  /// many times across a surface, which would shimmer and alias without.
+  /// Off for palette textures, whose small swatches must not blend.
+  bool mipmaps = false;
+};
+
 /// A sampled RGBA8 texture (e.g. a material's base colour), uploaded once, with its sampler.
 /// \throw std::invalid_argument when `rgba` does not hold width*height*4 bytes or a size is 0.
 class Texture {
  public:
   Texture(const Context& context, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba,
-          bool repeat = true);
+          const TextureOptions& options = {});
   ~Texture();
   Texture(const Texture&) = delete;
   Texture& operator=(const Texture&) = delete;
