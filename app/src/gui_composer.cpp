@@ -24,6 +24,7 @@ tools::Vec3 to_tools(const glm::vec3& v) { return tools::Vec3(v); }
 
 constexpr float kPaletteWidth = 270.0f;
 constexpr int kThumbnailWidth = 80, kThumbnailHeight = 60;
+constexpr int kPreviewWidth = 240, kPreviewHeight = 180;  // the source model below the palette
 constexpr float kInspectorWidth = 280.0f;
 
 constexpr glm::vec4 kCentroidLine{0.15f, 0.35f, 0.95f, 1.0f};
@@ -800,6 +801,35 @@ const ThumbnailCells* Composer::thumbnail(const ComponentSummary& c) {
   return it->second ? &*it->second : nullptr;
 }
 
+// The source model's components drawn together, each in place, this one in
+// the highlight colour and the rest in a pale grey.
+const ThumbnailCells* Composer::source_preview(std::int64_t component_id) {
+  auto [it, inserted] = source_previews_.try_emplace(component_id);
+  if (inserted) {
+    try {
+      const ComponentSummary shown = library_.summary(component_id);
+      tools::PolygonMesh model;
+      for (const ComponentSummary& c : library_.list()) {
+        if (c.model_id != shown.model_id) continue;
+        tools::PolygonMesh part = library_.mesh(c.id);
+        tools::Material m;
+        m.name = c.id == component_id ? "previewed" : "rest of the model";
+        m.base_color = c.id == component_id ? glm::vec4(0.95f, 0.55f, 0.15f, 1.0f) : glm::vec4(0.82f, 0.82f, 0.85f, 1.0f);
+        part.materials() = {m};
+        for (tools::PolygonMesh::Index f = 0; f < part.face_count(); ++f) part.set_face_material(f, 0);
+        model.append(part);
+      }
+      if (!preview_maker_)
+        preview_maker_ = std::make_unique<ThumbnailMaker>(context_, kPreviewWidth, kPreviewHeight);
+      it->second =
+          make_thumbnail_cells(engine::decode_image((*preview_maker_)(model)), kPreviewWidth, kPreviewHeight);
+    } catch (const std::exception& e) {
+      report("source model of component " + std::to_string(component_id) + ": " + e.what(), true);
+    }
+  }
+  return it->second ? &*it->second : nullptr;
+}
+
 void Composer::build_palette() {
   const float top = ImGui::GetFrameHeight();
   ImGui::SetNextWindowPos({0.0f, top}, ImGuiCond_Always);
@@ -824,8 +854,12 @@ void Composer::build_palette() {
           ImGui::BeginGroup();
           ImGui::TextWrapped("%s", c.name.c_str());
           ImGui::TextDisabled("%lld faces", static_cast<long long>(c.faces));
-          if (ImGui::Button("Add")) add_component(c.id);
+          if (ImGui::Button("Add")) {
+            add_component(c.id);
+            preview_source(c.id);
+          }
           ImGui::EndGroup();
+          if (ImGui::IsItemHovered()) preview_source(c.id);
           ImGui::Separator();
           ImGui::PopID();
         }
@@ -838,6 +872,19 @@ void Composer::build_palette() {
         ImGui::EndTabItem();
       }
       ImGui::EndTabBar();
+    }
+    if (previewed_) {
+      std::optional<ComponentSummary> c;
+      try {
+        c = library_.summary(*previewed_);
+      } catch (const std::out_of_range&) {
+        previewed_.reset();  // no longer in the library
+      }
+      if (c) {
+        ImGui::Separator();
+        ImGui::TextWrapped("In its source model, %s:", c->model_name.c_str());
+        if (const ThumbnailCells* cells = source_preview(*previewed_)) draw_thumbnail(*cells);
+      }
     }
   } catch (const std::exception& e) {
     report(e.what(), true);

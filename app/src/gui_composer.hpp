@@ -22,6 +22,7 @@
 #include "engine/engine.hpp"
 #include "gui_thumbnail.hpp"
 #include "paints.hpp"
+#include "render_bridge.hpp"
 #include "tools/attachable_face.hpp"
 #include "tools/bezier_patch.hpp"
 #include "tools/snap_faces.hpp"
@@ -53,6 +54,10 @@ class Composer {
   void export_model(const std::filesystem::path& path);
   /// Loads library component `component_id` next to the active master. Returns the new instance.
   InstanceId add_component(std::int64_t component_id);
+  /// Shows below the palette where the component sits in its source model
+  /// (paper Figure 6): the model's components, this one highlighted. The
+  /// palette does this for the component last hovered or added.
+  void preview_source(std::int64_t component_id) { previewed_ = component_id; }
   void select(std::optional<InstanceId> id);
   void make_master(InstanceId id);
   void swap_with_master(InstanceId id);
@@ -191,6 +196,10 @@ class Composer {
   std::map<std::string, std::vector<ComponentSummary>> palette_;
   std::map<std::string, int> palette_page_;
   std::map<std::int64_t, std::optional<ThumbnailCells>> thumbnails_;  // decoded on first show
+  std::optional<std::int64_t> previewed_;  // the component whose source model the palette shows
+  std::map<std::int64_t, std::optional<ThumbnailCells>> source_previews_;  // rendered on first show
+  std::unique_ptr<ThumbnailMaker> preview_maker_;
+  const ThumbnailCells* source_preview(std::int64_t component_id);
 
   // file dialogs and messages
   Pending pending_ = Pending::none;

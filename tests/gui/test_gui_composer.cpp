@@ -401,3 +401,53 @@ TEST(GuiComposer, MouseDragSnapsInOneUndoableStep) {
   EXPECT_EQ(app::load_composition(undone).instance(part).transform, before.instance(part).transform)
       << "one undo did not undo the whole drag";
 }
+
+namespace {
+
+struct Highlight {
+  std::size_t pixels = 0;
+  double mean_y = 0.0;
+};
+
+// The preview's highlight colour (orange) in the palette panel, the left 270 pixels.
+Highlight palette_highlight(const engine::RgbaImage& image) {
+  Highlight h;
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < std::min<std::uint32_t>(270, image.width); ++x) {
+      const auto p = image.at(x, y);
+      if (p[0] > 120 && p[0] > p[1] + 40 && p[1] > p[2] + 25) ++h.pixels, h.mean_y += y;
+    }
+  if (h.pixels) h.mean_y /= double(h.pixels);
+  return h;
+}
+
+}  // namespace
+
+// Paper Figure 6: the palette shows where a component sits in its source
+// model, that component highlighted among the model's others: a bottom part
+// lights up below where its model's central part does.
+TEST(GuiComposer, PaletteShowsAComponentInItsSourceModel) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_source_preview");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  std::array<Highlight, 2> seen;
+  for (int k = 0; k < 2; ++k) {
+    const auto id = k == 0 ? parts.bottom : parts.central;
+    const auto script = dir / ("preview" + std::to_string(k) + ".txt");
+    write(script, "preview " + std::to_string(id) + "\nwait 2\n");
+    const auto png = dir / ("preview" + std::to_string(k) + ".png");
+    const auto r = run("gui --size 900x760 --script " + quote(script) + " --screenshot " + quote(png), dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+    seen[k] = palette_highlight(engine::read_image(png));
+    EXPECT_GT(seen[k].pixels, 150u) << "component " << id << " is not highlighted below the palette";
+  }
+  EXPECT_GT(seen[0].mean_y, seen[1].mean_y + 5.0) << "the bottom part should light up lower in the model";
+
+  // Nothing previewed, nothing highlighted.
+  write(dir / "none.txt", "wait 2\n");
+  const auto r = run("gui --size 900x760 --script " + quote(dir / "none.txt") + " --screenshot " + quote(dir / "none.png"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LT(palette_highlight(engine::read_image(dir / "none.png")).pixels, 20u);
+}
