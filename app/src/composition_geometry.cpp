@@ -1,5 +1,7 @@
 #include "composition_geometry.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "engine/png.hpp"
@@ -89,7 +91,10 @@ void export_composition(const Composition& doc, const std::filesystem::path& pat
   // The model first: it checks the path and the format, and a failure there
   // leaves no image folder behind.
   tools::export_mesh(mesh, path);
-  if (used.empty()) return;
+  // STL and PLY keep no materials: nothing would refer to the images.
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (used.empty() || ext == ".stl" || ext == ".ply") return;
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (ec) throw tools::FileError("cannot create " + folder.string() + " for the paint images: " + ec.message());

@@ -34,7 +34,8 @@ namespace app {
 /// Writes the composition as one model file (any of tools::export_extensions()).
 /// Painted parts keep their paint: texture coordinates as the composer shows
 /// them, and the paint's image as a PNG in a folder beside the model,
-/// "NAME-paints/PAINT.png", which the file refers to by relative path.
+/// "NAME-paints/PAINT.png", which the file refers to by relative path (not for
+/// STL and PLY, which keep no materials).
 /// \throw tools::MeshIoError (the model) / tools::FileError (an image) naming the file and the problem.
 void export_composition(const Composition& doc, const std::filesystem::path& path);
 

@@ -113,6 +113,11 @@ TEST(CliPaint, ExportsCarryThePaintsImageAndCoordinates) {
     }
     EXPECT_NEAR(widest, 4.0 / 2.4, 1e-3);
   }
+  // STL keeps no materials, so no images are written for it.
+  r = run("compose --from " + quote(doc) + " --out " + quote(dir / "solid.stl"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "solid.stl"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "solid-paints"));
 }
 
 }  // namespace
