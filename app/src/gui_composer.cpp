@@ -315,7 +315,14 @@ void Composer::update_deform_preview() {
     }
   const tools::DeformResult r = d.prepared->apply(d.deformation.offsets);
   retire(std::move(d.preview));
-  d.preview = std::make_unique<engine::GpuMesh>(context_, to_mesh_data(r.mesh));
+  // Shown as the part is drawn: in its paint, else in its material colours.
+  if (const Paint* paint = shown_paint(doc_->instance(d.id))) {
+    d.preview = std::make_unique<engine::GpuMesh>(context_, to_mesh_data(painted_mesh(r.mesh, *paint)));
+    d.preview_texture = &paint_texture(*paint);
+  } else {
+    d.preview = std::make_unique<engine::GpuMesh>(context_, to_mesh_data(r.mesh));
+    d.preview_texture = nullptr;
+  }
 }
 
 void Composer::commit_deform() {
@@ -347,11 +354,15 @@ void Composer::set_deform_resolution(int n) {
 
 // --- geometry cache and scene -------------------------------------------------------
 
+const Paint* Composer::shown_paint(const Instance& inst) const {
+  if (const Paint* own = find_paint(inst.texture)) return own;
+  return mode_ == ComposerMode::texture ? &paints().front() : nullptr;
+}
+
 Composer::Geometry& Composer::geometry(InstanceId id) {
   const Instance& inst = doc_->instance(id);
-  std::string colour_key = inst.texture;
-  if (colour_key.empty() && mode_ == ComposerMode::texture) colour_key = paints().front().name;
-  if (!find_paint(colour_key)) colour_key.clear();
+  const Paint* shown = shown_paint(inst);
+  const std::string colour_key = shown ? shown->name : std::string();
 
   auto& slot = geometry_[id];
   if (!slot) slot = std::make_unique<Geometry>();
@@ -377,7 +388,7 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
   }
   if (g.colour_key != colour_key) {
     retire(g);
-    const Paint* paint = find_paint(colour_key);
+    const Paint* paint = shown;
     if (g.local->face_count() > 0) {
       if (paint) {
         g.gpu.push_back(std::make_unique<engine::GpuMesh>(context_, to_mesh_data(painted_mesh(*g.local, *paint))));
@@ -496,7 +507,7 @@ void Composer::update_scene() {
       scene_.items.push_back(item);
     };
     if (deform_ && deform_->id == inst.id && deform_->preview)
-      draw(deform_->preview.get(), nullptr);
+      draw(deform_->preview.get(), deform_->preview_texture);
     else
       for (std::size_t k = 0; k < g.gpu.size(); ++k) draw(g.gpu[k].get(), g.gpu_texture[k]);
     const tools::Aabb local = g.local->bounding_box();

@@ -136,6 +136,7 @@ class Composer {
     double height = 0.0;
     std::optional<std::size_t> committed_index;  // where this session's deformation sits
     std::unique_ptr<engine::GpuMesh> preview;
+    const engine::Texture* preview_texture = nullptr;  // the part's paint, if it is shown painted
     bool dragging = false;
     float drag_start_y = 0.0f;
     double drag_start_height = 0.0;
@@ -143,6 +144,8 @@ class Composer {
   enum class Pending { none, new_document, open, close };
 
   Geometry& geometry(InstanceId id);
+  /// The paint the instance is drawn in now: its own, cement in texture mode when it has none, else none.
+  [[nodiscard]] const Paint* shown_paint(const Instance& inst) const;
   void drop_stale_geometry();
   [[nodiscard]] tools::Aabb world_box(InstanceId id);
   [[nodiscard]] std::optional<std::pair<InstanceId, tools::RayHit>> pick(glm::vec2 cursor);

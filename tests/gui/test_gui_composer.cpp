@@ -451,3 +451,28 @@ TEST(GuiComposer, PaletteShowsAComponentInItsSourceModel) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_LT(palette_highlight(engine::read_image(dir / "none.png")).pixels, 20u);
 }
+
+// While a face of a painted part is being deformed, the part is previewed in
+// its paint, not in its source colours.
+TEST(GuiComposer, APaintedPartStaysPaintedWhileAFaceIsDeformed) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_deform_painted");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const tools::PolygonMesh& mesh = parts.central_mesh;
+  tools::PolygonMesh::Index top = 0;
+  double top_y = -1e300;
+  for (tools::PolygonMesh::Index f = 0; f < mesh.face_count(); ++f)
+    if (mesh.face_normal(f).y > 0.999 && mesh.face_centroid(f).y > top_y) top = f, top_y = mesh.face_centroid(f).y;
+  ASSERT_GT(top_y, -1e300);
+  const double h = 0.2 * mesh.bounding_box().diagonal();
+  write(dir / "deform.txt", "add " + std::to_string(parts.central) + "\nmode texture\npaint 1 copper\nmode normal\n" +
+                                "deform 1 " + std::to_string(top) + " " + std::to_string(h) + "\nwait 2\n");
+  const auto png = dir / "deform.png";
+  const auto r = run(gui(dir / "deform.txt", png), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+  const glm::vec4 copper = *app::paint_colour("copper");
+  EXPECT_GT(pixels_like(engine::read_image(png), copper.r, copper.g, copper.b), 500u)
+      << "the part being deformed is not shown in its paint";
+}
