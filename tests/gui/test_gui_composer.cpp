@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -50,6 +51,14 @@ Parts stacking_parts(const std::filesystem::path& dir) {
       if (!p.bottom && b.model_id == c.model_id) p.bottom = b.id, p.central = c.id;
   if (p.bottom) p.bottom_mesh = library.mesh(p.bottom), p.central_mesh = library.mesh(p.central);
   return p;
+}
+
+// The highest face looking straight up, if there is one.
+std::optional<tools::PolygonMesh::Index> highest_upward_face(const tools::PolygonMesh& mesh) {
+  std::optional<tools::PolygonMesh::Index> top;
+  for (tools::PolygonMesh::Index f = 0; f < mesh.face_count(); ++f)
+    if (mesh.face_normal(f).y > 0.999 && (!top || mesh.face_centroid(f).y > mesh.face_centroid(*top).y)) top = f;
+  return top;
 }
 
 void write(const std::filesystem::path& path, const std::string& text) {
@@ -195,12 +204,10 @@ TEST(GuiComposer, DeformedFaceBulgesAlongItsNormal) {
   const Parts parts = stacking_parts(dir);
   ASSERT_NE(parts.bottom, 0);
   const tools::PolygonMesh& mesh = parts.central_mesh;
-  // The highest upward-facing face.
-  tools::PolygonMesh::Index top = 0;
-  double top_y = -1e300;
-  for (tools::PolygonMesh::Index f = 0; f < mesh.face_count(); ++f)
-    if (mesh.face_normal(f).y > 0.999 && mesh.face_centroid(f).y > top_y) top = f, top_y = mesh.face_centroid(f).y;
-  ASSERT_GT(top_y, -1e300) << "central part has no horizontal top face";
+  const auto top_face = highest_upward_face(mesh);
+  ASSERT_TRUE(top_face) << "central part has no horizontal top face";
+  const tools::PolygonMesh::Index top = *top_face;
+  const double top_y = mesh.face_centroid(top).y;
   const double h = 0.2 * mesh.bounding_box().diagonal();
 
   const auto saved = dir / "deformed.archcollage";
@@ -460,14 +467,11 @@ TEST(GuiComposer, APaintedPartStaysPaintedWhileAFaceIsDeformed) {
   const Parts parts = stacking_parts(dir);
   ASSERT_NE(parts.bottom, 0);
   const tools::PolygonMesh& mesh = parts.central_mesh;
-  tools::PolygonMesh::Index top = 0;
-  double top_y = -1e300;
-  for (tools::PolygonMesh::Index f = 0; f < mesh.face_count(); ++f)
-    if (mesh.face_normal(f).y > 0.999 && mesh.face_centroid(f).y > top_y) top = f, top_y = mesh.face_centroid(f).y;
-  ASSERT_GT(top_y, -1e300);
+  const auto top = highest_upward_face(mesh);
+  ASSERT_TRUE(top) << "central part has no horizontal top face";
   const double h = 0.2 * mesh.bounding_box().diagonal();
   write(dir / "deform.txt", "add " + std::to_string(parts.central) + "\nmode texture\npaint 1 copper\nmode normal\n" +
-                                "deform 1 " + std::to_string(top) + " " + std::to_string(h) + "\nwait 2\n");
+                                "deform 1 " + std::to_string(*top) + " " + std::to_string(h) + "\nwait 2\n");
   const auto png = dir / "deform.png";
   const auto r = run(gui(dir / "deform.txt", png), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
