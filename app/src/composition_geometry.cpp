@@ -67,6 +67,11 @@ tools::PolygonMesh instance_world_mesh(const Composition& doc, InstanceId id) {
   return transformed(instance_local_mesh(doc, id), doc.instance(id).transform);
 }
 
+tools::PolygonMesh instance_painted_world_mesh(const Composition& doc, InstanceId id, const Paint& paint,
+                                               const std::string& texture_path) {
+  return transformed(painted_mesh(instance_local_mesh(doc, id), paint, texture_path), doc.instance(id).transform);
+}
+
 tools::PolygonMesh composition_world_mesh(const Composition& doc) {
   tools::PolygonMesh out;
   for (const Instance& i : doc.instances()) out.append(instance_world_mesh(doc, i.id));
@@ -86,7 +91,7 @@ void export_composition(const Composition& doc, const std::filesystem::path& pat
     }
     used.insert(paint);
     const std::string image = std::filesystem::absolute(folder / (paint->name + ".png")).string();
-    mesh.append(transformed(painted_mesh(instance_local_mesh(doc, i.id), *paint, image), i.transform));
+    mesh.append(instance_painted_world_mesh(doc, i.id, *paint, image));
   }
   // The model first: it checks the path and the format, and a failure there
   // leaves no image folder behind.

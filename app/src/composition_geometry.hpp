@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "composition.hpp"
+#include "content/paint_textures.hpp"
 #include "tools/bezier_patch.hpp"
 #include "tools/snap_faces.hpp"
 
@@ -27,6 +28,12 @@ namespace app {
 
 /// The same in world space (transform applied).
 [[nodiscard]] tools::PolygonMesh instance_world_mesh(const Composition& doc, InstanceId id);
+
+/// The instance in world space as painted with `paint` (see painted_mesh: the
+/// coordinates are projected in the component's frame, then it is placed).
+[[nodiscard]] tools::PolygonMesh instance_painted_world_mesh(const Composition& doc, InstanceId id,
+                                                             const content::PaintTexture& paint,
+                                                             const std::string& texture_path = {});
 
 /// Every instance in world space, merged (for export).
 [[nodiscard]] tools::PolygonMesh composition_world_mesh(const Composition& doc);

@@ -814,14 +814,21 @@ const ThumbnailCells* Composer::thumbnail(const ComponentSummary& c) {
 
 // The source model's components drawn together, each in place, this one in
 // the highlight colour and the rest in a pale grey.
-const ThumbnailCells* Composer::source_preview(std::int64_t component_id) {
+const Composer::SourcePreview* Composer::source_preview(std::int64_t component_id) {
   auto [it, inserted] = source_previews_.try_emplace(component_id);
   if (inserted) {
+    std::optional<ComponentSummary> shown;
     try {
-      const ComponentSummary shown = library_.summary(component_id);
+      shown = library_.summary(component_id);
+    } catch (const std::out_of_range&) {
+      return nullptr;  // not in this library
+    }
+    SourcePreview& preview = it->second.emplace();
+    preview.model_name = shown->model_name;
+    try {
       tools::PolygonMesh model;
       for (const ComponentSummary& c : library_.list()) {
-        if (c.model_id != shown.model_id) continue;
+        if (c.model_id != shown->model_id) continue;
         tools::PolygonMesh part = library_.mesh(c.id);
         tools::Material m;
         m.name = c.id == component_id ? "previewed" : "rest of the model";
@@ -832,7 +839,7 @@ const ThumbnailCells* Composer::source_preview(std::int64_t component_id) {
       }
       if (!preview_maker_)
         preview_maker_ = std::make_unique<ThumbnailMaker>(context_, kPreviewWidth, kPreviewHeight);
-      it->second =
+      preview.cells =
           make_thumbnail_cells(engine::decode_image((*preview_maker_)(model)), kPreviewWidth, kPreviewHeight);
     } catch (const std::exception& e) {
       report("source model of component " + std::to_string(component_id) + ": " + e.what(), true);
@@ -884,18 +891,10 @@ void Composer::build_palette() {
       }
       ImGui::EndTabBar();
     }
-    if (previewed_) {
-      std::optional<ComponentSummary> c;
-      try {
-        c = library_.summary(*previewed_);
-      } catch (const std::out_of_range&) {
-        previewed_.reset();  // no longer in the library
-      }
-      if (c) {
-        ImGui::Separator();
-        ImGui::TextWrapped("In its source model, %s:", c->model_name.c_str());
-        if (const ThumbnailCells* cells = source_preview(*previewed_)) draw_thumbnail(*cells);
-      }
+    if (const SourcePreview* preview = previewed_ ? source_preview(*previewed_) : nullptr) {
+      ImGui::Separator();
+      ImGui::TextWrapped("In its source model, %s:", preview->model_name.c_str());
+      if (preview->cells) draw_thumbnail(*preview->cells);
     }
   } catch (const std::exception& e) {
     report(e.what(), true);

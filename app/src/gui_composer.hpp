@@ -200,9 +200,13 @@ class Composer {
   std::map<std::string, int> palette_page_;
   std::map<std::int64_t, std::optional<ThumbnailCells>> thumbnails_;  // decoded on first show
   std::optional<std::int64_t> previewed_;  // the component whose source model the palette shows
-  std::map<std::int64_t, std::optional<ThumbnailCells>> source_previews_;  // rendered on first show
+  struct SourcePreview {
+    std::string model_name;
+    std::optional<ThumbnailCells> cells;  // none when it could not be drawn
+  };
+  std::map<std::int64_t, std::optional<SourcePreview>> source_previews_;  // made on first show; none: not in the library
   std::unique_ptr<ThumbnailMaker> preview_maker_;
-  const ThumbnailCells* source_preview(std::int64_t component_id);
+  const SourcePreview* source_preview(std::int64_t component_id);
 
   // file dialogs and messages
   Pending pending_ = Pending::none;

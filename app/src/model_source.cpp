@@ -17,9 +17,7 @@ std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path) {
     const Composition doc = load_composition(path);
     for (const Instance& i : doc.instances()) {
       const Paint* paint = find_paint(i.texture);
-      // Painted in the part's own frame, as the composer paints it.
-      tools::PolygonMesh mesh = paint ? transformed(painted_mesh(instance_local_mesh(doc, i.id), *paint), i.transform)
-                                      : instance_world_mesh(doc, i.id);
+      tools::PolygonMesh mesh = paint ? instance_painted_world_mesh(doc, i.id, *paint) : instance_world_mesh(doc, i.id);
       out.push_back({i.name, std::move(mesh), {}, paint});
     }
     if (out.empty()) throw CompositionError(path.string() + ": the composition has no instances to draw");
@@ -49,15 +47,20 @@ engine::RgbaImage load_material_texture(const std::string& path, const std::vect
 DrawableScene make_scene(const engine::Context& context, const std::vector<LoadedDrawable>& drawables, bool wireframe) {
   DrawableScene s;
   tools::Aabb box;
+  std::map<const content::PaintTexture*, const engine::Texture*> paint_textures;  // one upload per paint
   for (const LoadedDrawable& d : drawables) {
     box.extend(d.mesh.bounding_box());
     std::map<std::string, const engine::Texture*> loaded;
     const engine::Texture* paint_texture = nullptr;
     if (d.paint) {
-      const content::PaintImage& image = paint_image(*d.paint);
-      s.textures.push_back(std::make_unique<engine::Texture>(context, image.width, image.height, image.rgba,
-                                                             engine::TextureOptions{.mipmaps = true}));
-      paint_texture = s.textures.back().get();
+      const engine::Texture*& shared = paint_textures[d.paint];
+      if (!shared) {
+        const content::PaintImage& image = paint_image(*d.paint);
+        s.textures.push_back(std::make_unique<engine::Texture>(context, image.width, image.height, image.rgba,
+                                                               engine::TextureOptions{.mipmaps = true}));
+        shared = s.textures.back().get();
+      }
+      paint_texture = shared;
     }
     for (MaterialBatch& batch : to_material_batches(d.mesh)) {
       engine::DrawItem item;

@@ -107,19 +107,20 @@ void transition_images(VkCommandBuffer cmd, std::initializer_list<ImageTransitio
 
 namespace {
 
-// The texture's levels, each half the last (box filter, rounding down; an
-// odd last row or column folds into the one before), back to back.
+// The levels below the first, each half the last (box filter, rounding down;
+// an odd last row or column folds into the one before), back to back after
+// the image itself.
 struct MipChain {
   std::vector<uint8_t> bytes;
   std::vector<VkExtent2D> extents;
   std::vector<std::size_t> offsets;
 };
-MipChain make_mip_chain(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba, bool mipmaps) {
+MipChain make_mip_chain(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba) {
   MipChain chain;
   chain.bytes = rgba;
   chain.extents.push_back({width, height});
   chain.offsets.push_back(0);
-  while (mipmaps && (width > 1 || height > 1)) {
+  while (width > 1 || height > 1) {
     const uint32_t w = std::max(1u, width / 2), h = std::max(1u, height / 2);
     const std::size_t from = chain.offsets.back(), to = chain.bytes.size();
     chain.bytes.resize(to + std::size_t(w) * h * 4);
@@ -148,14 +149,16 @@ Texture::Texture(const Context& context, uint32_t width, uint32_t height, const 
   if (rgba.size() != std::size_t(width) * height * 4)
     throw std::invalid_argument("engine::Texture: expected " + std::to_string(std::size_t(width) * height * 4) +
                                 " bytes of RGBA8, got " + std::to_string(rgba.size()));
-  const MipChain chain = make_mip_chain(width, height, rgba, options.mipmaps);
+  // Without mipmaps the image is staged as it is, not copied into a chain first.
+  const MipChain chain = options.mipmaps ? make_mip_chain(width, height, rgba) : MipChain{{}, {{width, height}}, {0}};
+  const std::vector<uint8_t>& bytes = options.mipmaps ? chain.bytes : rgba;
   const auto levels = static_cast<uint32_t>(chain.extents.size());
   image_ = GpuImage(context, {.extent = {width, height},
                               .format = VK_FORMAT_R8G8B8A8_UNORM,
                               .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                               .mip_levels = levels});
-  Buffer staging(context, {.size = chain.bytes.size(), .usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT, .host_visible = true});
-  std::memcpy(staging.mapped(), chain.bytes.data(), chain.bytes.size());
+  Buffer staging(context, {.size = bytes.size(), .usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT, .host_visible = true});
+  std::memcpy(staging.mapped(), bytes.data(), bytes.size());
   std::vector<VkBufferImageCopy> regions(levels);
   for (uint32_t level = 0; level < levels; ++level) {
     regions[level].bufferOffset = chain.offsets[level];
