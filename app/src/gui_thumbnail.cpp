@@ -40,8 +40,15 @@ ThumbnailCells make_thumbnail_cells(const engine::RgbaImage& image, int width, i
         return true;
       };
       while (x1 < width && close(row[std::size_t(x1)])) ++x1;
-      const std::uint32_t rgba = std::uint32_t(first[0]) | std::uint32_t(first[1]) << 8 |
-                                 std::uint32_t(first[2]) << 16 | std::uint32_t(first[3]) << 24;
+      // The run shows its cells' mean, not its first cell: a run usually
+      // starts at an object's anti-aliased edge and goes on across flat
+      // background, which in the edge's shade reads as a streak.
+      std::array<int, 4> sum{};
+      for (int x = x0; x < x1; ++x)
+        for (int k = 0; k < 4; ++k) sum[std::size_t(k)] += row[std::size_t(x)][std::size_t(k)];
+      std::array<std::uint32_t, 4> mean{};
+      for (int k = 0; k < 4; ++k) mean[std::size_t(k)] = std::uint32_t((sum[std::size_t(k)] + (x1 - x0) / 2) / (x1 - x0));
+      const std::uint32_t rgba = mean[0] | mean[1] << 8 | mean[2] << 16 | mean[3] << 24;
       out.runs.push_back({std::uint16_t(x0), std::uint16_t(x1), std::uint16_t(y), rgba});
       x0 = x1;
     }

@@ -71,3 +71,18 @@ TEST(GuiThumbnail, RejectsEmptyImagesAndImpossibleSizes) {
   truncated.pixels.resize(10);
   EXPECT_THROW((void)app::make_thumbnail_cells(truncated, 2, 2), std::invalid_argument);
 }
+
+// A run that starts at an object's lighter anti-aliased edge and goes on
+// across the background shows the background, not a streak of the edge's
+// shade (what the palette showed beside every component before).
+TEST(GuiThumbnail, ARunStartingAtALighterEdgeShowsTheBackground) {
+  const auto im = image(40, 4, [](std::uint32_t x, std::uint32_t) {
+    return x == 0 ? std::array<std::uint8_t, 4>{165, 168, 176, 255} : std::array<std::uint8_t, 4>{160, 163, 171, 255};
+  });
+  const auto cells = app::make_thumbnail_cells(im, 40, 4);
+  ASSERT_EQ(cells.runs.size(), 4u);  // the edge is within the tolerance: one run a row
+  for (const auto& run : cells.runs) {
+    EXPECT_EQ(run.x1 - run.x0, 40);
+    EXPECT_EQ(channels(run.rgba), (std::array<int, 4>{160, 163, 171, 255}));
+  }
+}
