@@ -64,7 +64,11 @@ int run_library_add(const ParsedArgs& args) {
   std::vector<tools::CutPlane> cuts;
   if (auto f = args.value("cuts")) cuts = read_cut_file(*f);
   for (const std::string& c : args.values("cut")) cuts.push_back(parse_cut_argument("cut", c));
-  const tools::ImportedModel imported = tools::import_mesh(path);
+  tools::ImportedModel imported = tools::import_mesh(path);
+  // The library keeps the model's texture files too: its parts must not
+  // depend on the download staying where it was.
+  for (const std::string& problem : embed_texture_files(imported))
+    std::cerr << "note: " << problem << "; the parts keep the material's colour\n";
   IngestInput input{args.value("name").value_or(path.stem().string()), std::filesystem::absolute(path).string(),
                     args.value("attribution").value_or(""), imported.mesh, cuts};
   std::unique_ptr<engine::Context> context;

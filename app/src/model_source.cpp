@@ -7,6 +7,7 @@
 #include "composition_geometry.hpp"
 #include "paints.hpp"
 #include "render_bridge.hpp"
+#include "tools/atomic_file.hpp"
 #include "tools/mesh_io.hpp"
 
 namespace app {
@@ -42,6 +43,33 @@ engine::RgbaImage load_material_texture(const std::string& path, const std::vect
     return embedded_texture_image(embedded[n]);
   }
   return engine::read_image(path);
+}
+
+std::vector<std::string> embed_texture_files(tools::ImportedModel& model) {
+  std::vector<std::string> problems;
+  std::map<std::string, std::string> embedded_as;  // file -> "*N", or "" when it could not be read
+  for (tools::Material& m : model.mesh.materials()) {
+    if (m.texture_path.empty() || m.texture_path[0] == '*') continue;
+    auto [it, inserted] = embedded_as.try_emplace(m.texture_path);
+    if (inserted) {
+      try {
+        const std::string bytes = tools::read_file(m.texture_path);
+        tools::EmbeddedTexture t;
+        t.name = std::filesystem::path(m.texture_path).filename().string();
+        t.bytes.assign(bytes.begin(), bytes.end());
+        t.format_hint = std::filesystem::path(m.texture_path).extension().string();
+        if (!t.format_hint.empty()) t.format_hint.erase(0, 1);
+        (void)engine::decode_image(t.bytes);  // a file that is no image is not kept
+        it->second = std::to_string(model.textures.size());
+        it->second.insert(0, 1, '*');  // (not "*" + ...: GCC 12 warns falsely on that)
+        model.textures.push_back(std::move(t));
+      } catch (const std::exception& e) {
+        problems.push_back("texture " + m.texture_path + " of material '" + m.name + "': " + e.what());
+      }
+    }
+    m.texture_path = it->second;
+  }
+  return problems;
 }
 
 DrawableScene make_scene(const engine::Context& context, const std::vector<LoadedDrawable>& drawables, bool wireframe) {

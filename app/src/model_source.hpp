@@ -37,6 +37,14 @@ struct LoadedDrawable {
 [[nodiscard]] engine::RgbaImage load_material_texture(const std::string& path,
                                                       const std::vector<tools::EmbeddedTexture>& embedded);
 
+/// Reads the image files the model's materials name into its embedded
+/// textures and points those materials at them ("*N"), so that a library
+/// keeps the images with the model and its parts keep their look after the
+/// files move or go. Several materials naming one file share one texture. A
+/// file that cannot be read or decoded is named in the returned list; its
+/// materials keep their colour and lose the texture.
+[[nodiscard]] std::vector<std::string> embed_texture_files(tools::ImportedModel& model);
+
 /// GPU meshes for the drawables plus the scene that draws them, with a ground
 /// grid sized to the model. The meshes must outlive the scene.
 struct DrawableScene {
