@@ -76,7 +76,7 @@ class Composer {
         target = {below.center().x, below.max.y, below.center().z};
       }
       const std::string hash =
-          doc_.add_asset({"", c.name, c.label, c.library_id, std::make_shared<const tools::PolygonMesh>(c.mesh)});
+          doc_.add_asset(make_component_asset(c.name, c.label, c.library_id, c.mesh, c.textures));
       undo_.apply(add_instance(hash, c.name, tools::Transform::from_translation(target - bottom_centre)));
       say("added instance " + std::to_string(doc_.instances().back().id) + " (" + c.name + ")");
     } else if (verb == "make-master") {

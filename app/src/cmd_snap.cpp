@@ -82,7 +82,7 @@ int run_snap(const ParsedArgs& args) {
   Composition doc;
   UndoStack undo(doc);
   auto asset = [&](const SourcedComponent& c) {
-    return doc.add_asset({"", c.name, c.label, c.library_id, std::make_shared<const tools::PolygonMesh>(c.mesh)});
+    return doc.add_asset(make_component_asset(c.name, c.label, c.library_id, c.mesh, c.textures));
   };
   undo.apply(add_instance(asset(master), master.name, {}));
   const InstanceId master_id = doc.instances().back().id;

@@ -229,11 +229,17 @@ tools::PolygonMesh ComponentLibrary::source_mesh(std::int64_t model_id) {
   }
 }
 
-std::vector<NewTexture> ComponentLibrary::textures(std::int64_t model_id) {
+std::vector<tools::EmbeddedTexture> ComponentLibrary::textures(std::int64_t model_id) {
   auto s = db_.prepare("SELECT name, data FROM textures WHERE model_id = ? ORDER BY id");
   s.bind(1, model_id);
-  std::vector<NewTexture> out;
-  while (s.step()) out.push_back({s.column_text(0), s.column_blob(1)});
+  std::vector<tools::EmbeddedTexture> out;
+  while (s.step()) {
+    tools::EmbeddedTexture& t = out.emplace_back();
+    t.name = s.column_text(0);
+    t.bytes = s.column_blob(1);
+    t.format_hint = std::filesystem::path(t.name).extension().string();
+    if (!t.format_hint.empty()) t.format_hint.erase(0, 1);
+  }
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sqlite_db.hpp"
+#include "tools/mesh_io.hpp"
 #include "tools/polygon_mesh.hpp"
 
 namespace app {
@@ -84,7 +85,9 @@ class ComponentLibrary {
   [[nodiscard]] nlohmann::json metadata(std::int64_t id);
   [[nodiscard]] std::vector<std::uint8_t> thumbnail(std::int64_t id);
   [[nodiscard]] tools::PolygonMesh source_mesh(std::int64_t model_id);
-  [[nodiscard]] std::vector<NewTexture> textures(std::int64_t model_id);
+  /// The model's textures in the order its materials number them ("*N"),
+  /// as encoded image files (format_hint from the stored name's extension).
+  [[nodiscard]] std::vector<tools::EmbeddedTexture> textures(std::int64_t model_id);
 
   void set_label(std::int64_t id, const std::string& label);
   void remove_component(std::int64_t id);

@@ -18,10 +18,13 @@ SourcedComponent load_component(const std::string& reference, const std::optiona
     c.label = s.label;
     c.library_id = id;
     c.mesh = library.mesh(id);
+    c.textures = library.textures(s.model_id);
     return c;
   }
   c.name = std::filesystem::path(reference).stem().string();
-  c.mesh = tools::import_mesh(reference).mesh;
+  tools::ImportedModel model = tools::import_mesh(reference);
+  c.mesh = std::move(model.mesh);
+  c.textures = std::move(model.textures);
   return c;
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "component_library.hpp"
+#include "tools/mesh_io.hpp"
 #include "tools/polygon_mesh.hpp"
 #include "tools/transform.hpp"
 
@@ -18,6 +19,7 @@ struct SourcedComponent {
   std::string label = "central";
   std::optional<std::int64_t> library_id;
   tools::PolygonMesh mesh;
+  std::vector<tools::EmbeddedTexture> textures;  ///< its source model's, which materials name "*N"
 };
 
 /// "lib:ID" reads from the library at `library_path` (default: per-user); anything else is a model file.

@@ -4,6 +4,8 @@
 #include <set>
 
 #include "base64.hpp"
+#include "engine/png.hpp"
+#include "model_source.hpp"
 #include "tools/atomic_file.hpp"
 #include "tools/mesh_blob.hpp"
 
@@ -45,6 +47,38 @@ tools::Transform carried_pose(const tools::Transform& master_from, const tools::
   t.translation = master_to.apply_point(master_from.apply_inverse_point(slave.translation));
   t.rotation = glm::normalize(master_to.rotation * glm::conjugate(master_from.rotation) * slave.rotation);
   return t;
+}
+
+ComponentAsset make_component_asset(std::string name, std::string label, std::optional<std::int64_t> library_id,
+                                    tools::PolygonMesh mesh, const std::vector<tools::EmbeddedTexture>& model_textures) {
+  ComponentAsset asset{"", std::move(name), std::move(label), library_id, nullptr, {}};
+  std::map<std::string, std::string> renamed;  // the model's "*N" -> the asset's
+  for (tools::Material& m : mesh.materials()) {
+    if (m.texture_path.empty() || m.texture_path[0] != '*') continue;
+    auto [it, inserted] = renamed.try_emplace(m.texture_path);
+    if (inserted) {
+      std::size_t n = model_textures.size();
+      try {
+        n = std::stoul(m.texture_path.substr(1));
+      } catch (const std::exception&) {
+      }
+      if (n >= model_textures.size())
+        throw CompositionError("component '" + asset.name + "': material '" + m.name + "' names texture " +
+                               m.texture_path + ", which its model does not have");
+      tools::EmbeddedTexture t = model_textures[n];
+      if (!t.compressed()) {
+        t.bytes = engine::encode_png(embedded_texture_image(t));
+        t.format_hint = "png";
+        t.width = t.height = 0;
+      }
+      it->second = std::to_string(asset.textures.size());
+      it->second.insert(0, 1, '*');
+      asset.textures.push_back(std::move(t));
+    }
+    m.texture_path = it->second;
+  }
+  asset.mesh = std::make_shared<const tools::PolygonMesh>(std::move(mesh));
+  return asset;
 }
 
 std::string Composition::add_asset(ComponentAsset asset) {
@@ -145,12 +179,21 @@ tools::Vec3 get_vec3(const nlohmann::json& j, const char* key, const std::string
 
 nlohmann::json composition_to_json(const Composition& doc) {
   nlohmann::json components = nlohmann::json::object();
+  // Images by content hash: parts of one model share its texture, stored once.
+  nlohmann::json textures = nlohmann::json::object();
   for (const auto& [hash, a] : doc.assets()) {
     const auto blob = tools::encode_mesh_blob(*a.mesh);
+    nlohmann::json texture_keys = nlohmann::json::array();
+    for (const tools::EmbeddedTexture& t : a.textures) {
+      const std::string key = tools::content_hash(t.bytes);
+      if (!textures.contains(key)) textures[key] = {{"name", t.name}, {"format", t.format_hint}, {"data", base64_encode(t.bytes)}};
+      texture_keys.push_back(key);
+    }
     components[hash] = {{"name", a.name},
                         {"label", a.label},
                         {"library_id", a.library_id ? nlohmann::json(*a.library_id) : nlohmann::json()},
-                        {"mesh", base64_encode(blob)}};
+                        {"mesh", base64_encode(blob)},
+                        {"textures", texture_keys}};
   }
   nlohmann::json instances = nlohmann::json::array();
   for (const Instance& i : doc.instances()) {
@@ -169,6 +212,7 @@ nlohmann::json composition_to_json(const Composition& doc) {
   return {{"format", "archcollage-composition"},
           {"version", kCompositionFormatVersion},
           {"components", components},
+          {"textures", textures},
           {"instances", instances},
           {"active_master", s.active_master ? nlohmann::json(*s.active_master) : nlohmann::json()},
           {"next_id", s.next_id}};
@@ -184,6 +228,26 @@ Composition composition_from_json(const nlohmann::json& j) {
   Composition doc;
   const auto& components = j.at("components");
   if (!components.is_object()) throw CompositionError("\"components\" must be an object");
+  // Files from before textures were carried have none.
+  const nlohmann::json no_textures = nlohmann::json::object();
+  const nlohmann::json& textures = j.contains("textures") ? j.at("textures") : no_textures;
+  if (!textures.is_object()) throw CompositionError("\"textures\" must be an object");
+  auto texture = [&](const std::string& key, const std::string& where) {
+    if (!textures.contains(key)) throw CompositionError(where + ": texture " + key + " is not in the file");
+    const nlohmann::json& t = textures.at(key);
+    const std::string at = "texture " + key;
+    tools::EmbeddedTexture out;
+    out.name = get<std::string>(t, "name", at);
+    out.format_hint = get<std::string>(t, "format", at);
+    try {
+      out.bytes = base64_decode(get<std::string>(t, "data", at));
+    } catch (const std::invalid_argument& e) {
+      throw CompositionError(at + ": data is not valid base64 (" + e.what() + ")");
+    }
+    if (tools::content_hash(out.bytes) != key)
+      throw CompositionError(at + ": data does not match its hash (the file is damaged)");
+    return out;
+  };
   for (const auto& [hash, c] : components.items()) {
     const std::string where = "component " + hash;
     std::vector<std::uint8_t> blob;
@@ -204,6 +268,8 @@ Composition composition_from_json(const nlohmann::json& j) {
     } catch (const tools::MeshBlobError& e) {
       throw CompositionError(where + ": " + e.what());
     }
+    if (c.contains("textures"))
+      for (const std::string& key : get<std::vector<std::string>>(c, "textures", where)) a.textures.push_back(texture(key, where));
     doc.add_asset(std::move(a));
   }
   CompositionState state;

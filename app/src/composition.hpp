@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/mesh_io.hpp"
 #include "tools/polygon_mesh.hpp"
 #include "tools/transform.hpp"
 
@@ -32,7 +33,19 @@ struct ComponentAsset {
   std::string label;
   std::optional<std::int64_t> library_id;  ///< id in the library it was taken from, if any
   std::shared_ptr<const tools::PolygonMesh> mesh;
+  /// The images its materials name "*N" (N the index), as encoded image
+  /// files (PNG, JPEG, ...): carried with the document, so that it draws and
+  /// exports as it looked without the library or the files it came from.
+  std::vector<tools::EmbeddedTexture> textures;
 };
+
+/// An asset for `mesh` with those of its source model's textures
+/// (`model_textures`, which its materials name "*N") that its materials use,
+/// renumbered in the order first named; raw texels are stored as PNG.
+/// \throw CompositionError when a material names a texture the list lacks.
+[[nodiscard]] ComponentAsset make_component_asset(std::string name, std::string label,
+                                                  std::optional<std::int64_t> library_id, tools::PolygonMesh mesh,
+                                                  const std::vector<tools::EmbeddedTexture>& model_textures);
 
 /// One placed copy of a component.
 struct Instance {

@@ -150,11 +150,8 @@ tools::Aabb Composer::world_box(InstanceId id) {
 
 InstanceId Composer::add_component(std::int64_t component_id) {
   const ComponentSummary summary = library_.summary(component_id);
-  ComponentAsset asset;
-  asset.name = summary.name;
-  asset.label = summary.label;
-  asset.library_id = component_id;
-  asset.mesh = std::make_shared<const tools::PolygonMesh>(library_.mesh(component_id));
+  ComponentAsset asset = make_component_asset(summary.name, summary.label, component_id, library_.mesh(component_id),
+                                              library_.textures(summary.model_id));
   const tools::Aabb box = asset.mesh->bounding_box();
   const std::string hash = doc_->add_asset(std::move(asset));
 
@@ -408,37 +405,16 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
   return g;
 }
 
-// A file, or ("*N") a texture embedded in the component's source model,
-// which the library keeps in the model's order. Embedded ones are taken only
-// from the library the component came from, as it was (same mesh): a
-// composition opened with another library must not borrow its textures.
+// A file, or ("*N") one of the textures the component carries (from its
+// source model, kept in the library and in the composition file).
 const engine::Texture* Composer::source_texture(const ComponentAsset& asset, const std::string& path) {
   const bool embedded = path[0] == '*';
-  std::optional<std::int64_t> model_id;
-  if (embedded) {
-    if (!asset.library_id) return nullptr;
-    try {
-      const ComponentSummary c = library_.summary(*asset.library_id);
-      if (c.mesh_hash != asset.hash) return nullptr;
-      model_id = c.model_id;
-    } catch (const std::exception&) {
-      return nullptr;  // no longer in this library: drawn in its colour
-    }
-  }
-  const std::string key = embedded ? "model " + std::to_string(*model_id) + " " + path : path;
+  const std::string key = embedded ? asset.hash + " " + path : path;
   auto it = source_textures_.find(key);
   if (it == source_textures_.end()) {
     std::unique_ptr<engine::Texture> texture;
     try {
-      engine::RgbaImage image;
-      if (embedded) {
-        const std::vector<NewTexture> stored = library_.textures(*model_id);
-        const std::size_t n = std::stoul(path.substr(1));
-        if (n >= stored.size()) throw std::runtime_error("embedded texture " + path + " is not in the library");
-        image = engine::decode_image(stored[n].data);
-      } else {
-        image = load_material_texture(path, {});
-      }
+      const engine::RgbaImage image = load_material_texture(path, asset.textures);
       texture = std::make_unique<engine::Texture>(context_, image.width, image.height, image.pixels);
     } catch (const std::exception& e) {
       report("texture not shown: " + std::string(e.what()), true);  // the part keeps its material's colour

@@ -19,7 +19,7 @@ std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path) {
     for (const Instance& i : doc.instances()) {
       const Paint* paint = find_paint(i.texture);
       tools::PolygonMesh mesh = paint ? instance_painted_world_mesh(doc, i.id, *paint) : instance_world_mesh(doc, i.id);
-      out.push_back({i.name, std::move(mesh), {}, paint});
+      out.push_back({i.name, std::move(mesh), doc.asset(i.component).textures, paint});
     }
     if (out.empty()) throw CompositionError(path.string() + ": the composition has no instances to draw");
   } else {
@@ -39,7 +39,7 @@ engine::RgbaImage embedded_texture_image(const tools::EmbeddedTexture& t) {
 engine::RgbaImage load_material_texture(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded) {
   if (!path.empty() && path[0] == '*') {
     const std::size_t n = std::stoul(path.substr(1));
-    if (n >= embedded.size()) throw std::runtime_error("embedded texture " + path + " is not in the file");
+    if (n >= embedded.size()) throw std::runtime_error("texture " + path + " is not among the model's textures");
     return embedded_texture_image(embedded[n]);
   }
   return engine::read_image(path);

@@ -77,7 +77,7 @@ TEST(ComponentLibrary, RoundTripsModelsAndComponents) {
   const tools::PolygonMesh mesh = lib.mesh(tops[0].id);
   EXPECT_EQ(mesh.positions(), tetrahedron(3).positions());
   EXPECT_EQ(lib.source_mesh(model_id).face_count(), 8u);
-  EXPECT_EQ(lib.textures(model_id).at(0).data, (std::vector<std::uint8_t>{1, 2, 3}));
+  EXPECT_EQ(lib.textures(model_id).at(0).bytes, (std::vector<std::uint8_t>{1, 2, 3}));
   EXPECT_EQ(lib.thumbnail(tops[0].id).size(), 4u);
   EXPECT_EQ(lib.models().at(0).components, 2);
 }

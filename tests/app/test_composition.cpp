@@ -165,6 +165,66 @@ TEST(Composition, DamagedFilesGiveClearErrors) {
   EXPECT_THROW((void)load_composition(dir / "missing.archcollage"), tools::FileError);
 }
 
+// A part keeps the textures its materials name: only those, renumbered, and
+// stored once in the file however many parts share them; damage is named.
+TEST(Composition, PartsCarryTheTexturesTheirMaterialsName) {
+  const auto dir = testsupport::scratch_dir("composition_textures");
+  tools::PolygonMesh mesh = content::find_builtin_building("gabled-house")->generate();
+  tools::Material roof;
+  roof.name = "roof";
+  roof.texture_path = "*2";
+  mesh.set_face_material(0, mesh.add_material(roof));
+  std::vector<tools::EmbeddedTexture> model_textures;
+  for (int k = 0; k < 3; ++k)
+    model_textures.push_back({"t" + std::to_string(k) + ".png", std::vector<std::uint8_t>(40, std::uint8_t(k + 1)), "png", 0, 0});
+
+  Composition doc;
+  UndoStack undo(doc);
+  const ComponentAsset made = make_component_asset("house", "central", std::nullopt, mesh, model_textures);
+  ASSERT_EQ(made.textures.size(), 1u);  // the one named, not the model's three
+  EXPECT_EQ(made.textures[0].name, "t2.png");
+  EXPECT_EQ(made.mesh->materials().back().texture_path, "*0");
+  const std::string house = doc.add_asset(made);
+  // A second part of the same model naming the same image.
+  tools::PolygonMesh other = mesh;
+  other.positions()[0].x += 1.0;
+  const std::string shifted = doc.add_asset(make_component_asset("house 2", "central", std::nullopt, other, model_textures));
+  undo.apply(add_instance(house, "a", {}));
+  undo.apply(add_instance(shifted, "b", at(5, 0, 0)));
+
+  const auto path = dir / "textured.archcollage";
+  save_composition(doc, path);
+  const std::string text = tools::read_file(path);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j.at("textures").size(), 1u) << "one image, stored once";
+  const Composition loaded = load_composition(path);
+  ASSERT_EQ(loaded.asset(house).textures.size(), 1u);
+  EXPECT_EQ(loaded.asset(house).textures[0].bytes, model_textures[2].bytes);
+  EXPECT_EQ(loaded.asset(house).textures[0].format_hint, "png");
+  EXPECT_EQ(loaded.asset(shifted).textures[0].bytes, model_textures[2].bytes);
+
+  EXPECT_THROW((void)make_component_asset("bad", "central", std::nullopt, mesh, {}), CompositionError);
+
+  auto expect_error = [&](const std::string& name, const std::string& content, const std::string& needle) {
+    std::ofstream(dir / name, std::ios::binary) << content;
+    try {
+      (void)load_composition(dir / name);
+      ADD_FAILURE() << name << " loaded";
+    } catch (const CompositionError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  nlohmann::json damaged = j;
+  auto& data = damaged["textures"].begin().value()["data"];
+  std::string d = data.get<std::string>();
+  d[0] = d[0] == 'A' ? 'B' : 'A';
+  data = d;
+  expect_error("damaged-texture.archcollage", damaged.dump(), "does not match its hash");
+  nlohmann::json missing = j;
+  missing["textures"] = nlohmann::json::object();
+  expect_error("missing-texture.archcollage", missing.dump(), "is not in the file");
+}
+
 // A stack A <- B <- C (C is B's slave, B is A's): moving B carries C along as
 // if fixed to it, leaves A where it is, and one undo puts both back.
 TEST(Composition, MovingAnInstanceCarriesItsSlavesAlong) {

@@ -40,7 +40,7 @@ TEST(CliTextures, TheLibraryKeepsTheTextureFilesAModelNames) {
   const auto textures = library.textures(parts[0].model_id);
   ASSERT_EQ(textures.size(), 1u);
   EXPECT_EQ(textures[0].name, "box.png");
-  EXPECT_EQ(std::string(textures[0].data.begin(), textures[0].data.end()), png);
+  EXPECT_EQ(std::string(textures[0].bytes.begin(), textures[0].bytes.end()), png);
   for (const auto& c : parts) {
     const tools::PolygonMesh mesh = library.mesh(c.id);
     bool textured = false;
@@ -66,4 +66,38 @@ TEST(CliTextures, ATextureFileThatIsNoImageIsNamedAndLeftOut) {
   EXPECT_TRUE(library.textures(parts[0].model_id).empty());
   const tools::PolygonMesh mesh = library.mesh(parts[0].id);
   for (const auto& m : mesh.materials()) EXPECT_EQ(m.texture_path, "") << m.name;
+}
+
+// A composition carries its parts' textures: it renders textured after both
+// the model's files and the library are gone.
+TEST(CliTextures, ACompositionDrawsItsPartsTexturesWithoutTheLibrary) {
+  const auto dir = testsupport::scratch_dir("cli_textures_composition");
+  const auto box = clitest::write_textured_box(dir, 40, 200, 60);
+  ASSERT_EQ(run("library add " + quote(box) + " --cut 0,0.5,0,0,1,0 --no-thumbnails", dir).exit_code, 0);
+  std::filesystem::remove(dir / "box.png");
+  std::vector<app::ComponentSummary> parts;
+  {
+    app::ComponentLibrary library(dir / "library.sqlite");
+    parts = box_components(library);
+  }
+  ASSERT_EQ(parts.size(), 2u);
+  const auto doc = dir / "boxes.archcollage";
+  auto r = run("compose add lib:" + std::to_string(parts[0].id) + " add lib:" + std::to_string(parts[1].id) +
+                   " --out " + quote(doc),
+               dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::filesystem::remove(dir / "library.sqlite");
+
+  const auto png = dir / "boxes.png";
+  r = run("render " + quote(doc) + " --out " + quote(png) + " --size 160x120", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("texture"), std::string::npos) << r.err;
+  const engine::RgbaImage image = engine::read_image(png);
+  std::size_t green = 0;  // the texture's hue, whatever the shading
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const auto p = image.at(x, y);
+      green += p[1] > 60 && p[1] > 3 * p[0] && p[1] > 2 * p[2];
+    }
+  EXPECT_GT(green, image.width * image.height / 20) << "the parts are not drawn in their texture";
 }
