@@ -39,10 +39,14 @@ namespace app {
 [[nodiscard]] tools::PolygonMesh composition_world_mesh(const Composition& doc);
 
 /// Writes the composition as one model file (any of tools::export_extensions()).
-/// Painted parts keep their paint: texture coordinates as the composer shows
-/// them, and the paint's image as a PNG in a folder beside the model,
-/// "NAME-paints/PAINT.png", which the file refers to by relative path (not for
-/// STL and PLY, which keep no materials).
+/// Every part keeps its look: painted parts their paint (texture coordinates
+/// as the composer shows them, the paint's image as PAINT.png), the others
+/// their source model's textures (the images the composition carries, or
+/// the files their materials name). The images go in a folder beside the
+/// model, "NAME-textures/", which the file refers to by relative path, so the
+/// export can be moved or sent as it is (not for STL and PLY, which keep no
+/// materials). A texture file that cannot be read is left out: its parts keep
+/// their material's colour.
 /// \throw tools::MeshIoError (the model) / tools::FileError (an image) naming the file and the problem.
 void export_composition(const Composition& doc, const std::filesystem::path& path);
 

@@ -87,7 +87,7 @@ TEST(CliPaint, ExportsCarryThePaintsImageAndCoordinates) {
     r = run("compose --from " + quote(doc) + " --out " + quote(out), dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     // The image, beside the model.
-    const auto image_path = dir / "house-paints" / "stone.png";
+    const auto image_path = dir / "house-textures" / "stone.png";
     ASSERT_TRUE(std::filesystem::exists(image_path));
     const engine::RgbaImage image = engine::read_image(image_path);
     EXPECT_EQ(image.pixels, content::make_paint_image("stone").rgba);
@@ -99,7 +99,7 @@ TEST(CliPaint, ExportsCarryThePaintsImageAndCoordinates) {
     for (const tools::Material& mat : m.materials())
       refers |= std::filesystem::path(mat.texture_path).filename() == "stone.png" &&
                 std::filesystem::equivalent(mat.texture_path, image_path);
-    EXPECT_TRUE(refers) << "no material names house-paints/stone.png";
+    EXPECT_TRUE(refers) << "no material names house-textures/stone.png";
     // Stone repeats every 2.4 m: each 4 m wide wall spans 4 / 2.4 copies.
     double widest = 0.0;
     for (tools::PolygonMesh::Index f = 0; f < m.face_count(); ++f) {
@@ -117,7 +117,7 @@ TEST(CliPaint, ExportsCarryThePaintsImageAndCoordinates) {
   r = run("compose --from " + quote(doc) + " --out " + quote(dir / "solid.stl"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "solid.stl"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "solid-paints"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "solid-textures"));
 }
 
 }  // namespace

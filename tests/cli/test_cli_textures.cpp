@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 
 #include "cli_runner.hpp"
 #include "component_library.hpp"
 #include "engine/png.hpp"
 #include "test_support.hpp"
 #include "tools/atomic_file.hpp"
+#include "tools/mesh_io.hpp"
 
 using clitest::quote;
 using clitest::run;
@@ -100,4 +102,53 @@ TEST(CliTextures, ACompositionDrawsItsPartsTexturesWithoutTheLibrary) {
       green += p[1] > 60 && p[1] > 3 * p[0] && p[1] > 2 * p[2];
     }
   EXPECT_GT(green, image.width * image.height / 20) << "the parts are not drawn in their texture";
+}
+
+// An export can be moved or sent as it is: the parts' texture images go in
+// NAME-textures/ beside it, whether they came with the composition (from the
+// library) or from a file a part's material names, and the model refers to
+// them there.
+TEST(CliTextures, ExportsCarryThePartsTextureImages) {
+  const auto dir = testsupport::scratch_dir("cli_textures_export");
+  const auto library_dir = dir / "from-library";
+  const auto file_dir = dir / "from-file";
+  std::filesystem::create_directories(library_dir);
+  std::filesystem::create_directories(file_dir);
+  const auto kept = clitest::write_textured_box(library_dir, 40, 200, 60);
+  const auto loose = clitest::write_textured_box(file_dir, 200, 40, 60);
+  const std::string kept_png = tools::read_file(library_dir / "box.png");
+  const std::string loose_png = tools::read_file(file_dir / "box.png");
+  ASSERT_EQ(run("library add " + quote(kept) + " --cut 0,0.5,0,0,1,0 --no-thumbnails", dir).exit_code, 0);
+  std::filesystem::remove(library_dir / "box.png");
+  std::int64_t part = 0;
+  {
+    app::ComponentLibrary library(dir / "library.sqlite");
+    part = box_components(library).at(0).id;
+  }
+  const auto doc = dir / "boxes.archcollage";
+  auto r = run("compose add lib:" + std::to_string(part) + " add " + quote(loose) + " move 2 3,0,0 --out " + quote(doc), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  for (const char* ext : {".obj", ".glb"}) {
+    SCOPED_TRACE(ext);
+    const auto sent = dir / ext;  // a folder of its own, as if sent elsewhere
+    std::filesystem::create_directories(sent);
+    const auto out = sent / (std::string("boxes") + ext);
+    r = run("compose --from " + quote(doc) + " --out " + quote(out), dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // Both images, under distinct names though both files were box.png.
+    std::set<std::string> images;
+    for (const auto& e : std::filesystem::directory_iterator(sent / "boxes-textures"))
+      images.insert(tools::read_file(e.path()));
+    EXPECT_EQ(images, (std::set<std::string>{kept_png, loose_png}));
+    // The model names them there, relatively: moved with its folder, it still finds them.
+    const auto moved = dir / (std::string("moved") + ext);
+    std::filesystem::remove_all(moved);
+    std::filesystem::rename(sent, moved);
+    const tools::ImportedModel model = tools::import_mesh(moved / (std::string("boxes") + ext));
+    std::set<std::string> named;
+    for (const tools::Material& m : model.mesh.materials())
+      if (!m.texture_path.empty()) named.insert(tools::read_file(m.texture_path));
+    EXPECT_EQ(named, (std::set<std::string>{kept_png, loose_png}));
+  }
 }

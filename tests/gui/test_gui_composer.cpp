@@ -190,7 +190,7 @@ TEST(GuiComposer, TextureModePaintsBothParts) {
 
   // File > Export keeps the paints: their images beside the model, which refers to them.
   for (const char* paint : {"brick", "copper"})
-    EXPECT_TRUE(std::filesystem::exists(dir / "painted-paints" / (std::string(paint) + ".png"))) << paint;
+    EXPECT_TRUE(std::filesystem::exists(dir / "painted-textures" / (std::string(paint) + ".png"))) << paint;
   const tools::PolygonMesh exported = tools::import_mesh(dir / "painted.obj").mesh;
   EXPECT_TRUE(exported.has_uvs());
 }

@@ -182,6 +182,35 @@ TEST(MeshExport, HugePolygonIsKeptInObjAndTriangulatedForPly) {
   EXPECT_NEAR(area, m.face_area(0), 1e-5);
 }
 
+// Two materials of one name (two kits' "colormap", each its own colour) stay
+// two: the writer tells them apart by name, as MTL readers do.
+TEST(MeshExport, MaterialsSharingANameStayApart) {
+  PolygonMesh m;
+  for (int k = 0; k < 2; ++k) {
+    tools::Material mat;
+    mat.name = "colormap";
+    mat.base_color = k == 0 ? glm::vec4(1, 0, 0, 1) : glm::vec4(0, 0, 1, 1);
+    const auto material = m.add_material(mat);
+    const auto a = m.add_vertex(Vec3(3.0 * k, 0, 0)), b = m.add_vertex(Vec3(3.0 * k + 1, 0, 0)),
+               c = m.add_vertex(Vec3(3.0 * k, 1, 0));
+    m.add_face({a, b, c}, material);
+  }
+  const auto dir = testsupport::scratch_dir("MeshExport_SameNames");
+  for (const char* name : {"two.obj", "two.glb"}) {
+    SCOPED_TRACE(name);
+    tools::export_mesh(m, dir / name);
+    const PolygonMesh back = tools::import_mesh(dir / name).mesh;
+    ASSERT_EQ(back.face_count(), 2u);
+    std::map<double, glm::vec4> colour_by_x;  // each face's colour, by where it is
+    for (PolygonMesh::Index f = 0; f < 2; ++f)
+      colour_by_x[back.position(back.face(f)[0]).x] = back.materials()[back.face_material(f)].base_color;
+    ASSERT_EQ(colour_by_x.size(), 2u);
+    EXPECT_NE(back.face_material(0), back.face_material(1));
+    EXPECT_GT(colour_by_x.begin()->second.r, 0.9f);
+    EXPECT_GT(colour_by_x.rbegin()->second.b, 0.9f);
+  }
+}
+
 TEST(MeshExport, OverwritesAtomicallyAndLeavesNoTemporaries) {
   const auto dir = testsupport::scratch_dir("MeshExport_Overwrite");
   const House house = make_house(dir);

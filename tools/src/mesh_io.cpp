@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <system_error>
 #include <unordered_map>
@@ -522,9 +523,9 @@ const ExportFormat* find_format(const std::string& ext) {
   return nullptr;
 }
 
-aiMaterial* make_material(const Material& m, const fs::path& out_dir) {
+aiMaterial* make_material(const Material& m, const std::string& unique_name, const fs::path& out_dir) {
   auto* mat = new aiMaterial;
-  aiString name(m.name);
+  aiString name(unique_name);
   mat->AddProperty(&name, AI_MATKEY_NAME);
   const aiColor4D color(m.base_color.r, m.base_color.g, m.base_color.b, m.base_color.a);
   mat->AddProperty(&color, 1, AI_MATKEY_COLOR_DIFFUSE);
@@ -560,7 +561,15 @@ std::unique_ptr<aiScene> build_scene(const PolygonMesh& mesh, const ExportFormat
   const std::size_t material_count = mesh.materials().size();
   scene->mMaterials = new aiMaterial* [material_count] {};
   scene->mNumMaterials = static_cast<unsigned>(material_count);
-  for (std::size_t m = 0; m < material_count; ++m) scene->mMaterials[m] = make_material(mesh.materials()[m], out_dir);
+  // Materials are told apart by name in OBJ's MTL (and by most readers of
+  // the others): two of one name, say the same kit's "colormap" with two
+  // textures, would read back as one.
+  std::set<std::string> names;
+  for (std::size_t m = 0; m < material_count; ++m) {
+    std::string name = mesh.materials()[m].name;
+    for (int k = 2; !names.insert(name).second; ++k) name = mesh.materials()[m].name + " " + std::to_string(k);
+    scene->mMaterials[m] = make_material(mesh.materials()[m], name, out_dir);
+  }
 
   std::vector<std::vector<Index>> faces_of_material(material_count);
   for (Index f = 0; f < mesh.face_count(); ++f) faces_of_material[mesh.face_material(f)].push_back(f);
