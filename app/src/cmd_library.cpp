@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "component_library.hpp"
+#include "composition_geometry.hpp"
 #include "cut_spec.hpp"
 #include "library_ingest.hpp"
 #include "model_source.hpp"
@@ -207,7 +208,8 @@ int run_library_remove(const ParsedArgs& args) {
 
 const CommandSpec& library_export_spec() {
   static const CommandSpec spec{"library export", "ID --out FILE [options]", "write a component's mesh to a file",
-                                "Writes component ID as OBJ, PLY, STL, glTF or GLB (by the extension of FILE).",
+                                "Writes component ID as OBJ, PLY, STL, glTF or GLB (by the extension of FILE), its\n"
+                                "texture images beside it in NAME-textures/ (NAME: FILE without its extension).",
                                 {{"out", "FILE", "the file to write"}, kLibraryOption},
                                 1,
                                 1};
@@ -218,7 +220,17 @@ int run_library_export(const ParsedArgs& args) {
   const auto out = args.value("out");
   if (!out) throw UsageError("--out FILE is required");
   ComponentLibrary library = library_from(args);
-  tools::export_mesh(library.mesh(parse_id(args.positionals()[0])), *out);
+  const std::int64_t id = parse_id(args.positionals()[0]);
+  const ComponentSummary c = library.summary(id);
+  // As a one-part composition, so the component's textures go with it as a
+  // composition's do (NAME-textures/ beside the file).
+  Composition doc;
+  Instance part;
+  part.id = 1;
+  part.component = doc.add_asset(make_component_asset(c.name, c.label, id, library.mesh(id), library.textures(c.model_id)));
+  part.name = c.name;
+  doc.replace_state({{part}, std::nullopt, 2});
+  export_composition(doc, *out);
   return 0;
 }
 

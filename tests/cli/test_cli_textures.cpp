@@ -49,6 +49,17 @@ TEST(CliTextures, TheLibraryKeepsTheTextureFilesAModelNames) {
     for (const auto& m : mesh.materials()) textured |= m.texture_path == "*0";
     EXPECT_TRUE(textured) << c.name << ": its material does not name the kept texture";
   }
+  // And a component exported from the library takes the image along.
+  const auto exported = dir / "part.obj";
+  const auto e = run("library export " + std::to_string(parts[0].id) + " --out " + quote(exported), dir);
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  ASSERT_TRUE(std::filesystem::exists(dir / "part-textures" / "box.png"));
+  EXPECT_EQ(tools::read_file(dir / "part-textures" / "box.png"), png);
+  bool names_it = false;
+  const tools::ImportedModel back = tools::import_mesh(exported);
+  for (const auto& m : back.mesh.materials())
+    names_it |= !m.texture_path.empty() && std::filesystem::equivalent(m.texture_path, dir / "part-textures" / "box.png");
+  EXPECT_TRUE(names_it);
 }
 
 // A material naming a file that is no image: the model is still added, the
