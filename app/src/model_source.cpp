@@ -64,7 +64,7 @@ std::vector<std::string> embed_texture_files(tools::ImportedModel& model) {
         it->second.insert(0, 1, '*');  // (not "*" + ...: GCC 12 warns falsely on that)
         model.textures.push_back(std::move(t));
       } catch (const std::exception& e) {
-        problems.push_back("texture " + m.texture_path + " of material '" + m.name + "': " + e.what());
+        problems.push_back("material '" + m.name + "': " + e.what());  // the error names the file
       }
     }
     m.texture_path = it->second;
