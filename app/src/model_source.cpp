@@ -59,7 +59,11 @@ std::vector<std::string> embed_texture_files(tools::ImportedModel& model) {
         t.bytes.assign(bytes.begin(), bytes.end());
         t.format_hint = std::filesystem::path(m.texture_path).extension().string();
         if (!t.format_hint.empty()) t.format_hint.erase(0, 1);
-        (void)engine::decode_image(t.bytes);  // a file that is no image is not kept
+        try {
+          (void)engine::decode_image(t.bytes);  // a file that is no image is not kept
+        } catch (const std::exception& e) {
+          throw std::runtime_error(m.texture_path + ": " + e.what());
+        }
         it->second = std::to_string(model.textures.size());
         it->second.insert(0, 1, '*');  // (not "*" + ...: GCC 12 warns falsely on that)
         model.textures.push_back(std::move(t));
