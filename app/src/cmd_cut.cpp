@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "export_images.hpp"
 #include "commands.hpp"
 #include "cut_spec.hpp"
 #include "tools/mesh_io.hpp"
@@ -59,11 +60,11 @@ int run_cut(const ParsedArgs& args) {
   };
   if (front_path) {
     if (result.front.face_count() == 0) throw empty_part("front");
-    tools::export_mesh(result.front, *front_path);
+    export_with_textures(result.front, model.textures, *front_path);
   }
   if (back_path) {
     if (result.back.face_count() == 0) throw empty_part("back");
-    tools::export_mesh(result.back, *back_path);
+    export_with_textures(result.back, model.textures, *back_path);
   }
 
   nlohmann::json chains = nlohmann::json::array();

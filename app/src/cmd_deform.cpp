@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "export_images.hpp"
 #include "commands.hpp"
 #include "face_at_point.hpp"
 #include "tools/bezier_patch.hpp"
@@ -87,14 +88,15 @@ int run_deform(const ParsedArgs& args) {
   const auto p = parse_numbers("face-at", *at, 3);
 
   const auto start = std::chrono::steady_clock::now();
-  const tools::PolygonMesh mesh = tools::import_mesh(args.positionals()[0]).mesh;
+  const tools::ImportedModel model = tools::import_mesh(args.positionals()[0]);
+  const tools::PolygonMesh& mesh = model.mesh;
   const FaceAtPoint picked = face_at_point(mesh, {p[0], p[1], p[2]});
   tools::BezierDeformation d = tools::make_bezier_deformation(mesh, picked.face, resolution, resolution);
   for (const std::string& m : args.values("move")) apply_move(d, "move", m);
   for (const std::string& g : args.values("group")) apply_move(d, "group", g);
   const tools::DeformResult result = tools::apply_bezier_deformation(mesh, d);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  tools::export_mesh(result.mesh, *out);
+  export_with_textures(result.mesh, model.textures, *out);
 
   if (args.flag("json")) {
     nlohmann::json corners = nlohmann::json::array();

@@ -99,7 +99,7 @@ int run_snap(const ParsedArgs& args) {
   if (is_composition_file(*out))
     save_composition(doc, *out);
   else
-    tools::export_mesh(composition_world_mesh(doc), *out);
+    export_composition(doc, *out);
 
   if (args.flag("json")) {
     std::cout << snap_result_json(result).dump(2) << "\n";

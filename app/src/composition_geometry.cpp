@@ -6,9 +6,9 @@
 #include <set>
 
 #include "engine/png.hpp"
+#include "export_images.hpp"
 #include "paints.hpp"
 #include "tools/atomic_file.hpp"
-#include "tools/mesh_blob.hpp"
 #include "tools/mesh_io.hpp"
 
 namespace app {
@@ -80,49 +80,8 @@ tools::PolygonMesh composition_world_mesh(const Composition& doc) {
   return out;
 }
 
-namespace {
-
-// The images an export writes beside its model: one file per distinct image,
-// named after it (made unique where two differ), by content.
-class ExportImages {
- public:
-  explicit ExportImages(std::filesystem::path folder) : folder_(std::move(folder)) {}
-
-  /// The absolute path the image will have; `name` gives its file name.
-  std::string add(const std::string& name, std::vector<std::uint8_t> bytes) {
-    const std::string hash = tools::content_hash(bytes);
-    auto [it, inserted] = by_hash_.try_emplace(hash);
-    if (inserted) {
-      std::filesystem::path file = std::filesystem::path(name).filename();
-      if (file.empty() || file == "." || file == "..") file = "texture.png";
-      const std::string stem = file.stem().string(), ext = file.extension().string();
-      for (int k = 2; !used_names_.insert(file.string()).second; ++k) file = stem + "-" + std::to_string(k) + ext;
-      it->second = std::filesystem::absolute(folder_ / file).string();
-      files_.push_back({it->second, std::move(bytes)});
-    }
-    return it->second;
-  }
-  [[nodiscard]] bool empty() const { return files_.empty(); }
-
-  void write() const {
-    std::error_code ec;
-    std::filesystem::create_directories(folder_, ec);
-    if (ec) throw tools::FileError("cannot create " + folder_.string() + " for the texture images: " + ec.message());
-    for (const auto& [path, bytes] : files_)
-      tools::write_file_atomically(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
-  }
-
- private:
-  std::filesystem::path folder_;
-  std::map<std::string, std::string> by_hash_;  // content hash -> path
-  std::set<std::string> used_names_;
-  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> files_;
-};
-
-}  // namespace
-
 void export_composition(const Composition& doc, const std::filesystem::path& path) {
-  ExportImages images(path.parent_path() / (path.stem().string() + "-textures"));
+  ExportImages images(path);
   tools::PolygonMesh mesh;
   std::map<const Paint*, std::string> paint_files;
   for (const Instance& i : doc.instances()) {
@@ -135,35 +94,11 @@ void export_composition(const Composition& doc, const std::filesystem::path& pat
       mesh.append(instance_painted_world_mesh(doc, i.id, *paint, file));
       continue;
     }
-    // The part's own textures, from the composition or from their files.
     tools::PolygonMesh part = instance_world_mesh(doc, i.id);
-    const ComponentAsset& asset = doc.asset(i.component);
-    for (tools::Material& m : part.materials()) {
-      if (m.texture_path.empty()) continue;
-      try {
-        if (m.texture_path[0] == '*') {
-          const tools::EmbeddedTexture& t = asset.textures.at(std::stoul(m.texture_path.substr(1)));
-          std::string name = t.name.empty() ? m.name : t.name;
-          if (std::filesystem::path(name).extension().empty()) name += "." + (t.format_hint.empty() ? "png" : t.format_hint);
-          m.texture_path = images.add(name, t.bytes);
-        } else {
-          const std::string bytes = tools::read_file(m.texture_path);
-          m.texture_path = images.add(m.texture_path, {bytes.begin(), bytes.end()});
-        }
-      } catch (const std::exception&) {
-        m.texture_path.clear();  // nothing to refer to: the material's colour stays
-      }
-    }
+    images.take_textures_of(part, doc.asset(i.component).textures);
     mesh.append(part);
   }
-  // The model first: it checks the path and the format, and a failure there
-  // leaves no image folder behind.
-  tools::export_mesh(mesh, path);
-  // STL and PLY keep no materials: nothing would refer to the images.
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (images.empty() || ext == ".stl" || ext == ".ply") return;
-  images.write();
+  images.export_with(mesh);
 }
 
 tools::SnapResult snap_instances(const Composition& doc, InstanceId master, InstanceId slave,

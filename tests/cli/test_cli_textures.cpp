@@ -163,3 +163,31 @@ TEST(CliTextures, ExportsCarryThePartsTextureImages) {
     EXPECT_EQ(named, (std::set<std::string>{kept_png, loose_png}));
   }
 }
+
+// Cutting or bending a model whose texture is embedded in its file writes
+// the parts with that image beside them, not untextured.
+TEST(CliTextures, CutAndDeformedPartsKeepAnEmbeddedTexture) {
+  const auto dir = testsupport::scratch_dir("cli_textures_cut");
+  const auto box = clitest::write_embedded_texture_box(dir, 40, 200, 60);
+  auto r = run("cut " + quote(box) + " --plane 0,0.5,0,0,1,0 --out-front " + quote(dir / "top.obj") + " --out-back " +
+                   quote(dir / "bottom.glb"),
+               dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run("deform " + quote(box) + " --face-at 0.5,1,0.5 --group 1,1+1,2+2,1+2,2:0,0.3,0 --out " + quote(dir / "bent.obj"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* part : {"top.obj", "bottom.glb", "bent.obj"}) {
+    SCOPED_TRACE(part);
+    const tools::ImportedModel model = tools::import_mesh(dir / part);
+    std::size_t textured = 0;
+    for (const auto& m : model.mesh.materials()) {
+      if (m.texture_path.empty()) continue;
+      ++textured;
+      const engine::RgbaImage image = engine::read_image(m.texture_path);
+      const auto p = image.at(image.width / 2, image.height / 2);
+      EXPECT_EQ(p[1], 200);  // the embedded image's colour
+      EXPECT_EQ(std::filesystem::path(m.texture_path).parent_path().filename(),
+                std::filesystem::path(part).stem().string() + "-textures");
+    }
+    EXPECT_EQ(textured, 1u);
+  }
+}
