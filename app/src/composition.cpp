@@ -4,7 +4,6 @@
 #include <set>
 
 #include "base64.hpp"
-#include "engine/png.hpp"
 #include "model_source.hpp"
 #include "tools/atomic_file.hpp"
 #include "tools/mesh_blob.hpp"
@@ -65,12 +64,7 @@ ComponentAsset make_component_asset(std::string name, std::string label, std::op
       if (n >= model_textures.size())
         throw CompositionError("component '" + asset.name + "': material '" + m.name + "' names texture " +
                                m.texture_path + ", which its model does not have");
-      tools::EmbeddedTexture t = model_textures[n];
-      if (!t.compressed()) {
-        t.bytes = engine::encode_png(embedded_texture_image(t));
-        t.format_hint = "png";
-        t.width = t.height = 0;
-      }
+      tools::EmbeddedTexture t = encoded_texture(model_textures[n]);
       it->second = std::to_string(asset.textures.size());
       it->second.insert(0, 1, '*');
       asset.textures.push_back(std::move(t));

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 
-#include "engine/png.hpp"
 #include "model_source.hpp"
 #include "tools/atomic_file.hpp"
 #include "tools/mesh_blob.hpp"
@@ -31,15 +30,19 @@ void ExportImages::take_textures_of(tools::PolygonMesh& mesh, const std::vector<
     if (m.texture_path.empty()) continue;
     try {
       if (m.texture_path[0] == '*') {
-        const tools::EmbeddedTexture& t = embedded.at(std::stoul(m.texture_path.substr(1)));
-        std::string name = t.name.empty() ? m.name : t.name;
-        if (!t.compressed()) {
-          m.texture_path = add(std::filesystem::path(name).replace_extension(".png").string(),
-                               engine::encode_png(embedded_texture_image(t)));
-          continue;
-        }
-        if (std::filesystem::path(name).extension().empty()) name += "." + (t.format_hint.empty() ? "png" : t.format_hint);
-        m.texture_path = add(name, t.bytes);
+        const std::size_t n = std::stoul(m.texture_path.substr(1));
+        const bool raw = !embedded.at(n).compressed();  // then its name's extension is not what it becomes
+        tools::EmbeddedTexture t = encoded_texture(embedded[n]);
+        std::string ext = t.format_hint.empty() ? std::string("png") : t.format_hint;
+        ext.insert(0, 1, '.');  // (not "." + ...: GCC 12 warns falsely on that)
+        std::string name;
+        if (t.name.empty())
+          name = m.name + ext;  // (a material name may hold dots: no extension to replace)
+        else if (raw)
+          name = std::filesystem::path(t.name).stem().string() + ext;
+        else
+          name = std::filesystem::path(t.name).extension().empty() ? t.name + ext : t.name;
+        m.texture_path = add(name, std::move(t.bytes));
       } else {
         const std::string bytes = tools::read_file(m.texture_path);
         m.texture_path = add(m.texture_path, {bytes.begin(), bytes.end()});

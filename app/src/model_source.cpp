@@ -36,6 +36,14 @@ engine::RgbaImage embedded_texture_image(const tools::EmbeddedTexture& t) {
   return image;
 }
 
+tools::EmbeddedTexture encoded_texture(tools::EmbeddedTexture t) {
+  if (t.compressed()) return t;
+  t.bytes = engine::encode_png(embedded_texture_image(t));
+  t.format_hint = "png";
+  t.width = t.height = 0;
+  return t;
+}
+
 engine::RgbaImage load_material_texture(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded) {
   if (!path.empty() && path[0] == '*') {
     const std::size_t n = std::stoul(path.substr(1));

@@ -31,6 +31,10 @@ struct LoadedDrawable {
 /// texels reordered). \throw std::runtime_error when it cannot be decoded.
 [[nodiscard]] engine::RgbaImage embedded_texture_image(const tools::EmbeddedTexture& texture);
 
+/// The texture as an image file: compressed ones as they are, raw texels
+/// encoded as PNG. \throw std::runtime_error when it cannot be decoded.
+[[nodiscard]] tools::EmbeddedTexture encoded_texture(tools::EmbeddedTexture texture);
+
 /// RGBA8 pixels of a material's texture: an embedded one ("*N", from
 /// `embedded`) or a file.
 /// \throw std::runtime_error naming the texture when it cannot be read.
