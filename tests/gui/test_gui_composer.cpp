@@ -252,6 +252,30 @@ TEST(GuiComposer, PartsShowTheirModelsTexture) { expect_part_shows_texture("gui_
 // Embedded textures come from the library, which keeps them with the model.
 TEST(GuiComposer, PartsShowTheirModelsEmbeddedTexture) { expect_part_shows_texture("gui_embedded_texture", true); }
 
+// A saved composition carries its parts' textures: reopened after the
+// model's image file and the library are gone, it still shows them.
+TEST(GuiComposer, AReopenedCompositionShowsItsTexturesWithoutTheLibrary) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_carried_texture");
+  const auto box = clitest::write_textured_box(dir, 40, 200, 60);
+  const auto added = run("library add " + quote(box) + " --cut 0,0.5,0,0,1,0 --no-thumbnails --json", dir);
+  ASSERT_EQ(added.exit_code, 0) << added.err;
+  const std::int64_t part = nlohmann::json::parse(added.out).at("components").at(0).at("id").get<std::int64_t>();
+  const auto doc = dir / "textured.archcollage";
+  write(dir / "save.txt", "add " + std::to_string(part) + "\nsave " + doc.string() + "\nquit\n");
+  auto r = run("gui --size 900x600 --script " + quote(dir / "save.txt"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::filesystem::remove(dir / "box.png");
+  std::filesystem::remove(dir / "library.sqlite");  // the next run starts from the built-in one
+
+  write(dir / "open.txt", "frame\n");
+  const auto png = dir / "reopened.png";
+  r = run("gui " + quote(doc) + " --size 900x600 --script " + quote(dir / "open.txt") + " --screenshot " + quote(png), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("texture not shown"), std::string::npos) << r.err;
+  EXPECT_GT(pixels_like(engine::read_image(png), 40, 200, 60), 2000u) << "the part is not drawn with its texture";
+}
+
 TEST(GuiComposer, UndoAndRedoAddingAPart) {
   REQUIRE_DISPLAY();
   const auto dir = testsupport::scratch_dir("gui_undo");
