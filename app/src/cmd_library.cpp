@@ -1,4 +1,5 @@
 #include <iostream>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -171,6 +172,16 @@ int run_library_show(const ParsedArgs& args) {
   const ComponentSummary c = library.summary(id);
   nlohmann::json j = summary_json(c);
   j["placement"] = library.placement(id);
+  // The images its materials name ("*N"), of those the library keeps for its model.
+  const std::vector<tools::EmbeddedTexture> model_textures = library.textures(c.model_id);
+  std::set<std::string> used;
+  const tools::PolygonMesh mesh = library.mesh(id);
+  for (const tools::Material& m : mesh.materials())
+    if (m.texture_path.size() > 1 && m.texture_path[0] == '*') {
+      const std::size_t n = std::strtoul(m.texture_path.c_str() + 1, nullptr, 10);
+      if (n < model_textures.size()) used.insert(model_textures[n].name.empty() ? m.texture_path : model_textures[n].name);
+    }
+  j["textures"] = used;
   if (auto t = args.value("thumbnail")) {
     const auto png = library.thumbnail(id);
     if (png.empty()) throw std::runtime_error("component " + std::to_string(id) + " has no thumbnail");
@@ -182,7 +193,14 @@ int run_library_show(const ParsedArgs& args) {
     std::cout << c.id << "  " << c.name << "\n  label " << c.label << " (suggested " << c.suggested_label << ")\n  from "
               << c.model_name << " (model " << c.model_id << ")\n  " << c.vertices << " vertices, " << c.faces
               << " faces, " << c.triangles << " triangles, " << c.normals << " distinct normals, " << c.regions
-              << " planar regions\n  made by " << j["placement"]["cuts"].size() << " cuts\n";
+              << " planar regions\n";
+    const std::size_t cuts = j["placement"]["cuts"].size();
+    std::cout << "  made by " << cuts << (cuts == 1 ? " cut" : " cuts") << "\n";
+    if (!used.empty()) {
+      std::cout << "  textures";
+      for (const std::string& t : used) std::cout << " " << t;
+      std::cout << "\n";
+    }
   }
   return 0;
 }

@@ -49,6 +49,10 @@ TEST(CliTextures, TheLibraryKeepsTheTextureFilesAModelNames) {
     for (const auto& m : mesh.materials()) textured |= m.texture_path == "*0";
     EXPECT_TRUE(textured) << c.name << ": its material does not name the kept texture";
   }
+  // library show names it.
+  const auto shown = run("library show " + std::to_string(parts[0].id), dir);
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_NE(shown.out.find("textures box.png"), std::string::npos) << shown.out;
   // And a component exported from the library takes the image along.
   const auto exported = dir / "part.obj";
   const auto e = run("library export " + std::to_string(parts[0].id) + " --out " + quote(exported), dir);
