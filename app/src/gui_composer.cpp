@@ -12,6 +12,7 @@
 #include "gui_thumbnail.hpp"
 #include "model_source.hpp"
 #include "render_bridge.hpp"
+#include "tools/mesh_blob.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/ray_cast.hpp"
 
@@ -406,10 +407,15 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
 }
 
 // A file, or ("*N") one of the textures the component carries (from its
-// source model, kept in the library and in the composition file).
+// source model, kept in the library and in the composition file). Keyed by
+// the image's content, so the parts of one model share one GPU texture
+// (hashing it costs about a millisecond a megabyte, once per rebuilt part).
 const engine::Texture* Composer::source_texture(const ComponentAsset& asset, const std::string& path) {
-  const bool embedded = path[0] == '*';
-  const std::string key = embedded ? asset.hash + " " + path : path;
+  std::string key = path;
+  if (path[0] == '*') {
+    const std::size_t n = std::strtoul(path.c_str() + 1, nullptr, 10);
+    key = n < asset.textures.size() ? "image " + tools::content_hash(asset.textures[n].bytes) : asset.hash + " " + path;
+  }
   auto it = source_textures_.find(key);
   if (it == source_textures_.end()) {
     std::unique_ptr<engine::Texture> texture;
