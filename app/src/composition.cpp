@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <span>
 
 #include "base64.hpp"
 #include "model_source.hpp"
@@ -48,6 +49,22 @@ tools::Transform carried_pose(const tools::Transform& master_from, const tools::
   return t;
 }
 
+namespace {
+
+// A component's key: its mesh blob's hash, and where it carries images,
+// theirs too (a kit model in two colourways is one mesh with two textures).
+std::string asset_key(std::span<const std::uint8_t> blob, const std::vector<tools::EmbeddedTexture>& textures) {
+  if (textures.empty()) return tools::content_hash(blob);
+  std::vector<std::uint8_t> keyed(blob.begin(), blob.end());
+  for (const tools::EmbeddedTexture& t : textures) {
+    const std::string h = tools::content_hash(t.bytes);
+    keyed.insert(keyed.end(), h.begin(), h.end());
+  }
+  return tools::content_hash(keyed);
+}
+
+}  // namespace
+
 ComponentAsset make_component_asset(std::string name, std::string label, std::optional<std::int64_t> library_id,
                                     tools::PolygonMesh mesh, const std::vector<tools::EmbeddedTexture>& model_textures) {
   ComponentAsset asset{"", std::move(name), std::move(label), library_id, nullptr, {}};
@@ -77,7 +94,7 @@ ComponentAsset make_component_asset(std::string name, std::string label, std::op
 
 std::string Composition::add_asset(ComponentAsset asset) {
   if (!asset.mesh) throw CompositionError("component '" + asset.name + "' has no mesh");
-  if (asset.hash.empty()) asset.hash = tools::content_hash(tools::encode_mesh_blob(*asset.mesh));
+  if (asset.hash.empty()) asset.hash = asset_key(tools::encode_mesh_blob(*asset.mesh), asset.textures);
   const std::string hash = asset.hash;
   assets_.try_emplace(hash, std::move(asset));
   return hash;
@@ -250,9 +267,11 @@ Composition composition_from_json(const nlohmann::json& j) {
     } catch (const std::invalid_argument& e) {
       throw CompositionError(where + ": mesh is not valid base64 (" + e.what() + ")");
     }
-    if (tools::content_hash(blob) != hash)
-      throw CompositionError(where + ": mesh does not match its hash (the file is damaged)");
     ComponentAsset a;
+    if (c.contains("textures"))
+      for (const std::string& key : get<std::vector<std::string>>(c, "textures", where)) a.textures.push_back(texture(key, where));
+    if (asset_key(blob, a.textures) != hash)
+      throw CompositionError(where + ": mesh does not match its hash (the file is damaged)");
     a.hash = hash;
     a.name = get<std::string>(c, "name", where);
     a.label = get<std::string>(c, "label", where);
@@ -262,8 +281,6 @@ Composition composition_from_json(const nlohmann::json& j) {
     } catch (const tools::MeshBlobError& e) {
       throw CompositionError(where + ": " + e.what());
     }
-    if (c.contains("textures"))
-      for (const std::string& key : get<std::vector<std::string>>(c, "textures", where)) a.textures.push_back(texture(key, where));
     doc.add_asset(std::move(a));
   }
   CompositionState state;

@@ -28,7 +28,7 @@ using InstanceId = std::uint64_t;
 
 /// A component as the document knows it: its mesh and where it came from.
 struct ComponentAsset {
-  std::string hash;  ///< content hash of the mesh blob: the key
+  std::string hash;  ///< the key: content hash of the mesh blob (and of the images, where it carries any)
   std::string name;
   std::string label;
   std::optional<std::int64_t> library_id;  ///< id in the library it was taken from, if any

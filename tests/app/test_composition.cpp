@@ -205,6 +205,18 @@ TEST(Composition, PartsCarryTheTexturesTheirMaterialsName) {
 
   EXPECT_THROW((void)make_component_asset("bad", "central", std::nullopt, mesh, {}), CompositionError);
 
+  // One mesh in two colourways (as kits ship a model): two components, not one.
+  std::vector<tools::EmbeddedTexture> other_colourway = model_textures;
+  other_colourway[2].bytes.assign(40, 9);
+  const std::string recoloured =
+      doc.add_asset(make_component_asset("house", "central", std::nullopt, mesh, other_colourway));
+  EXPECT_NE(recoloured, house);
+  undo.apply(add_instance(recoloured, "c", at(10, 0, 0)));
+  save_composition(doc, dir / "colourways.archcollage");
+  const Composition both = load_composition(dir / "colourways.archcollage");
+  EXPECT_EQ(both.asset(house).textures.at(0).bytes, model_textures[2].bytes);
+  EXPECT_EQ(both.asset(recoloured).textures.at(0).bytes, other_colourway[2].bytes);
+
   auto expect_error = [&](const std::string& name, const std::string& content, const std::string& needle) {
     std::ofstream(dir / name, std::ios::binary) << content;
     try {
