@@ -10,6 +10,7 @@
 
 #include "composition_geometry.hpp"
 #include "gui_thumbnail.hpp"
+#include "palette_filter.hpp"
 #include "model_source.hpp"
 #include "render_bridge.hpp"
 #include "tools/mesh_blob.hpp"
@@ -830,22 +831,31 @@ const Composer::SourcePreview* Composer::source_preview(std::int64_t component_i
   return it->second ? &*it->second : nullptr;
 }
 
+void Composer::set_palette_filter(const std::string& text) {
+  palette_filter_.fill('\0');
+  std::copy_n(text.begin(), std::min(text.size(), palette_filter_.size() - 1), palette_filter_.begin());
+}
+
 void Composer::build_palette() {
   const float top = ImGui::GetFrameHeight();
   ImGui::SetNextWindowPos({0.0f, top}, ImGuiCond_Always);
   ImGui::SetNextWindowSize({kPaletteWidth, ImGui::GetIO().DisplaySize.y - top}, ImGuiCond_Always);
   ImGui::Begin("Palette", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   try {
+    ImGui::SetNextItemWidth(-1.0f);
+    ImGui::InputTextWithHint("##find", "find by name or model", palette_filter_.data(), palette_filter_.size());
     if (ImGui::BeginTabBar("labels")) {
       for (const std::string& label : component_labels()) {
         if (!ImGui::BeginTabItem(label.c_str())) continue;
-        const auto& list = palette_[label];
+        std::vector<const ComponentSummary*> list;
+        for (const ComponentSummary& c : palette_[label])
+          if (palette_matches(c, palette_filter_.data())) list.push_back(&c);
         int& page = palette_page_[label];
         constexpr int per_page = 5;
         const int pages = std::max(1, int((list.size() + per_page - 1) / per_page));
         page = std::clamp(page, 0, pages - 1);
         for (int k = page * per_page; k < std::min<int>(int(list.size()), (page + 1) * per_page); ++k) {
-          const ComponentSummary& c = list[std::size_t(k)];
+          const ComponentSummary& c = *list[std::size_t(k)];
           ImGui::PushID(int(c.id));
           if (const ThumbnailCells* cells = thumbnail(c)) {
             draw_thumbnail(*cells);
@@ -863,7 +873,9 @@ void Composer::build_palette() {
           ImGui::Separator();
           ImGui::PopID();
         }
-        if (list.empty()) ImGui::TextWrapped("No %s components in the library.", label.c_str());
+        if (list.empty())
+          ImGui::TextWrapped(palette_filter_[0] ? "No %s components match." : "No %s components in the library.",
+                             label.c_str());
         if (ImGui::ArrowButton("prev", ImGuiDir_Left)) page = std::max(0, page - 1);
         ImGui::SameLine();
         ImGui::Text("page %d / %d", page + 1, pages);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <filesystem>
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -58,6 +59,8 @@ class Composer {
   /// (paper Figure 6): the model's components, this one highlighted. The
   /// palette does this for the component last hovered or added.
   void preview_source(std::int64_t component_id) { previewed_ = component_id; }
+  /// What the palette's find box holds (palette_filter.hpp); the pages show only matches.
+  void set_palette_filter(const std::string& text);
   void select(std::optional<InstanceId> id);
   void make_master(InstanceId id);
   void swap_with_master(InstanceId id);
@@ -198,6 +201,7 @@ class Composer {
   // palette
   std::map<std::string, std::vector<ComponentSummary>> palette_;
   std::map<std::string, int> palette_page_;
+  std::array<char, 64> palette_filter_{};  // the find box, as ImGui edits it
   std::map<std::int64_t, std::optional<ThumbnailCells>> thumbnails_;  // decoded on first show
   std::optional<std::int64_t> previewed_;  // the component whose source model the palette shows
   struct SourcePreview {

@@ -20,7 +20,7 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
       {"deform", {3, 4}},  {"auto-resize", {1, 1}}, {"save", {1, 1}},  {"open", {1, 1}},
       {"export", {1, 1}},  {"screenshot", {1, 1}}, {"frame", {0, 1}},  {"wait", {1, 1}},
       {"quit", {0, 0}},    {"touch", {1, 1}},   {"new", {0, 0}},    {"discard", {1, 1}},  {"await", {1, 1}},
-      {"preview", {1, 1}},
+      {"preview", {1, 1}}, {"find", {0, 8}},
   };
   return all;
 }
@@ -101,6 +101,11 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
   try {
     if (a == "add") composer.add_component(static_cast<std::int64_t>(number(line, 1)));
     else if (a == "preview") composer.preview_source(static_cast<std::int64_t>(number(line, 1)));
+    else if (a == "find") {
+      std::string text;
+      for (std::size_t k = 1; k < w.size(); ++k) text += (k > 1 ? " " : "") + w[k];
+      composer.set_palette_filter(text);
+    }
     else if (a == "select") composer.select(id_at(line, 1, composer));
     else if (a == "drag") composer.drag_to({number(line, 1), number(line, 2), number(line, 3)});
     else if (a == "release") composer.end_drag();

@@ -12,6 +12,7 @@
 //   touch FILE                await FILE
 //   new                       discard yes|no   (answers "discard unsaved changes?")
 //   preview COMPONENT_ID      (shows the component in its source model below the palette)
+//   find [WORDS...]           (types into the palette's find box; none clears it)
 //
 // touch and await let an outside driver take turns with the script (a test
 // moving the real mouse with xdotool): touch creates FILE, await pauses the

@@ -276,6 +276,32 @@ TEST(GuiComposer, AReopenedCompositionShowsItsTexturesWithoutTheLibrary) {
   EXPECT_GT(pixels_like(engine::read_image(png), 40, 200, 60), 2000u) << "the part is not drawn with its texture";
 }
 
+// The palette's find box narrows the pages to the components that match:
+// one thumbnail for a query only one component matches, a full page without.
+TEST(GuiComposer, FindingInThePaletteShowsOnlyTheMatches) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_palette_find");
+  ASSERT_EQ(run("library list", dir).exit_code, 0);  // the private copy of the built-in library
+  write(dir / "find.txt", "find colonnaded TOP\nwait 2\nscreenshot " + (dir / "found.png").string() +
+                              "\nfind\nwait 2\nscreenshot " + (dir / "all.png").string() + "\nquit\n");
+  const auto r = run("gui --size 900x700 --script " + quote(dir / "find.txt"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Rows of the palette column showing a thumbnail's light grey background.
+  auto thumbnail_rows = [](const engine::RgbaImage& image) {
+    std::size_t rows = 0;
+    for (std::uint32_t y = 0; y < image.height; ++y) {
+      const auto p = image.at(30, y);
+      rows += p[0] > 140 && p[2] > 150 && std::abs(int(p[0]) - int(p[2])) < 25;
+    }
+    return rows;
+  };
+  const std::size_t found = thumbnail_rows(engine::read_image(dir / "found.png"));
+  const std::size_t all = thumbnail_rows(engine::read_image(dir / "all.png"));
+  EXPECT_GT(found, 30u) << "the match is not shown";
+  EXPECT_LT(found, 100u) << "more than the one match is shown";
+  EXPECT_GT(all, 4 * found) << "clearing the box does not bring the full page back";
+}
+
 TEST(GuiComposer, UndoAndRedoAddingAPart) {
   REQUIRE_DISPLAY();
   const auto dir = testsupport::scratch_dir("gui_undo");
