@@ -851,7 +851,12 @@ void Composer::build_palette() {
         for (const ComponentSummary& c : palette_[label])
           if (palette_matches(c, palette_filter_.data())) list.push_back(&c);
         int& page = palette_page_[label];
-        constexpr int per_page = 5;
+        // As many rows as the window holds above the pager and the source
+        // preview (at least three), so a tall window shows more per page.
+        const ImGuiStyle& style = ImGui::GetStyle();
+        const float row = float(kThumbnailHeight) + 2.0f * style.ItemSpacing.y + 1.0f;
+        const float below = ImGui::GetFrameHeightWithSpacing() + float(kPreviewHeight) + 2.0f * ImGui::GetTextLineHeightWithSpacing();
+        const int per_page = std::max(3, int((ImGui::GetContentRegionAvail().y - below) / row));
         const int pages = std::max(1, int((list.size() + per_page - 1) / per_page));
         page = std::clamp(page, 0, pages - 1);
         for (int k = page * per_page; k < std::min<int>(int(list.size()), (page + 1) * per_page); ++k) {
