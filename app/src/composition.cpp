@@ -68,11 +68,25 @@ std::string asset_key(std::span<const std::uint8_t> blob, const std::vector<tool
 ComponentAsset make_component_asset(std::string name, std::string label, std::optional<std::int64_t> library_id,
                                     tools::PolygonMesh mesh, const std::vector<tools::EmbeddedTexture>& model_textures) {
   ComponentAsset asset{"", std::move(name), std::move(label), library_id, nullptr, {}};
-  std::map<std::string, std::string> renamed;  // the model's "*N" -> the asset's
+  std::map<std::string, std::string> renamed;  // the model's "*N" or a file -> the asset's "*N"
   for (tools::Material& m : mesh.materials()) {
-    if (m.texture_path.empty() || m.texture_path[0] != '*') continue;
+    if (m.texture_path.empty()) continue;
     auto [it, inserted] = renamed.try_emplace(m.texture_path);
-    if (inserted) {
+    if (inserted && m.texture_path[0] != '*') {
+      // A file (a model opened directly, or a library entry from before the
+      // library kept files): carried too, while it can be read.
+      try {
+        const std::string bytes = tools::read_file(m.texture_path);
+        const std::filesystem::path file(m.texture_path);
+        std::string format = file.extension().string();
+        if (!format.empty()) format.erase(0, 1);
+        it->second = std::to_string(asset.textures.size());
+        it->second.insert(0, 1, '*');
+        asset.textures.push_back({file.filename().string(), {bytes.begin(), bytes.end()}, format, 0, 0});
+      } catch (const tools::FileError&) {
+        it->second = m.texture_path;  // gone: drawn in its colour, as the composer reports
+      }
+    } else if (inserted) {
       std::size_t n = model_textures.size();
       try {
         n = std::stoul(m.texture_path.substr(1));

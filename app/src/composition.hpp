@@ -41,7 +41,8 @@ struct ComponentAsset {
 
 /// An asset for `mesh` with those of its source model's textures
 /// (`model_textures`, which its materials name "*N") that its materials use,
-/// renumbered in the order first named; raw texels are stored as PNG.
+/// and the image files they name (where readable), renumbered in the order
+/// first named; raw texels are stored as PNG.
 /// \throw CompositionError when a material names a texture the list lacks.
 [[nodiscard]] ComponentAsset make_component_asset(std::string name, std::string label,
                                                   std::optional<std::int64_t> library_id, tools::PolygonMesh mesh,

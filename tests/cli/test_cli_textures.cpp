@@ -195,3 +195,26 @@ TEST(CliTextures, CutAndDeformedPartsKeepAnEmbeddedTexture) {
     EXPECT_EQ(textured, 1u);
   }
 }
+
+// A part taken straight from a model file carries the image file its
+// material names, so the composition keeps its look when the file goes.
+TEST(CliTextures, APartFromAModelFileCarriesItsTextureFile) {
+  const auto dir = testsupport::scratch_dir("cli_textures_model_file");
+  const auto box = clitest::write_textured_box(dir, 40, 200, 60);
+  const auto doc = dir / "box.archcollage";
+  auto r = run("compose add " + quote(box) + " --out " + quote(doc), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::filesystem::remove(dir / "box.png");
+  const auto png = dir / "box-render.png";
+  r = run("render " + quote(doc) + " --out " + quote(png) + " --size 160x120", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("texture"), std::string::npos) << r.err;
+  const engine::RgbaImage image = engine::read_image(png);
+  std::size_t green = 0;
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const auto p = image.at(x, y);
+      green += p[1] > 60 && p[1] > 3 * p[0] && p[1] > 2 * p[2];
+    }
+  EXPECT_GT(green, image.width * image.height / 20) << "the part is not drawn with its texture";
+}
