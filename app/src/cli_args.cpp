@@ -1,5 +1,7 @@
 #include "cli_args.hpp"
 
+#include <iostream>
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -127,6 +129,11 @@ std::array<int, 2> parse_size(const std::string& option, const std::string& text
   const auto x = text.find_first_of("xX");
   if (x == std::string::npos) throw UsageError("--" + option + ": expected WxH, e.g. 1280x720, got '" + text + "'");
   return {parse_int(option, text.substr(0, x), 1, 16384), parse_int(option, text.substr(x + 1), 1, 16384)};
+}
+
+void print_notes(const std::vector<std::string>& notes) {
+  for (std::size_t k = 0; k < notes.size() && k < 5; ++k) std::cerr << "note: " << notes[k] << "\n";
+  if (notes.size() > 5) std::cerr << "note: and " << notes.size() - 5 << " more like these\n";
 }
 
 }  // namespace app

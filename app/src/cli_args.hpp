@@ -57,6 +57,10 @@ class ParsedArgs {
 [[nodiscard]] std::string help_text(const CommandSpec& spec);
 
 // Value parsers: each throws UsageError naming the option and what was expected.
+/// Prints "note: ..." lines to stderr, at most five and then how many more:
+/// a model with dozens of missing textures should not bury the output.
+void print_notes(const std::vector<std::string>& notes);
+
 [[nodiscard]] double parse_number(const std::string& option, const std::string& text);
 [[nodiscard]] int parse_int(const std::string& option, const std::string& text, int min, int max);
 /// "a,b,c,..." with exactly n finite numbers.

@@ -69,10 +69,9 @@ int run_library_add(const ParsedArgs& args) {
   tools::ImportedModel imported = tools::import_mesh(path);
   // The library keeps the model's texture files too: its parts must not
   // depend on the download staying where it was.
-  const std::vector<std::string> missing = embed_texture_files(imported);
-  for (std::size_t k = 0; k < missing.size() && k < 5; ++k)
-    std::cerr << "note: texture not kept, the parts keep the colour of " << missing[k] << "\n";
-  if (missing.size() > 5) std::cerr << "note: and " << missing.size() - 5 << " more textures not kept\n";
+  std::vector<std::string> missing = embed_texture_files(imported);
+  for (std::string& m : missing) m.insert(0, "texture not kept, the parts keep the colour of ");
+  print_notes(missing);
   IngestInput input{args.value("name").value_or(path.stem().string()), std::filesystem::absolute(path).string(),
                     args.value("attribution").value_or(""), imported.mesh, cuts};
   std::unique_ptr<engine::Context> context;

@@ -31,10 +31,13 @@ int run_render(const ParsedArgs& args) {
   const auto size = args.value("size") ? parse_size("size", *args.value("size")) : std::array<int, 2>{1280, 720};
   const auto view = args.value("view") ? parse_view("view", *args.value("view")) : engine::ViewPreset::Iso;
 
-  const auto drawables = load_drawables(args.positionals()[0]);
+  std::vector<std::string> notes;
+  const auto drawables = load_drawables(args.positionals()[0], &notes);
   auto context = make_context({false, args.value("device").value_or("")});
   {
     DrawableScene s = make_scene(*context, drawables, args.flag("wireframe"));
+    for (const std::string& m : s.missing_textures) notes.push_back("texture not shown (drawn in its colour): " + m);
+    print_notes(notes);
     s.scene.grid.visible = !args.flag("no-grid");
     engine::OffscreenTarget target(*context, {.width = std::uint32_t(size[0]), .height = std::uint32_t(size[1])});
     engine::Camera camera;

@@ -29,11 +29,14 @@ int run_view(const ParsedArgs& args) {
   const auto screenshot = args.value("screenshot");
   const int frames = args.value("frames") ? parse_int("frames", *args.value("frames"), 1, 100000) : 5;
   const std::string path = args.positionals()[0];
-  const auto drawables = load_drawables(path);
+  std::vector<std::string> notes;
+  const auto drawables = load_drawables(path, &notes);
 
   auto context = make_context({true, args.value("device").value_or("")});
   {
     DrawableScene s = make_scene(*context, drawables, args.flag("wireframe"));
+    for (const std::string& m : s.missing_textures) notes.push_back("texture not shown (drawn in its colour): " + m);
+    print_notes(notes);
     engine::Window window(*context, {.title = "archcollage - " + path, .width = size[0], .height = size[1]});
     window.camera().set_preset(engine::ViewPreset::Iso);
     window.camera().frame(s.scene.bounds(), float(size[0]) / float(size[1]));

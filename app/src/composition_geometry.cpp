@@ -80,6 +80,15 @@ tools::PolygonMesh composition_world_mesh(const Composition& doc) {
   return out;
 }
 
+std::vector<std::string> unknown_paint_notes(const Composition& doc) {
+  std::vector<std::string> notes;
+  for (const Instance& i : doc.instances())
+    if (!i.texture.empty() && !find_paint(i.texture))
+      notes.push_back("instance " + std::to_string(i.id) + " (" + i.name + "): paint '" + i.texture +
+                      "' is not one of this version's paints; it is drawn in its source colours");
+  return notes;
+}
+
 void export_composition(const Composition& doc, const std::filesystem::path& path) {
   ExportImages images(path);
   tools::PolygonMesh mesh;

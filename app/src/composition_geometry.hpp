@@ -35,6 +35,11 @@ namespace app {
                                                              const content::PaintTexture& paint,
                                                              const std::string& texture_path = {});
 
+/// For each instance whose texture-mode paint this version does not have (a
+/// file from a newer version, or edited by hand): a line saying so. Such
+/// parts are drawn and exported in their source colours.
+[[nodiscard]] std::vector<std::string> unknown_paint_notes(const Composition& doc);
+
 /// Every instance in world space, merged (for export).
 [[nodiscard]] tools::PolygonMesh composition_world_mesh(const Composition& doc);
 

@@ -123,6 +123,8 @@ void Composer::open(const std::filesystem::path& path) { open(load_composition(p
 void Composer::open(Composition doc, const std::filesystem::path& path) {
   replace_document(std::make_unique<Composition>(std::move(doc)), path);
   report("Opened " + path.string());
+  if (const auto notes = unknown_paint_notes(*doc_); !notes.empty())
+    report(notes[0] + (notes.size() > 1 ? " (and " + std::to_string(notes.size() - 1) + " more)" : std::string()), true);
 }
 
 void Composer::save(const std::filesystem::path& path) {

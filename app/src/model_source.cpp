@@ -12,10 +12,12 @@
 
 namespace app {
 
-std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path) {
+std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path, std::vector<std::string>* notes) {
   std::vector<LoadedDrawable> out;
   if (is_composition_file(path)) {
     const Composition doc = load_composition(path);
+    if (notes)
+      for (std::string& n : unknown_paint_notes(doc)) notes->push_back(std::move(n));
     for (const Instance& i : doc.instances()) {
       const Paint* paint = find_paint(i.texture);
       tools::PolygonMesh mesh = paint ? instance_painted_world_mesh(doc, i.id, *paint) : instance_world_mesh(doc, i.id);

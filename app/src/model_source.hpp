@@ -23,9 +23,11 @@ struct LoadedDrawable {
   const content::PaintTexture* paint = nullptr;
 };
 
-/// Loads a model as one drawable, or a composition as one drawable per instance.
+/// Loads a model as one drawable, or a composition as one drawable per
+/// instance; what it had to leave out (paints this version lacks) goes to `notes`.
 /// \throw the importer's or the composition loader's error naming the file.
-[[nodiscard]] std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path);
+[[nodiscard]] std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path,
+                                                         std::vector<std::string>* notes = nullptr);
 
 /// RGBA8 pixels of a texture embedded in a model file (decoded, or raw BGRA
 /// texels reordered). \throw std::runtime_error when it cannot be decoded.

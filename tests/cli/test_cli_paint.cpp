@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 
 #include "cli_runner.hpp"
 #include "content/paint_textures.hpp"
@@ -118,6 +119,29 @@ TEST(CliPaint, ExportsCarryThePaintsImageAndCoordinates) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "solid.stl"));
   EXPECT_FALSE(std::filesystem::exists(dir / "solid-textures"));
+}
+
+// A paint this version does not have (a newer file, or one edited by hand):
+// the part is drawn in its own colours and the note names the paint.
+TEST(CliPaint, AnUnknownPaintIsNamedAndThePartDrawnInItsColours) {
+  const auto dir = testsupport::scratch_dir("cli_paint_unknown");
+  const auto box = write_box(dir);
+  const auto doc = dir / "painted.archcollage";
+  auto r = run("compose add " + quote(box) + " paint 1 stone --out " + quote(doc), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string text;
+  {
+    std::ifstream in(doc);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto at = text.find("\"texture\": \"stone\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 18, "\"texture\": \"ultramarine\"");
+  std::ofstream(doc, std::ios::trunc) << text;
+  r = run("render " + quote(doc) + " --out " + quote(dir / "unknown.png") + " --size 160x120", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("paint 'ultramarine'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("instance 1"), std::string::npos) << r.err;
 }
 
 }  // namespace

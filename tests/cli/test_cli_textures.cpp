@@ -218,3 +218,15 @@ TEST(CliTextures, APartFromAModelFileCarriesItsTextureFile) {
     }
   EXPECT_GT(green, image.width * image.height / 20) << "the part is not drawn with its texture";
 }
+
+// Rendering a model whose texture file is missing draws it in its colour and
+// says which file.
+TEST(CliTextures, RenderNamesAMissingTextureFile) {
+  const auto dir = testsupport::scratch_dir("cli_textures_missing_render");
+  const auto box = clitest::write_textured_box(dir, 40, 200, 60);
+  std::filesystem::remove(dir / "box.png");
+  const auto r = run("render " + quote(box) + " --out " + quote(dir / "box-render.png") + " --size 160x120", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("note: texture not shown"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("box.png"), std::string::npos) << r.err;
+}
