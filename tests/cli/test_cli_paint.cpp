@@ -27,6 +27,14 @@ std::filesystem::path write_box(const std::filesystem::path& dir) {
   return path;
 }
 
+// The box painted with stone, as a composition saved in `dir`.
+std::filesystem::path stone_painted_box(const std::filesystem::path& dir) {
+  const auto doc = dir / "painted.archcollage";
+  const auto r = run("compose add " + quote(write_box(dir)) + " paint 1 stone --out " + quote(doc), dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return doc;
+}
+
 int luminance(const std::array<std::uint8_t, 4>& p) { return (299 * p[0] + 587 * p[1] + 114 * p[2]) / 1000; }
 
 struct WallPixels {
@@ -78,10 +86,9 @@ TEST(CliPaint, APaintedPartShowsItsPaintsPattern) {
 
 TEST(CliPaint, ExportsCarryThePaintsImageAndCoordinates) {
   const auto dir = testsupport::scratch_dir("cli_paint_export");
-  const auto box = write_box(dir);
-  const auto doc = dir / "painted.archcollage";
-  auto r = run("compose add " + quote(box) + " paint 1 stone --out " + quote(doc), dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = stone_painted_box(dir);
+  ASSERT_TRUE(std::filesystem::exists(doc));
+  clitest::RunResult r;
   for (const char* ext : {".obj", ".glb"}) {
     SCOPED_TRACE(ext);
     const auto out = dir / (std::string("house") + ext);
@@ -125,10 +132,8 @@ TEST(CliPaint, ExportsCarryThePaintsImageAndCoordinates) {
 // the part is drawn in its own colours and the note names the paint.
 TEST(CliPaint, AnUnknownPaintIsNamedAndThePartDrawnInItsColours) {
   const auto dir = testsupport::scratch_dir("cli_paint_unknown");
-  const auto box = write_box(dir);
-  const auto doc = dir / "painted.archcollage";
-  auto r = run("compose add " + quote(box) + " paint 1 stone --out " + quote(doc), dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = stone_painted_box(dir);
+  ASSERT_TRUE(std::filesystem::exists(doc));
   std::string text;
   {
     std::ifstream in(doc);
@@ -138,7 +143,7 @@ TEST(CliPaint, AnUnknownPaintIsNamedAndThePartDrawnInItsColours) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 18, "\"texture\": \"ultramarine\"");
   std::ofstream(doc, std::ios::trunc) << text;
-  r = run("render " + quote(doc) + " --out " + quote(dir / "unknown.png") + " --size 160x120", dir);
+  const auto r = run("render " + quote(doc) + " --out " + quote(dir / "unknown.png") + " --size 160x120", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("paint 'ultramarine'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("instance 1"), std::string::npos) << r.err;

@@ -25,6 +25,23 @@ std::vector<app::ComponentSummary> box_components(app::ComponentLibrary& library
   return out;
 }
 
+// Renders `doc` and checks it shows the boxes' green texture (whatever the
+// shading) and says nothing about textures it could not show.
+void expect_renders_in_the_green_texture(const std::filesystem::path& doc, const std::filesystem::path& dir) {
+  const auto png = dir / (doc.stem().string() + "-render.png");
+  const auto r = run("render " + quote(doc) + " --out " + quote(png) + " --size 160x120", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("texture"), std::string::npos) << r.err;
+  const engine::RgbaImage image = engine::read_image(png);
+  std::size_t green = 0;
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const auto p = image.at(x, y);
+      green += p[1] > 60 && p[1] > 3 * p[0] && p[1] > 2 * p[2];
+    }
+  EXPECT_GT(green, image.width * image.height / 20) << doc << " is not drawn in its texture";
+}
+
 }  // namespace
 
 TEST(CliTextures, TheLibraryKeepsTheTextureFilesAModelNames) {
@@ -105,18 +122,7 @@ TEST(CliTextures, ACompositionDrawsItsPartsTexturesWithoutTheLibrary) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::filesystem::remove(dir / "library.sqlite");
 
-  const auto png = dir / "boxes.png";
-  r = run("render " + quote(doc) + " --out " + quote(png) + " --size 160x120", dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err.find("texture"), std::string::npos) << r.err;
-  const engine::RgbaImage image = engine::read_image(png);
-  std::size_t green = 0;  // the texture's hue, whatever the shading
-  for (std::uint32_t y = 0; y < image.height; ++y)
-    for (std::uint32_t x = 0; x < image.width; ++x) {
-      const auto p = image.at(x, y);
-      green += p[1] > 60 && p[1] > 3 * p[0] && p[1] > 2 * p[2];
-    }
-  EXPECT_GT(green, image.width * image.height / 20) << "the parts are not drawn in their texture";
+  expect_renders_in_the_green_texture(doc, dir);
 }
 
 // An export can be moved or sent as it is: the parts' texture images go in
@@ -205,18 +211,7 @@ TEST(CliTextures, APartFromAModelFileCarriesItsTextureFile) {
   auto r = run("compose add " + quote(box) + " --out " + quote(doc), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::filesystem::remove(dir / "box.png");
-  const auto png = dir / "box-render.png";
-  r = run("render " + quote(doc) + " --out " + quote(png) + " --size 160x120", dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err.find("texture"), std::string::npos) << r.err;
-  const engine::RgbaImage image = engine::read_image(png);
-  std::size_t green = 0;
-  for (std::uint32_t y = 0; y < image.height; ++y)
-    for (std::uint32_t x = 0; x < image.width; ++x) {
-      const auto p = image.at(x, y);
-      green += p[1] > 60 && p[1] > 3 * p[0] && p[1] > 2 * p[2];
-    }
-  EXPECT_GT(green, image.width * image.height / 20) << "the part is not drawn with its texture";
+  expect_renders_in_the_green_texture(doc, dir);
 }
 
 // Rendering a model whose texture file is missing draws it in its colour and
