@@ -176,10 +176,8 @@ int run_library_show(const ParsedArgs& args) {
   std::set<std::string> used;
   const tools::PolygonMesh mesh = library.mesh(id);
   for (const tools::Material& m : mesh.materials())
-    if (m.texture_path.size() > 1 && m.texture_path[0] == '*') {
-      const std::size_t n = std::strtoul(m.texture_path.c_str() + 1, nullptr, 10);
-      if (n < model_textures.size()) used.insert(model_textures[n].name.empty() ? m.texture_path : model_textures[n].name);
-    }
+    if (const auto n = tools::embedded_texture_index(m.texture_path); n && *n < model_textures.size())
+      used.insert(model_textures[*n].name.empty() ? m.texture_path : model_textures[*n].name);
   j["textures"] = used;
   if (auto t = args.value("thumbnail")) {
     const auto png = library.thumbnail(id);

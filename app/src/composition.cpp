@@ -72,33 +72,23 @@ ComponentAsset make_component_asset(std::string name, std::string label, std::op
   for (tools::Material& m : mesh.materials()) {
     if (m.texture_path.empty()) continue;
     auto [it, inserted] = renamed.try_emplace(m.texture_path);
-    if (inserted && m.texture_path[0] != '*') {
+    if (!inserted) {
+    } else if (const auto n = tools::embedded_texture_index(m.texture_path)) {
+      if (*n >= model_textures.size())
+        throw CompositionError("component '" + asset.name + "': material '" + m.name + "' names texture " +
+                               m.texture_path + ", which its model does not have");
+      it->second = tools::embedded_texture_path(asset.textures.size());
+      asset.textures.push_back(encoded_texture(model_textures[*n]));
+    } else {
       // A file (a model opened directly, or a library entry from before the
       // library kept files): carried too, while it can be read.
       try {
-        const std::string bytes = tools::read_file(m.texture_path);
-        const std::filesystem::path file(m.texture_path);
-        std::string format = file.extension().string();
-        if (!format.empty()) format.erase(0, 1);
-        it->second = std::to_string(asset.textures.size());
-        it->second.insert(0, 1, '*');
-        asset.textures.push_back({file.filename().string(), {bytes.begin(), bytes.end()}, format, 0, 0});
+        tools::EmbeddedTexture t = tools::read_texture_file(m.texture_path);
+        it->second = tools::embedded_texture_path(asset.textures.size());
+        asset.textures.push_back(std::move(t));
       } catch (const tools::FileError&) {
         it->second = m.texture_path;  // gone: drawn in its colour, as the composer reports
       }
-    } else if (inserted) {
-      std::size_t n = model_textures.size();
-      try {
-        n = std::stoul(m.texture_path.substr(1));
-      } catch (const std::exception&) {
-      }
-      if (n >= model_textures.size())
-        throw CompositionError("component '" + asset.name + "': material '" + m.name + "' names texture " +
-                               m.texture_path + ", which its model does not have");
-      tools::EmbeddedTexture t = encoded_texture(model_textures[n]);
-      it->second = std::to_string(asset.textures.size());
-      it->second.insert(0, 1, '*');
-      asset.textures.push_back(std::move(t));
     }
     m.texture_path = it->second;
   }

@@ -74,12 +74,6 @@ tools::PolygonMesh instance_painted_world_mesh(const Composition& doc, InstanceI
   return transformed(painted_mesh(instance_local_mesh(doc, id), paint, texture_path), doc.instance(id).transform);
 }
 
-tools::PolygonMesh composition_world_mesh(const Composition& doc) {
-  tools::PolygonMesh out;
-  for (const Instance& i : doc.instances()) out.append(instance_world_mesh(doc, i.id));
-  return out;
-}
-
 std::vector<std::string> unknown_paint_notes(const Composition& doc) {
   std::vector<std::string> notes;
   for (const Instance& i : doc.instances())

@@ -40,9 +40,6 @@ namespace app {
 /// parts are drawn and exported in their source colours.
 [[nodiscard]] std::vector<std::string> unknown_paint_notes(const Composition& doc);
 
-/// Every instance in world space, merged (for export).
-[[nodiscard]] tools::PolygonMesh composition_world_mesh(const Composition& doc);
-
 /// Writes the composition as one model file (any of tools::export_extensions()).
 /// Every part keeps its look: painted parts their paint (texture coordinates
 /// as the composer shows them, the paint's image as PAINT.png), the others

@@ -29,24 +29,19 @@ void ExportImages::take_textures_of(tools::PolygonMesh& mesh, const std::vector<
   for (tools::Material& m : mesh.materials()) {
     if (m.texture_path.empty()) continue;
     try {
-      if (m.texture_path[0] == '*') {
-        const std::size_t n = std::stoul(m.texture_path.substr(1));
-        const bool raw = !embedded.at(n).compressed();  // then its name's extension is not what it becomes
-        tools::EmbeddedTexture t = encoded_texture(embedded[n]);
-        std::string ext = t.format_hint.empty() ? std::string("png") : t.format_hint;
-        ext.insert(0, 1, '.');  // (not "." + ...: GCC 12 warns falsely on that)
-        std::string name;
-        if (t.name.empty())
-          name = m.name + ext;  // (a material name may hold dots: no extension to replace)
-        else if (raw)
-          name = std::filesystem::path(t.name).stem().string() + ext;
-        else
-          name = std::filesystem::path(t.name).extension().empty() ? t.name + ext : t.name;
-        m.texture_path = add(name, std::move(t.bytes));
-      } else {
-        const std::string bytes = tools::read_file(m.texture_path);
-        m.texture_path = add(m.texture_path, {bytes.begin(), bytes.end()});
-      }
+      const auto n = tools::embedded_texture_index(m.texture_path);
+      const bool raw = n && !embedded.at(*n).compressed();  // then its name's extension is not what it becomes
+      tools::EmbeddedTexture t = n ? encoded_texture(embedded[*n]) : tools::read_texture_file(m.texture_path);
+      std::string ext = t.format_hint.empty() ? std::string("png") : t.format_hint;
+      ext.insert(0, 1, '.');  // (not "." + ...: GCC 12 warns falsely on that)
+      std::string name;
+      if (t.name.empty())
+        name = m.name + ext;  // (a material name may hold dots: no extension to replace)
+      else if (raw)
+        name = std::filesystem::path(t.name).stem().string() + ext;
+      else
+        name = std::filesystem::path(t.name).extension().empty() ? t.name + ext : t.name;
+      m.texture_path = add(name, std::move(t.bytes));
     } catch (const std::exception&) {
       m.texture_path.clear();  // nothing to refer to: the material's colour stays
     }

@@ -13,7 +13,6 @@
 #include "palette_filter.hpp"
 #include "model_source.hpp"
 #include "render_bridge.hpp"
-#include "tools/mesh_blob.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/ray_cast.hpp"
 
@@ -410,15 +409,10 @@ Composer::Geometry& Composer::geometry(InstanceId id) {
 }
 
 // A file, or ("*N") one of the textures the component carries (from its
-// source model, kept in the library and in the composition file). Keyed by
-// the image's content, so the parts of one model share one GPU texture
-// (hashing it costs about a millisecond a megabyte, once per rebuilt part).
+// source model, kept in the library and in the composition file); the parts
+// of one model share one GPU texture (texture_key).
 const engine::Texture* Composer::source_texture(const ComponentAsset& asset, const std::string& path) {
-  std::string key = path;
-  if (path[0] == '*') {
-    const std::size_t n = std::strtoul(path.c_str() + 1, nullptr, 10);
-    key = n < asset.textures.size() ? "image " + tools::content_hash(asset.textures[n].bytes) : asset.hash + " " + path;
-  }
+  const std::string key = texture_key(path, asset.textures);
   auto it = source_textures_.find(key);
   if (it == source_textures_.end()) {
     std::unique_ptr<engine::Texture> texture;

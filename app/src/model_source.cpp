@@ -8,6 +8,7 @@
 #include "paints.hpp"
 #include "render_bridge.hpp"
 #include "tools/atomic_file.hpp"
+#include "tools/mesh_blob.hpp"
 #include "tools/mesh_io.hpp"
 
 namespace app {
@@ -47,12 +48,16 @@ tools::EmbeddedTexture encoded_texture(tools::EmbeddedTexture t) {
 }
 
 engine::RgbaImage load_material_texture(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded) {
-  if (!path.empty() && path[0] == '*') {
-    const std::size_t n = std::stoul(path.substr(1));
-    if (n >= embedded.size()) throw std::runtime_error("texture " + path + " is not among the model's textures");
-    return embedded_texture_image(embedded[n]);
+  if (const auto n = tools::embedded_texture_index(path)) {
+    if (*n >= embedded.size()) throw std::runtime_error("texture " + path + " is not among the model's textures");
+    return embedded_texture_image(embedded[*n]);
   }
   return engine::read_image(path);
+}
+
+std::string texture_key(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded) {
+  const auto n = tools::embedded_texture_index(path);
+  return n && *n < embedded.size() ? "image " + tools::content_hash(embedded[*n].bytes) : path;
 }
 
 std::vector<std::string> embed_texture_files(tools::ImportedModel& model) {
@@ -63,19 +68,13 @@ std::vector<std::string> embed_texture_files(tools::ImportedModel& model) {
     auto [it, inserted] = embedded_as.try_emplace(m.texture_path);
     if (inserted) {
       try {
-        const std::string bytes = tools::read_file(m.texture_path);
-        tools::EmbeddedTexture t;
-        t.name = std::filesystem::path(m.texture_path).filename().string();
-        t.bytes.assign(bytes.begin(), bytes.end());
-        t.format_hint = std::filesystem::path(m.texture_path).extension().string();
-        if (!t.format_hint.empty()) t.format_hint.erase(0, 1);
+        tools::EmbeddedTexture t = tools::read_texture_file(m.texture_path);
         try {
           (void)engine::decode_image(t.bytes);  // a file that is no image is not kept
         } catch (const std::exception& e) {
           throw std::runtime_error(m.texture_path + ": " + e.what());
         }
-        it->second = std::to_string(model.textures.size());
-        it->second.insert(0, 1, '*');  // (not "*" + ...: GCC 12 warns falsely on that)
+        it->second = tools::embedded_texture_path(model.textures.size());
         model.textures.push_back(std::move(t));
       } catch (const std::exception& e) {
         problems.push_back("material '" + m.name + "': " + e.what());  // the error names the file
@@ -90,9 +89,9 @@ DrawableScene make_scene(const engine::Context& context, const std::vector<Loade
   DrawableScene s;
   tools::Aabb box;
   std::map<const content::PaintTexture*, const engine::Texture*> paint_textures;  // one upload per paint
+  std::map<std::string, const engine::Texture*> loaded;  // one upload per image (texture_key)
   for (const LoadedDrawable& d : drawables) {
     box.extend(d.mesh.bounding_box());
-    std::map<std::string, const engine::Texture*> loaded;
     const engine::Texture* paint_texture = nullptr;
     if (d.paint) {
       const engine::Texture*& shared = paint_textures[d.paint];
@@ -110,7 +109,8 @@ DrawableScene make_scene(const engine::Context& context, const std::vector<Loade
       if (paint_texture) {
         item.texture = paint_texture;
       } else if (!texture_path.empty() && d.mesh.has_uvs()) {
-        auto it = loaded.find(texture_path);
+        const std::string key = texture_key(texture_path, d.textures);
+        auto it = loaded.find(key);
         if (it == loaded.end()) {
           const engine::Texture* texture = nullptr;
           try {
@@ -120,7 +120,7 @@ DrawableScene make_scene(const engine::Context& context, const std::vector<Loade
           } catch (const std::exception& e) {
             s.missing_textures.push_back(d.name + ": " + e.what());
           }
-          it = loaded.emplace(texture_path, texture).first;
+          it = loaded.emplace(key, texture).first;
         }
         item.texture = it->second;
       }

@@ -51,6 +51,11 @@ struct LoadedDrawable {
 /// materials keep their colour and lose the texture.
 [[nodiscard]] std::vector<std::string> embed_texture_files(tools::ImportedModel& model);
 
+/// What a material's texture is cached under, so that one image is uploaded
+/// once however many parts name it: an embedded one ("*N") by its content
+/// (hashing costs about a millisecond a megabyte), a file by its path.
+[[nodiscard]] std::string texture_key(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded);
+
 /// GPU meshes for the drawables plus the scene that draws them, with a ground
 /// grid sized to the model. The meshes must outlive the scene.
 struct DrawableScene {

@@ -160,7 +160,9 @@ TEST(CliCompose, BuildsSnapsDeformsAndRendersFromTheBuiltinLibrary) {
 
   r = run("compose --from " + quote(dir / "bent.archcollage") + " --out " + quote(dir / "bent.obj"), dir);
   ASSERT_EQ(r.exit_code, 0) << "--from without actions converts: " << r.err;
-  EXPECT_EQ(tools::import_mesh(dir / "bent.obj").mesh.face_count(), app::composition_world_mesh(doc).face_count());
+  std::size_t faces = 0;
+  for (const app::Instance& i : doc.instances()) faces += app::instance_world_mesh(doc, i.id).face_count();
+  EXPECT_EQ(tools::import_mesh(dir / "bent.obj").mesh.face_count(), faces);
 
   r = run("render " + quote(dir / "bent.archcollage") + " --out " + quote(dir / "bent.png") + " --size 240x320", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -61,6 +61,23 @@ std::optional<tools::PolygonMesh::Index> highest_upward_face(const tools::Polygo
   return top;
 }
 
+// A central part to deform: its highest upward face and a bulge height of a
+// fifth of its size. (Fails the test, through ASSERT_NO_FATAL_FAILURE, when
+// the built-in library has no such part.)
+struct FaceToDeform {
+  Parts parts;
+  tools::PolygonMesh::Index face = 0;
+  double height = 0.0;
+};
+void face_to_deform(const std::filesystem::path& dir, FaceToDeform& out) {
+  out.parts = stacking_parts(dir);
+  ASSERT_NE(out.parts.bottom, 0);
+  const auto top = highest_upward_face(out.parts.central_mesh);
+  ASSERT_TRUE(top) << "central part has no horizontal top face";
+  out.face = *top;
+  out.height = 0.2 * out.parts.central_mesh.bounding_box().diagonal();
+}
+
 void write(const std::filesystem::path& path, const std::string& text) {
   std::ofstream f(path);
   f << text;
@@ -201,14 +218,13 @@ TEST(GuiComposer, TextureModePaintsBothParts) {
 TEST(GuiComposer, DeformedFaceBulgesAlongItsNormal) {
   REQUIRE_DISPLAY();
   const auto dir = testsupport::scratch_dir("gui_deform");
-  const Parts parts = stacking_parts(dir);
-  ASSERT_NE(parts.bottom, 0);
+  FaceToDeform target;
+  ASSERT_NO_FATAL_FAILURE(face_to_deform(dir, target));
+  const Parts& parts = target.parts;
   const tools::PolygonMesh& mesh = parts.central_mesh;
-  const auto top_face = highest_upward_face(mesh);
-  ASSERT_TRUE(top_face) << "central part has no horizontal top face";
-  const tools::PolygonMesh::Index top = *top_face;
+  const tools::PolygonMesh::Index top = target.face;
   const double top_y = mesh.face_centroid(top).y;
-  const double h = 0.2 * mesh.bounding_box().diagonal();
+  const double h = target.height;
 
   const auto saved = dir / "deformed.archcollage";
   write(dir / "deform.txt", "add " + std::to_string(parts.central) + "\ndeform 1 " + std::to_string(top) + " " +
@@ -514,14 +530,11 @@ TEST(GuiComposer, PaletteShowsAComponentInItsSourceModel) {
 TEST(GuiComposer, APaintedPartStaysPaintedWhileAFaceIsDeformed) {
   REQUIRE_DISPLAY();
   const auto dir = testsupport::scratch_dir("gui_deform_painted");
-  const Parts parts = stacking_parts(dir);
-  ASSERT_NE(parts.bottom, 0);
-  const tools::PolygonMesh& mesh = parts.central_mesh;
-  const auto top = highest_upward_face(mesh);
-  ASSERT_TRUE(top) << "central part has no horizontal top face";
-  const double h = 0.2 * mesh.bounding_box().diagonal();
-  write(dir / "deform.txt", "add " + std::to_string(parts.central) + "\nmode texture\npaint 1 copper\nmode normal\n" +
-                                "deform 1 " + std::to_string(*top) + " " + std::to_string(h) + "\nwait 2\n");
+  FaceToDeform target;
+  ASSERT_NO_FATAL_FAILURE(face_to_deform(dir, target));
+  write(dir / "deform.txt", "add " + std::to_string(target.parts.central) +
+                                "\nmode texture\npaint 1 copper\nmode normal\ndeform 1 " + std::to_string(target.face) +
+                                " " + std::to_string(target.height) + "\nwait 2\n");
   const auto png = dir / "deform.png";
   const auto r = run(gui(dir / "deform.txt", png), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -15,6 +16,7 @@
 #include <glm/geometric.hpp>
 
 #include "test_support.hpp"
+#include "tools/atomic_file.hpp"
 #include "tools/edge_topology.hpp"
 #include "tools/mesh_io.hpp"
 
@@ -366,4 +368,23 @@ TEST(MeshImportReport, ConcurrentImportsKeepTheirWarningsApart) {
   a.join();
   b.join();
   EXPECT_EQ(wrong.load(), 0);
+}
+
+// Materials name embedded textures "*N"; anything else is a file path.
+TEST(MeshImportMaterials, EmbeddedTexturePathsRoundTripAndFilesReadAsTextures) {
+  EXPECT_EQ(tools::embedded_texture_path(0), "*0");
+  EXPECT_EQ(tools::embedded_texture_path(12), "*12");
+  EXPECT_EQ(tools::embedded_texture_index("*12"), std::optional<std::size_t>(12));
+  EXPECT_EQ(tools::embedded_texture_index(tools::embedded_texture_path(7)), std::optional<std::size_t>(7));
+  for (const char* not_embedded : {"", "*", "*x", "*1a", "textures/wood.png", "/abs/*3"})
+    EXPECT_FALSE(tools::embedded_texture_index(not_embedded).has_value()) << not_embedded;
+
+  const auto dir = testsupport::scratch_dir("MeshImport_TextureFile");
+  std::ofstream(dir / "wood.JPG", std::ios::binary) << "jpeg bytes";
+  const tools::EmbeddedTexture t = tools::read_texture_file(dir / "wood.JPG");
+  EXPECT_EQ(t.name, "wood.JPG");
+  EXPECT_EQ(t.format_hint, "JPG");
+  EXPECT_EQ(std::string(t.bytes.begin(), t.bytes.end()), "jpeg bytes");
+  EXPECT_TRUE(t.compressed());
+  EXPECT_THROW((void)tools::read_texture_file(dir / "missing.png"), tools::FileError);
 }

@@ -4,12 +4,14 @@
 #include <atomic>
 #include <bit>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -24,6 +26,7 @@
 #include <assimp/scene.h>
 #include <glm/mat4x4.hpp>
 
+#include "tools/atomic_file.hpp"
 #include "tools/triangulate.hpp"
 
 #include <unistd.h>
@@ -144,7 +147,7 @@ std::string texture_reference(const aiScene& scene, const aiMaterial& mat, const
   if (path[0] == '*') return path;  // already an embedded index
   // FBX embeds textures under their original file name.
   if (auto [texture, index] = scene.GetEmbeddedTextureAndIndex(path.c_str()); texture && index >= 0)
-    return "*" + std::to_string(index);
+    return embedded_texture_path(std::size_t(index));
   std::replace(path.begin(), path.end(), '\\', '/');  // Windows-authored files
   fs::path resolved(path);
   if (resolved.is_relative()) resolved = model_dir / resolved;
@@ -736,6 +739,30 @@ void export_mesh(const PolygonMesh& mesh, const fs::path& path) {
     fs::rename(file, dir / file.filename(), ec);
     if (ec) throw MeshIoError(path, "cannot move " + file.filename().string() + " into place: " + ec.message());
   }
+}
+
+std::string embedded_texture_path(std::size_t n) {
+  std::string path = std::to_string(n);
+  path.insert(0, 1, '*');  // (not "*" + ...: GCC 12 warns falsely on that)
+  return path;
+}
+
+std::optional<std::size_t> embedded_texture_index(const std::string& texture_path) {
+  if (texture_path.size() < 2 || texture_path[0] != '*') return std::nullopt;
+  std::size_t n = 0;
+  const auto [end, ec] = std::from_chars(texture_path.data() + 1, texture_path.data() + texture_path.size(), n);
+  if (ec != std::errc() || end != texture_path.data() + texture_path.size()) return std::nullopt;
+  return n;
+}
+
+EmbeddedTexture read_texture_file(const std::filesystem::path& path) {
+  const std::string bytes = read_file(path);
+  EmbeddedTexture t;
+  t.name = path.filename().string();
+  t.bytes.assign(bytes.begin(), bytes.end());
+  t.format_hint = path.extension().string();
+  if (!t.format_hint.empty()) t.format_hint.erase(0, 1);
+  return t;
 }
 
 }  // namespace tools

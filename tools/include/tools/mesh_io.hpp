@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -61,6 +62,14 @@ struct EmbeddedTexture {
   std::uint32_t height = 0;
   [[nodiscard]] bool compressed() const { return height == 0; }
 };
+
+/// A material's texture path naming embedded texture N: "*N".
+[[nodiscard]] std::string embedded_texture_path(std::size_t n);
+/// N for a texture path "*N"; nullopt for a file path (or a malformed "*").
+[[nodiscard]] std::optional<std::size_t> embedded_texture_index(const std::string& texture_path);
+/// An image file as a compressed texture: its bytes, its file name, and its
+/// extension as the format hint. \throw FileError when it cannot be read.
+[[nodiscard]] EmbeddedTexture read_texture_file(const std::filesystem::path& path);
 
 /// What the importer found and what it changed.
 struct ImportReport {
