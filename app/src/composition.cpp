@@ -274,7 +274,9 @@ Composition composition_from_json(const nlohmann::json& j) {
     ComponentAsset a;
     if (c.contains("textures"))
       for (const std::string& key : get<std::vector<std::string>>(c, "textures", where)) a.textures.push_back(texture(key, where));
-    if (asset_key(blob, a.textures) != hash)
+    // Files saved before the key covered the images keyed textured parts by
+    // their mesh alone; the images are checked against their own hashes.
+    if (asset_key(blob, a.textures) != hash && tools::content_hash(blob) != hash)
       throw CompositionError(where + ": mesh does not match its hash (the file is damaged)");
     a.hash = hash;
     a.name = get<std::string>(c, "name", where);

@@ -3,6 +3,8 @@
 #include <fstream>
 
 #include "composition.hpp"
+#include "tools/mesh_blob.hpp"
+#include "base64.hpp"
 #include "content/builtin_buildings.hpp"
 #include "test_support.hpp"
 #include "tools/atomic_file.hpp"
@@ -235,6 +237,31 @@ TEST(Composition, PartsCarryTheTexturesTheirMaterialsName) {
   nlohmann::json missing = j;
   missing["textures"] = nlohmann::json::object();
   expect_error("missing-texture.archcollage", missing.dump(), "is not in the file");
+
+  // Files saved while textured parts were keyed by their mesh alone still open, images and all.
+  nlohmann::json mesh_keyed = j;
+  nlohmann::json components = nlohmann::json::object();
+  std::string mesh_key;
+  for (auto& [key, c] : mesh_keyed["components"].items()) {
+    const std::string by_mesh = tools::content_hash(app::base64_decode(c["mesh"].get<std::string>()));
+    if (key == house) mesh_key = by_mesh;
+    components[by_mesh] = c;
+  }
+  mesh_keyed["components"] = components;
+  for (auto& i : mesh_keyed["instances"])
+    for (auto& [key, c] : j["components"].items())
+      if (i["component"] == key) i["component"] = tools::content_hash(app::base64_decode(c["mesh"].get<std::string>()));
+  std::ofstream(dir / "mesh-keyed.archcollage") << mesh_keyed.dump();
+  const Composition old = load_composition(dir / "mesh-keyed.archcollage");
+  ASSERT_EQ(old.asset(mesh_key).textures.size(), 1u);
+  EXPECT_EQ(old.asset(mesh_key).textures[0].bytes, model_textures[2].bytes);
+  // A damaged mesh is still caught under either key.
+  nlohmann::json damaged_mesh = mesh_keyed;
+  auto& mesh_text = damaged_mesh["components"][mesh_key]["mesh"];
+  std::string m = mesh_text.get<std::string>();
+  m[20] = m[20] == 'A' ? 'B' : 'A';
+  mesh_text = m;
+  expect_error("damaged-mesh.archcollage", damaged_mesh.dump(), "does not match its hash");
 }
 
 // A stack A <- B <- C (C is B's slave, B is A's): moving B carries C along as
