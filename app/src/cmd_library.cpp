@@ -112,9 +112,16 @@ int run_library_add(const ParsedArgs& args) {
               << " components to " << library.path().string() << "\n";
     for (const auto& c : all)
       if (c.model_id == model_id) std::cout << "  " << c.id << "  " << c.label << "  " << c.name << "\n";
-    if (report.loops_skipped || report.open_chains)
-      std::cout << "note: " << report.loops_skipped << " loops crossed a rectangle's border and were not cut, "
-                << report.open_chains << " cut chains could not be closed\n";
+    // Only what happened, each with what it means for the parts.
+    if (report.loops_skipped)
+      std::cout << "note: " << report.loops_skipped
+                << (report.loops_skipped == 1 ? " cut loop crosses" : " cut loops cross")
+                << " the border of a bounded cut's rectangle and stayed uncut (larger half extents hw,hh cut it)\n";
+    if (report.open_chains)
+      std::cout << "note: " << report.open_chains
+                << (report.open_chains == 1 ? " cut line does not close" : " cut lines do not close")
+                << " (the model is open or unwelded there), so no cap was made along "
+                << (report.open_chains == 1 ? "it" : "them") << "; the parts are open there\n";
   }
   return context ? finish_with_validation(*context, 0) : 0;
 }

@@ -139,3 +139,31 @@ TEST(Cli, LibraryAddListShowRelabelExportRemove) {
   EXPECT_NE(r.err.find("no component with id"), std::string::npos) << r.err;
   EXPECT_EQ(run("library relabel 1 roof", dir).exit_code, 1);
 }
+
+// What a cut could not do is said in words that tell what it means, and
+// only what happened.
+TEST(Cli, LibraryAddSaysWhatTheCutsCouldNotDo) {
+  const auto dir = testsupport::scratch_dir("cli_library_notes");
+  // The cube without its x = 3 wall: a horizontal cut line runs across the
+  // other three walls and does not close.
+  const auto open_box = dir / "open_box.obj";
+  {
+    std::ofstream f(open_box);
+    for (int i = 0; i < 8; ++i) f << "v " << 3 * (i & 1) << " " << 3 * ((i >> 1) & 1) << " " << 3 * ((i >> 2) & 1) << "\n";
+    f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\n";
+  }
+  auto r = run("library add " + quote(open_box) + " --cut 0,1,0,0,1,0 --no-thumbnails", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("note: 1 cut line does not close"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("rectangle"), std::string::npos) << r.out;
+
+  // A small rectangle over the x = 0 wall: the loop crosses its border.
+  r = run("library add " + quote(write_cube_obj(dir, 3.0)) + " --cut 0,1,1.5,0,1,0,0.5,0.5,0,0,1 --no-thumbnails", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("note: 1 cut loop crosses the border"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("does not close"), std::string::npos) << r.out;
+
+  r = run("library add " + quote(write_cube_obj(dir, 3.0)) + " --cut 0,1,0,0,1,0 --no-thumbnails", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("note:"), std::string::npos) << r.out;
+}
