@@ -198,16 +198,7 @@ std::vector<std::unique_ptr<Case>> make_cases() {
   add_case(cases, "sphere_1M", [] { return triangulated(testcorpus::uv_sphere(1.0, 500, 1000)); }, {0.2, 1, 0.1});
   add_case(cases, "torus_100k", [] { return triangulated(testcorpus::torus(2.0, 0.6, 320, 160)); }, {1, 0.3, 0.2});
   add_case(cases, "torus_1M", [] { return triangulated(testcorpus::torus(2.0, 0.6, 1000, 500)); }, {1, 0.3, 0.2});
-  const auto dir = testsupport::models_dir();
-  if (dir.empty()) return cases;
-  const std::set<std::string> extensions{".glb", ".gltf", ".fbx", ".3ds", ".dae", ".obj", ".stl", ".ply"};
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
-    std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    if (e.is_regular_file() && extensions.count(ext)) files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<std::filesystem::path> files = testsupport::model_files();
   // An unreadable model is the importer's tests' business: its benchmarks
   // fail with the importer's message, the rest run.
   for (const auto& f : files)

@@ -7,12 +7,14 @@
 // which is what a finely tessellated real model looks like too.
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <random>
 
 #include <glm/geometric.hpp>
 
 #include "../tools/snap_meshes.hpp"
 #include "test_support.hpp"
+#include "tools/cut_by_plane.hpp"
 #include "tools/edge_topology.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/ray_cast.hpp"
@@ -224,6 +226,52 @@ void BM_SnapRealModelOntoBigBox(benchmark::State& state) {
   state.counters["fit_us"] = fit_us / n;
 }
 
+// Pieces cut from a real model with many planar regions (the town hall at a
+// third and two thirds of its height: the central section is the hall's roofs
+// and its tower), the top put back where it was cut from. Finding the faces
+// there (the contact search over both components' regions, then the faces)
+// beside the centroid line alone (the paper's rule: two ray casts).
+struct RealPieces {
+  PolygonMesh central, top;
+  tools::SnapComponent central_component, top_component;
+};
+
+const RealPieces* real_pieces() {
+  static const std::optional<RealPieces> pieces = []() -> std::optional<RealPieces> {
+    if (testsupport::models_dir().empty()) return std::nullopt;
+    const PolygonMesh mesh = tools::import_mesh(testsupport::model_path("rauma-town-hall/rauma_town_hall.glb")).mesh;
+    const tools::Aabb box = mesh.bounding_box();
+    auto at = [&](double share) {
+      return tools::CutPlane{box.min + share * (box.max - box.min), Vec3(0, 1, 0), std::nullopt};
+    };
+    const tools::CutResult upper = tools::cut_by_plane(mesh, at(2.0 / 3.0));
+    RealPieces p{tools::cut_by_plane(upper.back, at(1.0 / 3.0)).front, upper.front, {}, {}};
+    return p;
+  }();
+  return pieces ? &*pieces : nullptr;
+}
+
+void BM_FindFacesOfRealPieces(benchmark::State& state, bool contact) {
+  const RealPieces* p = real_pieces();
+  if (!p) {
+    state.SkipWithError("shared models folder not found");
+    return;
+  }
+  static const auto central = tools::make_snap_component(p->central);
+  static const auto top = tools::make_snap_component(p->top);
+  const Vec3 central_centroid = central.transform.apply_point(central.local_centroid);
+  const Vec3 top_centroid = top.transform.apply_point(top.local_centroid);
+  for (auto _ : state) {
+    if (contact) {
+      benchmark::DoNotOptimize(tools::find_attachable_faces(central, top).master.area);
+    } else {
+      benchmark::DoNotOptimize(tools::find_attachable_face(central, central.transform, top_centroid).area);
+      benchmark::DoNotOptimize(tools::find_attachable_face(top, top.transform, central_centroid).area);
+    }
+  }
+  state.counters["regions"] = static_cast<double>(central.regions.size() + top.regions.size());
+}
+
 }  // namespace
 
 BENCHMARK(BM_BvhBuild)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
@@ -236,3 +284,7 @@ BENCHMARK(BM_FindAttachableFaces)->Unit(benchmark::kMicrosecond)->Repetitions(5)
 BENCHMARK(BM_SnapFaces)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SnapWhileDragging)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SnapRealModelOntoBigBox)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, contact_then_centroid_line, true)
+    ->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, centroid_line_only, false)
+    ->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);

@@ -45,14 +45,8 @@ Coverage coverage(const engine::RgbaImage& image) {
 
 std::vector<std::string> shared_model_files() {
   std::vector<std::string> out;
-  const auto dir = testsupport::models_dir();
-  if (dir.empty()) return out;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
-    const std::string ext = e.path().extension().string();
-    for (const char* known : {".glb", ".gltf", ".fbx", ".obj", ".3ds", ".dae", ".stl", ".ply"})
-      if (ext == known) out.push_back(std::filesystem::relative(e.path(), dir).string());
-  }
-  std::sort(out.begin(), out.end());
+  for (const auto& f : testsupport::model_files())
+    out.push_back(std::filesystem::relative(f, testsupport::models_dir()).string());
   return out;
 }
 

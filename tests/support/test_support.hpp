@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace testsupport {
 
@@ -12,6 +13,10 @@ std::filesystem::path models_dir();
 
 /// Path of one model file below models_dir(), e.g. "kenney-castle-kit/wall.fbx".
 std::filesystem::path model_path(const std::string& relative);
+
+/// Every model file below models_dir() (the formats the importer reads,
+/// extensions in any case), sorted; empty when the folder is absent.
+std::vector<std::filesystem::path> model_files();
 
 /// A fresh, empty folder for one test's output, below the build tree.
 std::filesystem::path scratch_dir(const std::string& test_name);

@@ -148,3 +148,63 @@ TEST(AttachableFace, RealModelFacesAreGrownFromTheCentroidLine) {
       }
   }
 }
+
+namespace {
+
+// One component of two pieces, as a cut through a building and its tower
+// makes: a wide low block, and a tower of 2 x 2 x 4 (top at z = 3) at x = 12.
+// Its vertex centroid lies near the block, far from the tower.
+PolygonMesh block_and_tower() {
+  PolygonMesh m = snaptest::grid_box(Vec3(10, 10, 2), 4);
+  m.append(snaptest::grid_box(Vec3(2, 2, 4), 1, Vec3(12, 0, 1)));
+  return m;
+}
+
+}  // namespace
+
+TEST(AttachableFace, APartHeldAgainstAFaceSnapsThereWhereTheCentroidLineMisses) {
+  const PolygonMesh two_pieces = block_and_tower();
+  const PolygonMesh spire = snaptest::grid_box(Vec3(1, 1, 6), 1);  // bottom at z = -3 in its frame
+  const auto master = tools::make_snap_component(two_pieces);
+  auto on_tower = [](double gap) { return Transform::from_translation(Vec3(12.2, 0.1, 6.0 + gap)); };
+
+  // The paper's rule alone: the line from the spire's centroid towards the
+  // far centroid of the master leaves the spire through its side.
+  const auto touching = tools::make_snap_component(spire, on_tower(0.0));
+  const AttachableFace by_line = tools::find_attachable_face(touching, touching.transform,
+                                                             master.transform.apply_point(master.local_centroid));
+  ASSERT_LT(std::abs(by_line.normal.z), 0.5) << "the configuration must defeat the centroid line";
+
+  // Touching, or held just above (within a quarter of the spire's face
+  // diameter, 0.35): the spire's bottom onto the tower's top.
+  for (double gap : {0.0, 0.2}) {
+    const auto slave = tools::make_snap_component(spire, on_tower(gap));
+    const auto faces = tools::find_attachable_faces(master, slave);
+    EXPECT_EQ(faces.master.source, AttachableFace::Source::contact) << gap;
+    EXPECT_EQ(faces.slave.source, AttachableFace::Source::contact) << gap;
+    EXPECT_NEAR(glm::dot(faces.master.normal, Vec3(0, 0, 1)), 1.0, 1e-12) << gap;
+    EXPECT_NEAR(faces.master.centroid.x, 12.0, 1e-12) << gap;  // the tower's top, not the block's
+    EXPECT_NEAR(faces.master.area, 4.0, 1e-12) << gap;
+    EXPECT_NEAR(glm::dot(faces.slave.normal, Vec3(0, 0, -1)), 1.0, 1e-12) << gap;
+    EXPECT_NEAR(faces.slave.centroid.z, 3.0 + gap, 1e-12) << gap;
+  }
+  // Held higher: no contact, the paper's rule.
+  const auto far_above = tools::make_snap_component(spire, on_tower(1.0));
+  EXPECT_NE(tools::find_attachable_faces(master, far_above).slave.source, AttachableFace::Source::contact);
+}
+
+TEST(AttachableFace, OfTwoFacesInContactTheOneOverlappedMoreWins) {
+  // Two blocks with 1 x 1 tops at z = 1, x in [-1, 0] and [0.1, 1.1]; the
+  // slave's 1.6 x 1 bottom held 0.05 above, over both.
+  PolygonMesh master_mesh = snaptest::grid_box(Vec3(1, 1, 2), 1, Vec3(-0.5, 0, 0));
+  master_mesh.append(snaptest::grid_box(Vec3(1, 1, 2), 1, Vec3(0.6, 0, 0)));
+  const auto master = tools::make_snap_component(master_mesh);
+  const PolygonMesh slab = snaptest::grid_box(Vec3(1.6, 1, 1), 1);
+  // At x = 0.15 it spans [-0.65, 0.95]: more of the right block's top; at -0.05, more of the left's.
+  for (auto [x, expected_centroid_x] : {std::pair{0.15, 0.6}, std::pair{-0.05, -0.5}}) {
+    const auto slave = tools::make_snap_component(slab, Transform::from_translation(Vec3(x, 0.0, 1.55)));
+    const auto faces = tools::find_attachable_faces(master, slave);
+    EXPECT_EQ(faces.master.source, AttachableFace::Source::contact);
+    EXPECT_NEAR(faces.master.centroid.x, expected_centroid_x, 1e-12) << x;
+  }
+}

@@ -25,20 +25,6 @@ using tools::CutResult;
 using tools::PolygonMesh;
 using tools::Vec3;
 
-std::vector<std::filesystem::path> model_files() {
-  std::vector<std::filesystem::path> files;
-  const auto dir = testsupport::models_dir();
-  if (dir.empty()) return files;
-  const std::set<std::string> extensions{".glb", ".gltf", ".fbx", ".3ds", ".dae", ".obj", ".stl", ".ply"};
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-    std::string ext = entry.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (entry.is_regular_file() && extensions.count(ext)) files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 void expect_valid_faces(const PolygonMesh& m) {
   for (const Vec3& p : m.positions()) {
     ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
@@ -124,7 +110,7 @@ TEST_P(CutRealModel, SeveralPlanesGiveValidPartsAndAClearReport) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedModels, CutRealModel, ::testing::ValuesIn(model_files()),
+INSTANTIATE_TEST_SUITE_P(SharedModels, CutRealModel, ::testing::ValuesIn(testsupport::model_files()),
                          [](const ::testing::TestParamInfo<std::filesystem::path>& info) {
                            std::string name = info.param.stem().string() + "_" + info.param.extension().string().substr(1);
                            for (char& ch : name)

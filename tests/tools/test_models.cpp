@@ -135,10 +135,8 @@ TEST(RealModels, EveryModelInTheFolderIsCovered) {
   REQUIRE_MODELS();
   std::set<std::string> listed;
   for (const ModelCase& c : kModels) listed.insert(c.file);
-  const std::set<std::string> mesh_extensions = {".glb", ".gltf", ".fbx", ".obj", ".3ds", ".dae", ".stl", ".ply"};
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(testsupport::models_dir())) {
-    if (!entry.is_regular_file() || !mesh_extensions.count(entry.path().extension().string())) continue;
-    const std::string rel = std::filesystem::relative(entry.path(), testsupport::models_dir()).generic_string();
+  for (const auto& file : testsupport::model_files()) {
+    const std::string rel = std::filesystem::relative(file, testsupport::models_dir()).generic_string();
     EXPECT_TRUE(listed.count(rel)) << rel << " is in the models folder but not tested";
   }
 }

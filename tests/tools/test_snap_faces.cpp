@@ -11,6 +11,7 @@
 
 #include "snap_meshes.hpp"
 #include "test_support.hpp"
+#include "tools/cut_by_plane.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/snap_faces.hpp"
 
@@ -394,4 +395,37 @@ TEST(SnapFaces, BadInputsGiveClearErrors) {
   SnapOptions fast;
   fast.compute_fit = false;
   EXPECT_TRUE(std::isnan(tools::snap_faces(master, slave, fast).fit.master_covered));
+}
+
+// Cut pieces put back where they were cut from are in place: snapping the
+// top onto the central section must not move it, whatever the model (the
+// centroid line alone moved, turned and scaled the spire of the town hall,
+// whose central section is the hall's roofs and its tower).
+TEST(SnapFaces, CutPiecesPutBackSnapInPlaceOnRealModels) {
+  REQUIRE_MODELS();
+  int checked = 0;
+  for (const auto& file : testsupport::model_files()) {
+    SCOPED_TRACE(file.filename().string());
+    const PolygonMesh mesh = tools::import_mesh(file).mesh;
+    const tools::Aabb box = mesh.bounding_box();
+    const double diag = box.diagonal();
+    auto at_height = [&](double share) {
+      return tools::CutPlane{box.min + share * (box.max - box.min), Vec3(0, 1, 0), std::nullopt};
+    };
+    const tools::CutResult upper = tools::cut_by_plane(mesh, at_height(2.0 / 3.0));
+    const tools::CutResult lower = tools::cut_by_plane(upper.back, at_height(1.0 / 3.0));
+    if (upper.report.loops_capped == 0 || upper.front.face_count() == 0 || lower.front.face_count() == 0) continue;
+    const auto central = tools::make_snap_component(lower.front);
+    const auto top = tools::make_snap_component(upper.front);
+    const SnapResult r = tools::snap_faces(central, top);
+    EXPECT_EQ(r.faces.master.source, tools::AttachableFace::Source::contact);
+    EXPECT_LT(glm::length(r.delta.translation), 1e-9 * diag);
+    EXPECT_LT(glm::length(Vec3(r.delta.rotation.x, r.delta.rotation.y, r.delta.rotation.z)), 1e-9);  // sin(angle / 2)
+    EXPECT_NEAR(r.scale, 1.0, 1e-9);
+    // (NaN where a cap is simple only but for an unwelded spike, which the
+    // exact booleans refuse: building-garage.glb.)
+    if (!std::isnan(r.fit.master_covered)) EXPECT_NEAR(r.fit.master_covered, 1.0, 1e-6);
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
 }

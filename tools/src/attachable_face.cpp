@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -98,6 +100,129 @@ PolygonMesh::Index fallback_region(const SnapComponent& self, const Transform& p
   return best;
 }
 
+// Normal, centroid, area and outline of face.region, placed in the world.
+void fill_from_region(const SnapComponent& self, const Transform& placement, AttachableFace& face) {
+  const auto region = self.regions[face.region];
+  face.normal = placement.apply_normal(region.normal);
+  face.centroid = placement.apply_point(region.centroid);
+  face.area = region.area * placement.area_factor(region.normal);
+  Aabb box;
+  face.boundary.clear();
+  face.boundary.reserve(self.region_outlines[face.region].size());
+  for (const auto& loop : self.region_outlines[face.region]) {
+    std::vector<Vec3> world;
+    world.reserve(loop.size());
+    for (const Vec3& p : loop) {
+      world.push_back(placement.apply_point(p));
+      box.extend(world.back());
+    }
+    face.boundary.push_back(std::move(world));
+  }
+  face.diameter = box.diagonal();
+}
+
+// A region placed in the world, for the contact search.
+struct PlacedRegion {
+  PolygonMesh::Index region;
+  Vec3 normal, centroid;
+  double radius;  // of the outline about the centroid
+};
+
+std::vector<PlacedRegion> placed_regions(const SnapComponent& self, const Transform& placement) {
+  std::vector<PlacedRegion> out;
+  out.reserve(self.regions.size());
+  for (PolygonMesh::Index r = 0; r < self.regions.size(); ++r) {
+    if (self.region_outlines[r].empty()) continue;
+    const Vec3 c = placement.apply_point(self.regions[r].centroid);
+    double radius = 0.0;
+    for (const Vec3& p : self.region_outlines[r].front()) radius = std::max(radius, glm::length(placement.apply_point(p) - c));
+    out.push_back({r, placement.apply_normal(self.regions[r].normal), c, radius});
+  }
+  return out;
+}
+
+// The outer outline's bounding rectangle in the plane frame (e1, e2).
+void outline_box(const SnapComponent& self, const Transform& placement, PolygonMesh::Index region, const Vec3& e1,
+                 const Vec3& e2, Vec2& lo, Vec2& hi) {
+  lo = Vec2(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  for (const Vec3& p : self.region_outlines[region].front()) {
+    const Vec3 w = placement.apply_point(p);
+    const Vec2 q(glm::dot(w, e1), glm::dot(w, e2));
+    lo = glm::min(lo, q);
+    hi = glm::max(hi, q);
+  }
+}
+
+// The pair of faces the slave is held against, if any (see the header).
+std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> contact_pair(const SnapComponent& master,
+                                                                             const Transform& master_transform,
+                                                                             const SnapComponent& slave,
+                                                                             const Transform& slave_transform) {
+  const double min_cos = std::cos(kContactMaxAngleRadians);
+  auto masters = placed_regions(master, master_transform);
+  auto slaves = placed_regions(slave, slave_transform);
+  // Only regions near the other component can touch it: a face reaches at
+  // most its radius (gap, plus along the plane) beyond its centroid, and
+  // the gap allowed is within a quarter of that.
+  auto keep_near = [](std::vector<PlacedRegion>& regions, const std::vector<PlacedRegion>& others) {
+    Aabb reach;
+    for (const PlacedRegion& o : others) {
+      reach.extend(o.centroid - Vec3(2.0 * o.radius));
+      reach.extend(o.centroid + Vec3(2.0 * o.radius));
+    }
+    std::erase_if(regions, [&](const PlacedRegion& r) {
+      for (int k = 0; k < 3; ++k)
+        if (r.centroid[k] + 2.0 * r.radius < reach.min[k] || r.centroid[k] - 2.0 * r.radius > reach.max[k]) return true;
+      return false;
+    });
+  };
+  keep_near(masters, slaves);
+  keep_near(slaves, masters);
+  std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> best;
+  double best_overlap = 0.0, best_gap = 0.0, best_offset = 0.0;
+  for (const PlacedRegion& m : masters) {
+    // The plane frame of the master face, for the outlines' overlap.
+    const Vec3 helper = std::abs(m.normal.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+    const Vec3 e1 = glm::normalize(glm::cross(m.normal, helper)), e2 = glm::cross(m.normal, e1);
+    bool have_box = false;
+    Vec2 mlo, mhi;
+    for (const PlacedRegion& s : slaves) {
+      if (glm::dot(m.normal, s.normal) > -min_cos) continue;  // not facing each other
+      const double reach = kContactMaxGap * 2.0 * std::min(m.radius, s.radius);
+      const double gap = glm::dot(s.centroid - m.centroid, m.normal);
+      if (gap < -reach || gap > reach) continue;
+      // Far apart along the plane: the outlines' circles do not meet.
+      const Vec3 along = (s.centroid - m.centroid) - gap * m.normal;
+      if (glm::length(along) >= m.radius + s.radius) continue;
+      if (!have_box) outline_box(master, master_transform, m.region, e1, e2, mlo, mhi), have_box = true;
+      Vec2 slo, shi;
+      outline_box(slave, slave_transform, s.region, e1, e2, slo, shi);
+      const Vec2 size = glm::min(mhi, shi) - glm::max(mlo, slo);
+      if (!(size.x > 0.0) || !(size.y > 0.0)) continue;
+      // Intersection over union, so that faces of one size beat a small face
+      // inside a large one (an island cap inside a ring cap's box).
+      const Vec2 ms = mhi - mlo, ss = shi - slo;
+      const double common = size.x * size.y, either = ms.x * ms.y + ss.x * ss.y - common;
+      const double overlap = either > 0.0 ? common / either : 0.0;
+      if (overlap < kContactMinOverlap) continue;
+      const double offset = glm::length(along);
+      // The nearest across; between equally near, the most overlap, then the nearest along the plane.
+      const double band = 1e-9 * (m.radius + s.radius);
+      const bool as_near = std::abs(std::abs(gap) - best_gap) <= band;
+      const bool same_overlap = std::abs(overlap - best_overlap) <= 1e-9;
+      if (!best || (!as_near && std::abs(gap) < best_gap) ||
+          (as_near && (overlap > best_overlap + 1e-9 || (same_overlap && offset < best_offset)))) {
+        best = std::pair{m.region, s.region};
+        best_overlap = overlap;
+        best_gap = std::abs(gap);
+        best_offset = offset;
+      }
+    }
+  }
+  return best;
+}
+
 void check_transform(const Transform& t, const char* which) {
   const bool finite = std::isfinite(t.translation.x) && std::isfinite(t.translation.y) &&
                       std::isfinite(t.translation.z) && std::isfinite(t.rotation.w) && std::isfinite(t.rotation.x) &&
@@ -167,23 +292,7 @@ AttachableFace find_attachable_face(const SnapComponent& self, const Transform& 
   }
   if (face.region == SnapComponent::kNoRegion)
     throw std::invalid_argument("the centroid line hit a degenerate face, which has no plane to snap to");
-
-  const auto region = self.regions[face.region];
-  face.normal = placement.apply_normal(region.normal);
-  face.centroid = placement.apply_point(region.centroid);
-  face.area = region.area * placement.area_factor(region.normal);
-  Aabb box;
-  face.boundary.reserve(self.region_outlines[face.region].size());
-  for (const auto& loop : self.region_outlines[face.region]) {
-    std::vector<Vec3> world;
-    world.reserve(loop.size());
-    for (const Vec3& p : loop) {
-      world.push_back(placement.apply_point(p));
-      box.extend(world.back());
-    }
-    face.boundary.push_back(std::move(world));
-  }
-  face.diameter = box.diagonal();
+  fill_from_region(self, placement, face);
   return face;
 }
 
@@ -196,6 +305,18 @@ AttachableFaces find_attachable_faces(const SnapComponent& master, const Transfo
   AttachableFaces faces;
   faces.master_centroid = master_transform.apply_point(master.local_centroid);
   faces.slave_centroid = slave_transform.apply_point(slave.local_centroid);
+  if (const auto contact = contact_pair(master, master_transform, slave, slave_transform)) {
+    for (auto [self, placement, region, face] :
+         {std::tuple{&master, &master_transform, contact->first, &faces.master},
+          std::tuple{&slave, &slave_transform, contact->second, &faces.slave}}) {
+      face->region = region;
+      face->seed_face = self->regions[region].faces.front();
+      face->source = AttachableFace::Source::contact;
+      fill_from_region(*self, *placement, *face);
+      face->hit_point = face->centroid;
+    }
+    return faces;
+  }
   faces.master = find_attachable_face(master, master_transform, faces.slave_centroid);
   faces.slave = find_attachable_face(slave, slave_transform, faces.master_centroid);
   return faces;

@@ -23,6 +23,21 @@
 //     the other component (any facing it, if none is), ties to the one nearer
 //     the other centroid. That costs one pass over the regions; the other
 //     cases cost a ray cast.
+//
+// Before all that, faces the slave is held against win (beyond the paper:
+// its centroid line picks wrong faces for components of several pieces, such
+// as a central section cut through a building and its tower, whose centroid
+// lies between them). A master and a slave region are in contact when their
+// normals are opposed within kContactMaxAngleRadians, the slave face's
+// centroid lies within kContactMaxGap of the smaller face's diameter of the
+// master face's plane (either side), and their outlines' bounding rectangles
+// in that plane overlap by at least kContactMinOverlap (intersection over
+// union: faces of about one size in about one place). Of such pairs the one
+// with the smallest gap wins (the face it is held against, not one behind
+// it), then the one overlapping most, then the one whose centroids are
+// nearer along the plane. So a
+// part put back where it was cut from snaps onto the cap it was cut from
+// and stays put, and a part held just over a face snaps onto that face.
 #pragma once
 
 #include <optional>
@@ -35,6 +50,13 @@
 #include "tools/transform.hpp"
 
 namespace tools {
+
+/// Contact (see the header comment): normals opposed within 5 degrees ...
+inline constexpr double kContactMaxAngleRadians = 5.0 * 3.14159265358979323846 / 180.0;
+/// ... and the slave face within a quarter of the smaller face's diameter of the master face's plane.
+inline constexpr double kContactMaxGap = 0.25;
+/// ... and their outlines' bounding rectangles in the plane overlapping by this much (intersection over union).
+inline constexpr double kContactMinOverlap = 0.25;
 
 /// What snapping needs of a component, built once (O(n log n)) and reused for
 /// every snap and every mouse move: the BVH, the edge adjacency, the planar
@@ -73,9 +95,9 @@ struct AttachableFace {
   std::vector<std::vector<Vec3>> boundary;
   double diameter = 0.0;        ///< bounding-box diagonal of the boundary
   PolygonMesh::Index seed_face = 0;
-  Vec3 hit_point{0.0};          ///< where the centroid line crosses the seed face (its centroid for nearest_facing)
+  Vec3 hit_point{0.0};          ///< where the centroid line crosses the seed face (the face centroid for nearest_facing and contact)
   /// How the seed face was found; see the header comment.
-  enum class Source { exit_hit, entry_hit, nearest_facing } source = Source::exit_hit;
+  enum class Source { exit_hit, entry_hit, nearest_facing, contact } source = Source::exit_hit;
 };
 
 struct AttachableFaces {
