@@ -10,7 +10,9 @@
 #include <iostream>
 #include <iterator>
 #include <optional>
+#include <sstream>
 #include <thread>
+#include <array>
 
 #include <nlohmann/json.hpp>
 
@@ -147,6 +149,67 @@ TEST(GuiComposer, DraggedPartSnapsOntoItsMaster) {
   const auto image = engine::read_image(png);
   EXPECT_EQ(image.width, 900u);
   EXPECT_EQ(image.height, 600u);
+}
+
+// A central part of two pieces (a building's block and its tower, cut
+// through both) and the tower's top: dragged to just over the tower, the top
+// snaps onto the tower, where the centroid line of the two parts (it runs
+// from between the pieces) would have turned it onto another face.
+TEST(GuiComposer, APartDraggedOverOnePieceOfItsMasterSnapsThere) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_two_pieces");
+  {
+    // y up: a 10 x 2 x 10 block and a 2 x 8 x 2 tower beside it.
+    std::ofstream f(dir / "block_and_tower.obj");
+    for (auto [x0, y0, z0, x1, y1, z1] : {std::array{0, 0, 0, 10, 2, 10}, std::array{12, 0, 4, 14, 8, 6}})
+      for (int i = 0; i < 8; ++i)
+        f << "v " << (i & 1 ? x1 : x0) << " " << (i & 2 ? y1 : y0) << " " << (i & 4 ? z1 : z0) << "\n";
+    for (int b : {0, 8})
+      for (const char* quad : {"1 3 4 2", "5 6 8 7", "1 2 6 5", "3 7 8 4", "1 5 7 3", "2 4 8 6"}) {
+        f << "f";
+        std::istringstream in(quad);
+        for (int v; in >> v;) f << " " << v + b;
+        f << "\n";
+      }
+  }
+  const auto added = run("library add " + quote(dir / "block_and_tower.obj") +
+                             " --cut 0,1,0,0,1,0 --cut 0,5,0,0,1,0 --no-thumbnails --json",
+                         dir);
+  ASSERT_EQ(added.exit_code, 0) << added.err;
+  std::int64_t central = 0, top = 0;
+  const auto components = nlohmann::json::parse(added.out)["components"];
+  for (const auto& c : components) {
+    if (c["label"] == "central") central = c["id"].get<std::int64_t>();
+    if (c["label"] == "top") top = c["id"].get<std::int64_t>();
+  }
+  ASSERT_TRUE(central && top) << added.out;
+
+  // First the parts as Add places them: the top above the middle of the central part.
+  const auto placed = dir / "placed.archcollage", snapped = dir / "snapped.archcollage";
+  write(dir / "place.txt", "add " + std::to_string(central) + "\nadd " + std::to_string(top) + "\nsave " +
+                               placed.string() + "\n");
+  auto r = run(gui(dir / "place.txt", dir / "place.png"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const app::Composition before = app::load_composition(placed);
+  ASSERT_EQ(before.instances().size(), 2u);
+  const app::InstanceId base = before.instances()[0].id, part = before.instances()[1].id;
+  const tools::Aabb tower = app::instance_world_mesh(before, base).bounding_box();  // the tower is its right end
+  const tools::Aabb held = app::instance_world_mesh(before, part).bounding_box();
+  // Over the tower's top (x 12..14 of the block's 0..14), 0.3 above it.
+  const tools::Vec3 over_tower(tower.max.x - 1.0, tower.max.y + 0.3, tower.center().z);
+  const tools::Vec3 delta = over_tower - tools::Vec3(held.center().x, held.min.y, held.center().z);
+  write(dir / "drag.txt", "open " + placed.string() + "\nselect " + std::to_string(part) + "\ndrag " +
+                              std::to_string(delta.x) + " " + std::to_string(delta.y) + " " + std::to_string(delta.z) +
+                              "\nrelease\nsave " + snapped.string() + "\n");
+  r = run(gui(dir / "drag.txt", dir / "drag.png"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+
+  const app::Composition after = app::load_composition(snapped);
+  const tools::Aabb landed = app::instance_world_mesh(after, part).bounding_box();
+  EXPECT_NEAR(landed.min.y, tower.max.y, 1e-9 * tower.diagonal()) << "stands on the tower";
+  EXPECT_NEAR(landed.center().x, tower.max.x - 1.0, 1e-9 * tower.diagonal()) << "over the tower";
+  EXPECT_NEAR(landed.size().y, held.size().y, 1e-9 * tower.diagonal()) << "upright, not turned or scaled";
 }
 
 // Dragging a master carries the part snapped onto it: the stack moves as one,
