@@ -12,6 +12,7 @@
 #include "render_bridge.hpp"
 #include "tools/atomic_file.hpp"
 #include "tools/mesh_io.hpp"
+#include "tools/mesh_measures.hpp"
 
 namespace app {
 
@@ -67,6 +68,11 @@ int run_library_add(const ParsedArgs& args) {
   if (auto f = args.value("cuts")) cuts = read_cut_file(*f);
   for (const std::string& c : args.values("cut")) cuts.push_back(parse_cut_argument("cut", c));
   tools::ImportedModel imported = tools::import_mesh(path);
+  // Faces with three distinct corners on one line survive import: a model of
+  // nothing else has no plane to cut or to snap to.
+  if (!(tools::mesh_area(imported.mesh) > 0.0))
+    throw std::runtime_error(path.string() + ": no face has any area (the corners of every face lie on one line or "
+                                             "coincide), so there is nothing to cut, snap or show");
   // The library keeps the model's texture files too: its parts must not
   // depend on the download staying where it was.
   std::vector<std::string> missing = embed_texture_files(imported);
@@ -113,6 +119,11 @@ int run_library_add(const ParsedArgs& args) {
     for (const auto& c : all)
       if (c.model_id == model_id) std::cout << "  " << c.id << "  " << c.label << "  " << c.name << "\n";
     // Only what happened, each with what it means for the parts.
+    if (report.pieces_without_area)
+      std::cout << "note: " << report.pieces_without_area
+                << (report.pieces_without_area == 1 ? " piece has" : " pieces have")
+                << " no area (faces lying in a cut plane, or degenerate ones) and "
+                << (report.pieces_without_area == 1 ? "was" : "were") << " left out\n";
     if (report.loops_skipped)
       std::cout << "note: " << report.loops_skipped
                 << (report.loops_skipped == 1 ? " cut loop crosses" : " cut loops cross")

@@ -7,6 +7,7 @@
 #include "cut_spec.hpp"
 #include "tools/component_label.hpp"
 #include "tools/edge_topology.hpp"
+#include "tools/mesh_measures.hpp"
 #include "tools/normal_table.hpp"
 #include "tools/planar_regions.hpp"
 #include "tools/segment_by_planes.hpp"
@@ -61,7 +62,17 @@ NewSourceModel ingest(const IngestInput& input, const ThumbnailRenderer& thumbna
   // Labels first, so names can number only the labels that repeat.
   std::vector<std::string> labels;
   std::map<std::string, int> label_count;
+  // A piece of no area (faces in a cut plane, a sliver of degenerate faces)
+  // would be a component with nothing to snap to: left out, and counted.
+  std::vector<const tools::SegmentPiece*> pieces;
   for (const tools::SegmentPiece& piece : segments.pieces) {
+    if (tools::mesh_area(piece.mesh) > 0.0)
+      pieces.push_back(&piece);
+    else
+      ++r.pieces_without_area;
+  }
+  for (const tools::SegmentPiece* piece_ptr : pieces) {
+    const tools::SegmentPiece& piece = *piece_ptr;
     std::vector<tools::LabelCut> label_cuts;
     for (const auto& [cut, side] : piece.sides)
       label_cuts.push_back({input.cuts[cut].point, input.cuts[cut].normal, side == tools::CutSide::front});
@@ -70,7 +81,8 @@ NewSourceModel ingest(const IngestInput& input, const ThumbnailRenderer& thumbna
   }
   std::map<std::string, int> label_seen;
   std::size_t index = 0;
-  for (const tools::SegmentPiece& piece : segments.pieces) {
+  for (const tools::SegmentPiece* piece_ptr : pieces) {
+    const tools::SegmentPiece& piece = *piece_ptr;
     const std::string& label = labels[index++];
     nlohmann::json made_by = nlohmann::json::array();
     for (const auto& [cut, side] : piece.sides) {

@@ -29,6 +29,7 @@ struct IngestInput {
 
 struct IngestReport {
   std::size_t pieces = 0;
+  std::size_t pieces_without_area = 0;  ///< left out: no face of them has any area
   std::size_t loops_cut = 0, loops_skipped = 0, open_chains = 0;
   double segment_ms = 0.0, metadata_ms = 0.0, thumbnail_ms = 0.0;
 };

@@ -140,6 +140,36 @@ TEST(Cli, LibraryAddListShowRelabelExportRemove) {
   EXPECT_EQ(run("library relabel 1 roof", dir).exit_code, 1);
 }
 
+// A model of faces without area cannot become components; a piece of no area
+// is left out with a note.
+TEST(Cli, LibraryAddRefusesWhatHasNoArea) {
+  const auto dir = testsupport::scratch_dir("cli_library_no_area");
+  const auto flat = dir / "collinear.obj";
+  {
+    std::ofstream f(flat);
+    f << "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n";
+  }
+  auto r = run("library add " + quote(flat) + " --no-thumbnails", dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("collinear.obj: no face has any area"), std::string::npos) << r.err;
+
+  // A box from y = 1 to 2, and below the cut a triangle on one line.
+  const auto box_and_sliver = dir / "box_and_sliver.obj";
+  {
+    std::ofstream f(box_and_sliver);
+    for (int i = 0; i < 8; ++i) f << "v " << (i & 1) << " " << 1 + ((i >> 1) & 1) << " " << ((i >> 2) & 1) << "\n";
+    f << "v 0 0 0\nv 1 0 0\nv 2 0 0\n";
+    f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\nf 9 10 11\n";
+  }
+  r = run("library add " + quote(box_and_sliver) + " --cut 0,0.5,0,0,1,0 --no-thumbnails --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto components = nlohmann::json::parse(r.out)["components"];
+  ASSERT_EQ(components.size(), 1u) << r.out;
+  EXPECT_EQ(components[0]["faces"], 6);
+  r = run("library add " + quote(box_and_sliver) + " --cut 0,0.5,0,0,1,0 --no-thumbnails", dir);
+  EXPECT_NE(r.out.find("note: 1 piece has no area"), std::string::npos) << r.out;
+}
+
 // What a cut could not do is said in words that tell what it means, and
 // only what happened.
 TEST(Cli, LibraryAddSaysWhatTheCutsCouldNotDo) {

@@ -135,7 +135,7 @@ TEST(MeshImportErrors, NonFiniteCoordinates) {
   expect_import_error(write_bytes(dir / "nan.obj", "v nan 0 0\n" + tail), "non-finite");
   expect_import_error(write_bytes(dir / "inf.obj", "v 0 inf 0\n" + tail), "non-finite");
   // Finite in the text, infinite once read as float.
-  expect_import_error(write_bytes(dir / "huge.obj", "v 0 0 1e39\n" + tail), "non-finite");
+  expect_import_error(write_bytes(dir / "huge.obj", "v 0 0 1e39\n" + tail), "beyond the 3.4e38 that 32-bit floats hold");
 }
 
 TEST(MeshImportErrors, OutOfRangeIndices) {

@@ -294,9 +294,13 @@ struct Soup {
 void check_finite_vertices(const fs::path& path, const aiMesh& mesh, unsigned mesh_index) {
   for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
     const aiVector3D& p = mesh.mVertices[v];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      // Assimp reads 32-bit floats: a number the file spells beyond 3.4e38 arrives as infinity.
+      const bool infinite = std::isinf(p.x) || std::isinf(p.y) || std::isinf(p.z);
       throw MeshIoError(path, "vertex " + std::to_string(v) + " of " + mesh_label(mesh, mesh_index) +
-                                  " has a non-finite coordinate " + format_vec(p));
+                                  " has a non-finite coordinate " + format_vec(p) +
+                                  (infinite ? " (infinite, or beyond the 3.4e38 that 32-bit floats hold)" : ""));
+    }
   }
 }
 
