@@ -98,7 +98,7 @@ double parse_number(const std::string& option, const std::string& text) {
   const char* last = text.data() + text.size();
   auto [ptr, ec] = std::from_chars(first, last, v);
   if (ec != std::errc() || ptr != last || !std::isfinite(v))
-    throw UsageError("--" + option + ": '" + text + "' is not a finite number");
+    throw UsageError(option + ": '" + text + "' is not a finite number");
   return v;
 }
 
@@ -106,7 +106,7 @@ int parse_int(const std::string& option, const std::string& text, int min, int m
   int v = 0;
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || ptr != text.data() + text.size() || v < min || v > max)
-    throw UsageError("--" + option + ": '" + text + "' is not a whole number in [" + std::to_string(min) + ", " +
+    throw UsageError(option + ": '" + text + "' is not a whole number in [" + std::to_string(min) + ", " +
                      std::to_string(max) + "]");
   return v;
 }
@@ -121,14 +121,14 @@ std::vector<double> parse_numbers(const std::string& option, const std::string& 
     start = comma + 1;
   }
   if (out.size() != n)
-    throw UsageError("--" + option + ": expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'");
+    throw UsageError(option + ": expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'");
   return out;
 }
 
-std::array<int, 2> parse_size(const std::string& option, const std::string& text) {
+std::array<int, 2> parse_size(const std::string& what, const std::string& text) {
   const auto x = text.find_first_of("xX");
-  if (x == std::string::npos) throw UsageError("--" + option + ": expected WxH, e.g. 1280x720, got '" + text + "'");
-  return {parse_int(option, text.substr(0, x), 1, 16384), parse_int(option, text.substr(x + 1), 1, 16384)};
+  if (x == std::string::npos) throw UsageError(what + ": expected WxH, e.g. 1280x720, got '" + text + "'");
+  return {parse_int(what, text.substr(0, x), 1, 16384), parse_int(what, text.substr(x + 1), 1, 16384)};
 }
 
 void print_notes(const std::vector<std::string>& notes) {

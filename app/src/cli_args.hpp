@@ -56,16 +56,18 @@ class ParsedArgs {
 
 [[nodiscard]] std::string help_text(const CommandSpec& spec);
 
-// Value parsers: each throws UsageError naming the option and what was expected.
 /// Prints "note: ..." lines to stderr, at most five and then how many more:
 /// a model with dozens of missing textures should not bury the output.
 void print_notes(const std::vector<std::string>& notes);
 
-[[nodiscard]] double parse_number(const std::string& option, const std::string& text);
-[[nodiscard]] int parse_int(const std::string& option, const std::string& text, int min, int max);
+// Value parsers: each throws UsageError starting with `what` (the option as
+// typed, "--plane", or the action or argument it is part of) and saying what
+// was expected.
+[[nodiscard]] double parse_number(const std::string& what, const std::string& text);
+[[nodiscard]] int parse_int(const std::string& what, const std::string& text, int min, int max);
 /// "a,b,c,..." with exactly n finite numbers.
-[[nodiscard]] std::vector<double> parse_numbers(const std::string& option, const std::string& text, std::size_t n);
+[[nodiscard]] std::vector<double> parse_numbers(const std::string& what, const std::string& text, std::size_t n);
 /// "WxH", each in [1, 16384].
-[[nodiscard]] std::array<int, 2> parse_size(const std::string& option, const std::string& text);
+[[nodiscard]] std::array<int, 2> parse_size(const std::string& what, const std::string& text);
 
 }  // namespace app

@@ -54,7 +54,7 @@ class Composer {
       return action[i];
     };
     auto instance = [&](std::size_t i) {
-      const InstanceId id = static_cast<InstanceId>(parse_int("instance", arg(i), 1, std::numeric_limits<int>::max()));
+      const InstanceId id = static_cast<InstanceId>(parse_int(where + ": instance", arg(i), 1, std::numeric_limits<int>::max()));
       (void)doc_.instance(id);
       return id;
     };
@@ -67,7 +67,7 @@ class Composer {
       const tools::Vec3 bottom_centre(local.center().x, local.min.y, local.center().z);
       tools::Vec3 target(0.0);
       if (action.size() >= 4 && action[2] == "at") {
-        const auto v = parse_numbers("at", action[3], 3);
+        const auto v = parse_numbers(where, action[3], 3);
         target = {v[0], v[1], v[2]};
       } else if (action.size() >= 3) {
         throw UsageError(where + ": expected 'add REF' or 'add REF at x,y,z'");
@@ -97,14 +97,14 @@ class Composer {
       undo_.apply(swap_roles(instance(1)));
     } else if (verb == "move") {
       const InstanceId id = instance(1);
-      const auto v = parse_numbers("move", arg(2), 3);
+      const auto v = parse_numbers(where, arg(2), 3);
       tools::Transform t = doc_.instance(id).transform;
       t.translation = {v[0], v[1], v[2]};
       undo_.apply(move_with_slaves(id, t));
     } else if (verb == "turn") {
       // Turn about the instance's own centroid, so it stays where it is.
       const InstanceId id = instance(1);
-      const auto v = parse_numbers("turn", arg(2), 4);
+      const auto v = parse_numbers(where, arg(2), 4);
       const tools::Vec3 axis(v[0], v[1], v[2]);
       if (glm::length(axis) == 0) throw UsageError(where + ": the axis is zero");
       const tools::Quat q = glm::angleAxis(v[3] * std::numbers::pi / 180.0, glm::normalize(axis));
@@ -116,7 +116,7 @@ class Composer {
     } else if (verb == "scale") {
       // Scale about the centre of the instance's bottom, so it stays standing where it is.
       const InstanceId id = instance(1);
-      const double s = parse_number("scale", arg(2));
+      const double s = parse_number(where, arg(2));
       if (!(s > 0)) throw UsageError(where + ": the scale must be positive");
       const tools::Aabb box = instance_world_mesh(doc_, id).bounding_box();
       const tools::Vec3 anchor(box.center().x, box.min.y, box.center().z);
@@ -134,9 +134,9 @@ class Composer {
     } else if (verb == "deform") {
       // deform N x,y,z h [resolution]: lift the face at world point x,y,z by h along its normal.
       const InstanceId id = instance(1);
-      const auto p = parse_numbers("deform", arg(2), 3);
-      const double h = parse_number("deform", arg(3));
-      const int resolution = action.size() > 4 ? parse_int("deform", action[4], 1, 64) : 10;
+      const auto p = parse_numbers(where, arg(2), 3);
+      const double h = parse_number(where, arg(3));
+      const int resolution = action.size() > 4 ? parse_int(where, action[4], 1, 64) : 10;
       const Instance& inst = doc_.instance(id);
       const tools::PolygonMesh local = instance_local_mesh(doc_, id);
       const tools::Vec3 local_point = inst.transform.apply_inverse_point({p[0], p[1], p[2]});

@@ -36,10 +36,10 @@ int run_cut(const ParsedArgs& args) {
   const auto front_path = args.value("out-front"), back_path = args.value("out-back");
   if (!front_path && !back_path) throw UsageError("give --out-front and/or --out-back");
   if (args.value("up") && !args.value("extent")) throw UsageError("--up only applies to a bounded plane (--extent)");
-  const auto plane_numbers = parse_numbers("plane", *plane_text, 6);
+  const auto plane_numbers = parse_numbers("--plane", *plane_text, 6);
   std::vector<double> extent, up;
-  if (auto e = args.value("extent")) extent = parse_numbers("extent", *e, 2);
-  if (auto u = args.value("up")) up = parse_numbers("up", *u, 3);
+  if (auto e = args.value("extent")) extent = parse_numbers("--extent", *e, 2);
+  if (auto u = args.value("up")) up = parse_numbers("--up", *u, 3);
   const tools::CutPlane plane =
       make_cut_plane(plane_numbers, extent.empty() ? nullptr : &extent, up.empty() ? nullptr : &up);
   check_cut_plane(plane, "--plane");

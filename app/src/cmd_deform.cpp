@@ -28,7 +28,7 @@ nlohmann::json net_json(const tools::ControlNet& net) {
 tools::ControlIndex parse_control_index(const std::string& option, const std::string& text) {
   const auto comma = text.find(',');
   if (comma == std::string::npos) throw UsageError("--" + option + ": control point '" + text + "' must be i,j");
-  return {parse_int(option, text.substr(0, comma), 0, 3), parse_int(option, text.substr(comma + 1), 0, 3)};
+  return {parse_int("--" + option, text.substr(0, comma), 0, 3), parse_int("--" + option, text.substr(comma + 1), 0, 3)};
 }
 
 /// "i,j:dx,dy,dz" or, for a group, "i,j+i,j+...:dx,dy,dz".
@@ -51,7 +51,7 @@ void apply_move(tools::BezierDeformation& d, const std::string& option, const st
       throw UsageError("--" + option + ": control point " + std::to_string(p[0]) + "," + std::to_string(p[1]) +
                        " is on the face's boundary, which stays fixed; move the central ones (1,1 1,2 2,1 2,2)");
   }
-  const auto o = parse_numbers(option, text.substr(colon + 1), 3);
+  const auto o = parse_numbers("--" + option, text.substr(colon + 1), 3);
   tools::offset_control_points(d, points, {o[0], o[1], o[2]});
 }
 
@@ -84,8 +84,8 @@ int run_deform(const ParsedArgs& args) {
   if (!at) throw UsageError("--face-at x,y,z is required");
   if (!out) throw UsageError("--out FILE is required");
   if (args.values("move").empty() && args.values("group").empty()) throw UsageError("give at least one --move or --group");
-  const int resolution = args.value("resolution") ? parse_int("resolution", *args.value("resolution"), 1, 64) : 10;
-  const auto p = parse_numbers("face-at", *at, 3);
+  const int resolution = args.value("resolution") ? parse_int("--resolution", *args.value("resolution"), 1, 64) : 10;
+  const auto p = parse_numbers("--face-at", *at, 3);
 
   const auto start = std::chrono::steady_clock::now();
   const tools::ImportedModel model = tools::import_mesh(args.positionals()[0]);

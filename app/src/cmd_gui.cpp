@@ -35,7 +35,7 @@ const CommandSpec& gui_spec() {
 }
 
 int run_gui(const ParsedArgs& args) {
-  const auto size = args.value("size") ? parse_size("size", *args.value("size")) : std::array<int, 2>{1400, 850};
+  const auto size = args.value("size") ? parse_size("--size", *args.value("size")) : std::array<int, 2>{1400, 850};
   const auto screenshot = args.value("screenshot");
   std::optional<ScriptRunner> script;
   if (auto file = args.value("script")) script.emplace(read_gui_script(*file));

@@ -22,7 +22,7 @@ const OptionSpec kLibraryOption{"library", "PATH", "the library file (default: $
 const OptionSpec kJsonOption{"json", "", "print JSON"};
 
 std::int64_t parse_id(const std::string& text) {
-  return parse_int("ID", text, 1, std::numeric_limits<int>::max());
+  return parse_int("component ID", text, 1, std::numeric_limits<int>::max());
 }
 
 ComponentLibrary library_from(const ParsedArgs& args) {
@@ -266,6 +266,7 @@ int run_library_export(const ParsedArgs& args) {
   part.name = c.name;
   doc.replace_state({{part}, std::nullopt, 2});
   export_composition(doc, *out);
+  std::cout << "exported component " << id << " (" << c.name << ") to " << *out << "\n";
   return 0;
 }
 
@@ -282,6 +283,7 @@ int run_library_relabel(const ParsedArgs& args) {
   const std::int64_t id = parse_id(args.positionals()[0]);
   ComponentLibrary library = library_from(args);
   library.set_label(id, args.positionals()[1]);
+  std::cout << "component " << id << " is now labelled " << args.positionals()[1] << "\n";
   return 0;
 }
 

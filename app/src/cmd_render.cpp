@@ -28,7 +28,7 @@ const CommandSpec& render_spec() {
 int run_render(const ParsedArgs& args) {
   const auto out = args.value("out");
   if (!out) throw UsageError("--out FILE.png is required");
-  const auto size = args.value("size") ? parse_size("size", *args.value("size")) : std::array<int, 2>{1280, 720};
+  const auto size = args.value("size") ? parse_size("--size", *args.value("size")) : std::array<int, 2>{1280, 720};
   const auto view = args.value("view") ? parse_view("view", *args.value("view")) : engine::ViewPreset::Iso;
 
   std::vector<std::string> notes;

@@ -25,9 +25,9 @@ const CommandSpec& view_spec() {
 }
 
 int run_view(const ParsedArgs& args) {
-  const auto size = args.value("size") ? parse_size("size", *args.value("size")) : std::array<int, 2>{1280, 720};
+  const auto size = args.value("size") ? parse_size("--size", *args.value("size")) : std::array<int, 2>{1280, 720};
   const auto screenshot = args.value("screenshot");
-  const int frames = args.value("frames") ? parse_int("frames", *args.value("frames"), 1, 100000) : 5;
+  const int frames = args.value("frames") ? parse_int("--frames", *args.value("frames"), 1, 100000) : 5;
   const std::string path = args.positionals()[0];
   std::vector<std::string> notes;
   const auto drawables = load_drawables(path, &notes);

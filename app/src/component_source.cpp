@@ -10,7 +10,7 @@ namespace app {
 SourcedComponent load_component(const std::string& reference, const std::optional<std::string>& library_path) {
   SourcedComponent c;
   if (reference.rfind("lib:", 0) == 0) {
-    const std::int64_t id = parse_int("component", reference.substr(4), 1, std::numeric_limits<int>::max());
+    const std::int64_t id = parse_int("'" + reference + "'", reference.substr(4), 1, std::numeric_limits<int>::max());
     ComponentLibrary library = open_library(library_path ? std::optional<std::filesystem::path>(*library_path)
                                                          : std::nullopt);
     const ComponentSummary s = library.summary(id);

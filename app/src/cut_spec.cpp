@@ -42,13 +42,13 @@ tools::CutPlane parse_cut_argument(const std::string& option, const std::string&
   for (char c : text) commas += c == ',';
   std::vector<double> v;
   if (commas == 5) {
-    v = parse_numbers(option, text, 6);
+    v = parse_numbers("--" + option, text, 6);
     const auto p = make_cut_plane(v, nullptr, nullptr);
     check_cut_plane(p, "--" + option);
     return p;
   }
   if (commas == 10) {
-    v = parse_numbers(option, text, 11);
+    v = parse_numbers("--" + option, text, 11);
     const std::vector<double> plane(v.begin(), v.begin() + 6), extent(v.begin() + 6, v.begin() + 8),
         up(v.begin() + 8, v.end());
     const auto p = make_cut_plane(plane, &extent, &up);

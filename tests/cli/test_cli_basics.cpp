@@ -46,7 +46,14 @@ TEST(Cli, MistakesExitNonZeroWithAMessage) {
   EXPECT_NE(r.err.find("needs MODEL"), std::string::npos) << r.err;
   r = run("render x.obj --out y.png --size 12by7", dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("WxH"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--size: expected WxH"), std::string::npos) << r.err;
+  // A number inside an action is named by the action, not as an option.
+  r = run("compose add lib:1 move 1 a,b,c --out " + quote(dir / "x.archcollage"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("action 'move 1 a,b,c': 'a' is not a finite number"), std::string::npos) << r.err;
+  r = run("library show abc", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("component ID: 'abc' is not a whole number"), std::string::npos) << r.err;
   r = run("info " + quote(dir / "no-such-model.obj"), dir);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no-such-model.obj"), std::string::npos) << r.err;
@@ -123,13 +130,17 @@ TEST(Cli, LibraryAddListShowRelabelExportRemove) {
   EXPECT_EQ(tower_tops, 1);
   EXPECT_GE(builtin_tops, 10);
 
-  EXPECT_EQ(run("library relabel " + std::to_string(top_id) + " side", dir).exit_code, 0);
+  r = run("library relabel " + std::to_string(top_id) + " side", dir);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("is now labelled side"), std::string::npos) << r.out;
   r = run("library show " + std::to_string(top_id) + " --json", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["label"], "side");
   EXPECT_EQ(nlohmann::json::parse(r.out)["suggested_label"], "top");
 
-  EXPECT_EQ(run("library export " + std::to_string(top_id) + " --out " + quote(dir / "top.glb"), dir).exit_code, 0);
+  r = run("library export " + std::to_string(top_id) + " --out " + quote(dir / "top.glb"), dir);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("exported component " + std::to_string(top_id)), std::string::npos) << r.out;
   const auto info = nlohmann::json::parse(run("info --json " + quote(dir / "top.glb"), dir).out);
   EXPECT_NEAR(info["bbox"]["min"][1].get<double>(), 2.0, 1e-6);
 
