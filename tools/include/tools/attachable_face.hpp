@@ -107,9 +107,9 @@ struct AttachableFaces {
 
 /// Finds both attachable faces with the components placed at the given transforms.
 /// \throw std::invalid_argument when a transform has NaN or infinite values, a
-///        scale that is not positive or a non-unit quaternion; when the two
-///        centroids coincide (no line); or when a
-///        component has no face facing the other (e.g. an open surface facing away).
+///        scale that is not positive or a non-unit quaternion; and, when no
+///        faces are in contact, when the two centroids coincide (no line) or
+///        a component has no face facing the other (e.g. an open surface facing away).
 [[nodiscard]] AttachableFaces find_attachable_faces(const SnapComponent& master, const Transform& master_transform,
                                                     const SnapComponent& slave, const Transform& slave_transform);
 
