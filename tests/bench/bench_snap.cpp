@@ -7,7 +7,10 @@
 // which is what a finely tessellated real model looks like too.
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <memory>
 #include <optional>
+#include <string>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -226,39 +229,46 @@ void BM_SnapRealModelOntoBigBox(benchmark::State& state) {
   state.counters["fit_us"] = fit_us / n;
 }
 
-// Pieces cut from a real model with many planar regions (the town hall at a
-// third and two thirds of its height: the central section is the hall's roofs
-// and its tower), the top put back where it was cut from. Finding the faces
-// there (the contact search over both components' regions, then the faces)
-// beside the centroid line alone (the paper's rule: two ray casts).
+// Pieces cut from real models at a third and two thirds of their height,
+// the top put back where it was cut from: the town hall (its central section
+// is the hall's roofs and its tower; 831 planar regions in the two) and the
+// castle village (hundreds of houses: 37k regions, thousands of caps in the
+// one plane). Finding the faces there (the search for faces held against
+// each other, then the faces) beside the centroid line alone (the paper's
+// rule: two ray casts).
 struct RealPieces {
   PolygonMesh central, top;
   tools::SnapComponent central_component, top_component;
 };
 
-const RealPieces* real_pieces() {
-  static const std::optional<RealPieces> pieces = []() -> std::optional<RealPieces> {
-    if (testsupport::models_dir().empty()) return std::nullopt;
-    const PolygonMesh mesh = tools::import_mesh(testsupport::model_path("rauma-town-hall/rauma_town_hall.glb")).mesh;
+const RealPieces* real_pieces(const std::string& model) {
+  static std::map<std::string, std::unique_ptr<RealPieces>> cache;
+  if (testsupport::models_dir().empty()) return nullptr;
+  auto& entry = cache[model];
+  if (!entry) {
+    const PolygonMesh mesh = tools::import_mesh(testsupport::model_path(model)).mesh;
     const tools::Aabb box = mesh.bounding_box();
     auto at = [&](double share) {
       return tools::CutPlane{box.min + share * (box.max - box.min), Vec3(0, 1, 0), std::nullopt};
     };
     const tools::CutResult upper = tools::cut_by_plane(mesh, at(2.0 / 3.0));
-    RealPieces p{tools::cut_by_plane(upper.back, at(1.0 / 3.0)).front, upper.front, {}, {}};
-    return p;
-  }();
-  return pieces ? &*pieces : nullptr;
+    entry = std::make_unique<RealPieces>();
+    entry->central = tools::cut_by_plane(upper.back, at(1.0 / 3.0)).front;
+    entry->top = upper.front;
+    entry->central_component = tools::make_snap_component(entry->central);
+    entry->top_component = tools::make_snap_component(entry->top);
+  }
+  return entry.get();
 }
 
-void BM_FindFacesOfRealPieces(benchmark::State& state, bool contact) {
-  const RealPieces* p = real_pieces();
+void BM_FindFacesOfRealPieces(benchmark::State& state, const std::string& model, bool contact) {
+  const RealPieces* p = real_pieces(model);
   if (!p) {
     state.SkipWithError("shared models folder not found");
     return;
   }
-  static const auto central = tools::make_snap_component(p->central);
-  static const auto top = tools::make_snap_component(p->top);
+  const tools::SnapComponent& central = p->central_component;
+  const tools::SnapComponent& top = p->top_component;
   const Vec3 central_centroid = central.transform.apply_point(central.local_centroid);
   const Vec3 top_centroid = top.transform.apply_point(top.local_centroid);
   for (auto _ : state) {
@@ -284,7 +294,15 @@ BENCHMARK(BM_FindAttachableFaces)->Unit(benchmark::kMicrosecond)->Repetitions(5)
 BENCHMARK(BM_SnapFaces)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SnapWhileDragging)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SnapRealModelOntoBigBox)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, contact_then_centroid_line, true)
+BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, town_hall_contact_then_centroid_line,
+                  std::string("rauma-town-hall/rauma_town_hall.glb"), true)
     ->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, centroid_line_only, false)
+BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, town_hall_centroid_line_only,
+                  std::string("rauma-town-hall/rauma_town_hall.glb"), false)
+    ->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, castle_village_contact_then_centroid_line,
+                  std::string("castle-village/medieval_castle_with_village.glb"), true)
+    ->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, castle_village_centroid_line_only,
+                  std::string("castle-village/medieval_castle_with_village.glb"), false)
     ->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -155,69 +156,123 @@ void outline_box(const SnapComponent& self, const Transform& placement, PolygonM
 }
 
 // The pair of faces the slave is held against, if any (see the header).
+//
+// Candidates are found without comparing every pair of regions: master
+// regions are bucketed by normal (a grid of 1/8 on each coordinate, so a
+// normal within 5 degrees of another lies in its cell or a neighbouring
+// one), grouped within a bucket by equal normals (walls and floors share a
+// few), and sorted within a group by their plane's offset from a common
+// origin; a slave region then looks only at the groups near its reversed
+// normal, within the offsets its plane could touch.
 std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> contact_pair(const SnapComponent& master,
                                                                              const Transform& master_transform,
                                                                              const SnapComponent& slave,
                                                                              const Transform& slave_transform) {
   const double min_cos = std::cos(kContactMaxAngleRadians);
-  auto masters = placed_regions(master, master_transform);
-  auto slaves = placed_regions(slave, slave_transform);
-  // Only regions near the other component can touch it: a face reaches at
-  // most its radius (gap, plus along the plane) beyond its centroid, and
-  // the gap allowed is within a quarter of that.
-  auto keep_near = [](std::vector<PlacedRegion>& regions, const std::vector<PlacedRegion>& others) {
-    Aabb reach;
-    for (const PlacedRegion& o : others) {
-      reach.extend(o.centroid - Vec3(2.0 * o.radius));
-      reach.extend(o.centroid + Vec3(2.0 * o.radius));
-    }
-    std::erase_if(regions, [&](const PlacedRegion& r) {
-      for (int k = 0; k < 3; ++k)
-        if (r.centroid[k] + 2.0 * r.radius < reach.min[k] || r.centroid[k] - 2.0 * r.radius > reach.max[k]) return true;
-      return false;
-    });
+  // |a - b| for unit normals at most kContactMaxAngleRadians apart.
+  const double normal_slack = 2.0 * std::sin(0.5 * kContactMaxAngleRadians);
+  const auto masters = placed_regions(master, master_transform);
+  const auto slaves = placed_regions(slave, slave_transform);
+  const Vec3 origin = master_transform.apply_point(master.local_centroid);
+
+  constexpr double kCells = 8.0;
+  auto cell_of = [&](const Vec3& n) {
+    return glm::ivec3(static_cast<int>(std::lround(n.x * kCells)), static_cast<int>(std::lround(n.y * kCells)),
+                      static_cast<int>(std::lround(n.z * kCells)));
   };
-  keep_near(masters, slaves);
-  keep_near(slaves, masters);
+  auto key_of = [](const glm::ivec3& c) {
+    return (std::uint64_t(std::uint32_t(c.x + 64)) << 16) | (std::uint64_t(std::uint32_t(c.y + 64)) << 8) |
+           std::uint64_t(std::uint32_t(c.z + 64));
+  };
+  struct Entry {
+    double offset;        // of the region's plane from `origin`, along its normal
+    std::uint32_t index;  // into masters
+  };
+  // Regions of one normal; past kGroups distinct normals in a bucket (a
+  // curved surface) the last group takes the rest and any normal of the cell.
+  struct Group {
+    Vec3 normal;
+    bool mixed = false;
+    std::vector<Entry> entries;
+  };
+  constexpr std::size_t kGroups = 16;
+  std::unordered_map<std::uint64_t, std::vector<Group>> buckets;
+  for (std::uint32_t i = 0; i < masters.size(); ++i) {
+    const Vec3& n = masters[i].normal;
+    std::vector<Group>& groups = buckets[key_of(cell_of(n))];
+    auto g = std::find_if(groups.begin(), groups.end(),
+                          [&](const Group& x) { return x.mixed || glm::length(x.normal - n) <= 1e-12; });
+    if (g == groups.end()) {
+      groups.push_back({n, groups.size() + 1 == kGroups, {}});
+      g = groups.end() - 1;
+    }
+    g->entries.push_back({glm::dot(n, masters[i].centroid - origin), i});
+  }
+  for (auto& [key, groups] : buckets)
+    for (Group& g : groups)
+      std::sort(g.entries.begin(), g.entries.end(), [](const Entry& a, const Entry& b) { return a.offset < b.offset; });
+
   std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> best;
   double best_overlap = 0.0, best_gap = 0.0, best_offset = 0.0;
-  for (const PlacedRegion& m : masters) {
-    // The plane frame of the master face, for the outlines' overlap.
+  auto consider = [&](const PlacedRegion& m, const PlacedRegion& s) {
+    if (glm::dot(m.normal, s.normal) > -min_cos) return;  // not facing each other
+    const double reach = kContactMaxGap * 2.0 * std::min(m.radius, s.radius);
+    const double gap = glm::dot(s.centroid - m.centroid, m.normal);
+    if (gap < -reach || gap > reach) return;
+    // Far apart along the plane: the outlines' circles do not meet.
+    const Vec3 along = (s.centroid - m.centroid) - gap * m.normal;
+    if (glm::length(along) >= m.radius + s.radius) return;
+    // The outlines' rectangles in the master face's plane.
     const Vec3 helper = std::abs(m.normal.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
     const Vec3 e1 = glm::normalize(glm::cross(m.normal, helper)), e2 = glm::cross(m.normal, e1);
-    bool have_box = false;
-    Vec2 mlo, mhi;
-    for (const PlacedRegion& s : slaves) {
-      if (glm::dot(m.normal, s.normal) > -min_cos) continue;  // not facing each other
-      const double reach = kContactMaxGap * 2.0 * std::min(m.radius, s.radius);
-      const double gap = glm::dot(s.centroid - m.centroid, m.normal);
-      if (gap < -reach || gap > reach) continue;
-      // Far apart along the plane: the outlines' circles do not meet.
-      const Vec3 along = (s.centroid - m.centroid) - gap * m.normal;
-      if (glm::length(along) >= m.radius + s.radius) continue;
-      if (!have_box) outline_box(master, master_transform, m.region, e1, e2, mlo, mhi), have_box = true;
-      Vec2 slo, shi;
-      outline_box(slave, slave_transform, s.region, e1, e2, slo, shi);
-      const Vec2 size = glm::min(mhi, shi) - glm::max(mlo, slo);
-      if (!(size.x > 0.0) || !(size.y > 0.0)) continue;
-      // Intersection over union, so that faces of one size beat a small face
-      // inside a large one (an island cap inside a ring cap's box).
-      const Vec2 ms = mhi - mlo, ss = shi - slo;
-      const double common = size.x * size.y, either = ms.x * ms.y + ss.x * ss.y - common;
-      const double overlap = either > 0.0 ? common / either : 0.0;
-      if (overlap < kContactMinOverlap) continue;
-      const double offset = glm::length(along);
-      // The nearest across; between equally near, the most overlap, then the nearest along the plane.
-      const double band = 1e-9 * (m.radius + s.radius);
-      const bool as_near = std::abs(std::abs(gap) - best_gap) <= band;
-      const bool same_overlap = std::abs(overlap - best_overlap) <= 1e-9;
-      if (!best || (!as_near && std::abs(gap) < best_gap) ||
-          (as_near && (overlap > best_overlap + 1e-9 || (same_overlap && offset < best_offset)))) {
-        best = std::pair{m.region, s.region};
-        best_overlap = overlap;
-        best_gap = std::abs(gap);
-        best_offset = offset;
-      }
+    Vec2 mlo, mhi, slo, shi;
+    outline_box(master, master_transform, m.region, e1, e2, mlo, mhi);
+    outline_box(slave, slave_transform, s.region, e1, e2, slo, shi);
+    const Vec2 size = glm::min(mhi, shi) - glm::max(mlo, slo);
+    if (!(size.x > 0.0) || !(size.y > 0.0)) return;
+    // Intersection over union, so that faces of one size beat a small face
+    // inside a large one (an island cap inside a ring cap's box).
+    const Vec2 ms = mhi - mlo, ss = shi - slo;
+    const double common = size.x * size.y, either = ms.x * ms.y + ss.x * ss.y - common;
+    const double overlap = either > 0.0 ? common / either : 0.0;
+    if (overlap < kContactMinOverlap) return;
+    const double offset = glm::length(along);
+    // The nearest across; between equally near, the most overlap, then the nearest along the plane.
+    const double band = 1e-9 * (m.radius + s.radius);
+    const bool as_near = std::abs(std::abs(gap) - best_gap) <= band;
+    const bool same_overlap = std::abs(overlap - best_overlap) <= 1e-9;
+    if (!best || (!as_near && std::abs(gap) < best_gap) ||
+        (as_near && (overlap > best_overlap + 1e-9 || (same_overlap && offset < best_offset)))) {
+      best = std::pair{m.region, s.region};
+      best_overlap = overlap;
+      best_gap = std::abs(gap);
+      best_offset = offset;
+    }
+  };
+  // The groups near each reversed normal cell, looked up once per cell.
+  std::unordered_map<std::uint64_t, std::vector<const Group*>> near_groups;
+  for (const PlacedRegion& s : slaves) {
+    const Vec3 facing = -s.normal;
+    const glm::ivec3 cell = cell_of(facing);
+    auto [found, inserted] = near_groups.try_emplace(key_of(cell));
+    if (inserted)
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz)
+            if (const auto b = buckets.find(key_of(cell + glm::ivec3(dx, dy, dz))); b != buckets.end())
+              for (const Group& g : b->second) found->second.push_back(&g);
+    const double at = glm::dot(facing, s.centroid - origin);
+    const double from_origin = glm::length(s.centroid - origin);
+    for (const Group* g : found->second) {
+      // A master plane this region could touch lies within the gap allowed
+      // (at most half the slave face's radius) of its offset, up to the error
+      // of measuring along -s.normal instead of the master's own normal.
+      const double deviation = g->mixed ? normal_slack : glm::length(g->normal - facing);
+      if (deviation > normal_slack) continue;
+      const double window = 0.5 * s.radius + deviation * from_origin;
+      auto it = std::lower_bound(g->entries.begin(), g->entries.end(), at - window,
+                                 [](const Entry& e, double v) { return e.offset < v; });
+      for (; it != g->entries.end() && it->offset <= at + window; ++it) consider(masters[it->index], s);
     }
   }
   return best;
