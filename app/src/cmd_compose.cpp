@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "component_library.hpp"
 #include "component_source.hpp"
 #include "composition.hpp"
 #include "composition_geometry.hpp"
@@ -46,6 +47,14 @@ class Composer {
  public:
   Composer(Composition& doc, const std::optional<std::string>& library) : doc_(doc), undo_(doc), library_(library) {}
 
+  // Whether the part comes from the library model the master's part came from.
+  bool from_same_model(InstanceId master, const SourcedComponent& part) {
+    const auto& master_id = doc_.asset(doc_.instance(master).component).library_id;
+    if (!master_id || !part.library_id) return false;
+    ComponentLibrary library = open_library(library_ ? std::optional<std::filesystem::path>(*library_) : std::nullopt);
+    return library.same_source_model(*master_id, *part.library_id);
+  }
+
   void run(const std::vector<std::string>& action) {
     const std::string& verb = action[0];
     const std::string where = "action '" + join(action) + "'";
@@ -63,22 +72,28 @@ class Composer {
       // Parts keep the coordinates of the model they were cut from, which say
       // nothing about where they go here. So a part is placed by the centre of
       // its bottom: at x,y,z when given, else on top of the active master.
+      // A part from the master's own model that touched the master there
+      // goes back where it was beside it.
       const tools::Aabb local = c.mesh.bounding_box();
       const tools::Vec3 bottom_centre(local.center().x, local.min.y, local.center().z);
       tools::Vec3 target(0.0);
+      std::optional<tools::Transform> beside;
+      const std::optional<InstanceId> master = doc_.state().active_master;
       if (action.size() >= 4 && action[2] == "at") {
         const auto v = parse_numbers(where, action[3], 3);
         target = {v[0], v[1], v[2]};
       } else if (action.size() >= 3) {
         throw UsageError(where + ": expected 'add REF' or 'add REF at x,y,z'");
-      } else if (doc_.state().active_master) {
-        const tools::Aabb below = instance_world_mesh(doc_, *doc_.state().active_master).bounding_box();
+      } else if (master) {
+        if (from_same_model(*master, c)) beside = placement_beside_in_source(doc_, *master, c.mesh);
+        const tools::Aabb below = instance_world_mesh(doc_, *master).bounding_box();
         target = {below.center().x, below.max.y, below.center().z};
       }
       const std::string hash =
           doc_.add_asset(make_component_asset(c.name, c.label, c.library_id, c.mesh, c.textures));
-      undo_.apply(add_instance(hash, c.name, tools::Transform::from_translation(target - bottom_centre)));
-      say("added instance " + std::to_string(doc_.instances().back().id) + " (" + c.name + ")");
+      undo_.apply(add_instance(hash, c.name, beside.value_or(tools::Transform::from_translation(target - bottom_centre))));
+      say("added instance " + std::to_string(doc_.instances().back().id) + " (" + c.name + ")" +
+          (beside ? ", where it sits beside instance " + std::to_string(*master) + " in its model" : ""));
     } else if (verb == "make-master") {
       undo_.apply(make_master(instance(1)));
     } else if (verb == "snap") {

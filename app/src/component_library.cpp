@@ -186,6 +186,14 @@ ComponentSummary ComponentLibrary::summary(std::int64_t id) {
   return read_summary(s);
 }
 
+bool ComponentLibrary::same_source_model(std::int64_t a, std::int64_t b) {
+  auto s = db_.prepare("SELECT COUNT(DISTINCT model_id), COUNT(*) FROM components WHERE id IN (?, ?)");
+  s.bind(1, a);
+  s.bind(2, b);
+  if (!s.step()) return false;
+  return s.column_int(0) == 1 && s.column_int(1) == (a == b ? 1 : 2);
+}
+
 tools::PolygonMesh ComponentLibrary::mesh(std::int64_t id) {
   auto s = db_.prepare("SELECT mesh FROM components WHERE id = ?");
   s.bind(1, id);

@@ -80,6 +80,8 @@ class ComponentLibrary {
   [[nodiscard]] std::vector<ModelSummary> models();
   /// \throw std::out_of_range naming the id when there is no such component.
   [[nodiscard]] ComponentSummary summary(std::int64_t id);
+  /// Whether both components were cut from one source model (false when either is gone).
+  [[nodiscard]] bool same_source_model(std::int64_t a, std::int64_t b);
   [[nodiscard]] tools::PolygonMesh mesh(std::int64_t id);
   [[nodiscard]] nlohmann::json placement(std::int64_t id);
   [[nodiscard]] nlohmann::json metadata(std::int64_t id);

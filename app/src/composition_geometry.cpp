@@ -104,6 +104,20 @@ void export_composition(const Composition& doc, const std::filesystem::path& pat
   images.export_with(mesh);
 }
 
+std::optional<tools::Transform> placement_beside_in_source(const Composition& doc, InstanceId master,
+                                                          const tools::PolygonMesh& part) {
+  const tools::Transform placement = doc.instance(master).transform;
+  try {
+    const tools::PolygonMesh master_mesh = instance_local_mesh(doc, master);
+    const tools::SnapComponent m = tools::make_snap_component(master_mesh, placement);
+    const tools::SnapComponent p = tools::make_snap_component(part, placement);
+    if (tools::find_attachable_faces(m, p).master.source == tools::AttachableFace::Source::contact) return placement;
+  } catch (const std::invalid_argument&) {
+    // No faces to judge by (an empty or degenerate part): placed the usual way.
+  }
+  return std::nullopt;
+}
+
 tools::SnapResult snap_instances(const Composition& doc, InstanceId master, InstanceId slave,
                                  const tools::SnapOptions& options) {
   const tools::PolygonMesh master_mesh = instance_local_mesh(doc, master);

@@ -52,6 +52,13 @@ namespace app {
 /// \throw tools::MeshIoError (the model) / tools::FileError (an image) naming the file and the problem.
 void export_composition(const Composition& doc, const std::filesystem::path& path);
 
+/// Where a part cut from the same source model as `master` goes: as it sits
+/// beside the master in that model (the master's own transform), when it
+/// then touches the master, a face of each held against the other. Nothing
+/// when it would not (they were not neighbours there) or cannot be judged.
+[[nodiscard]] std::optional<tools::Transform> placement_beside_in_source(const Composition& doc, InstanceId master,
+                                                                         const tools::PolygonMesh& part);
+
 /// Snaps `slave` onto `master` along their centroid line (paper 3.3.2).
 /// The result's slave_transform is the slave's new placement.
 [[nodiscard]] tools::SnapResult snap_instances(const Composition& doc, InstanceId master, InstanceId slave,

@@ -156,10 +156,19 @@ InstanceId Composer::add_component(std::int64_t component_id) {
   ComponentAsset asset = make_component_asset(summary.name, summary.label, component_id, library_.mesh(component_id),
                                               library_.textures(summary.model_id));
   const tools::Aabb box = asset.mesh->bounding_box();
+  const std::shared_ptr<const tools::PolygonMesh> mesh = asset.mesh;
   const std::string hash = doc_->add_asset(std::move(asset));
 
-  // Next to the active master: above it for top and central parts, below it
-  // for bottom parts, beside it for side parts; on the ground when alone.
+  // A part from the master's own model that touched the master there goes
+  // back where it was beside it. Otherwise next to the active master: above
+  // it for top and central parts, below it for bottom parts, beside it for
+  // side parts; on the ground when alone.
+  std::optional<tools::Transform> beside;
+  if (const auto master = doc_->state().active_master) {
+    const auto& master_id = doc_->asset(doc_->instance(*master).component).library_id;
+    if (master_id && library_.same_source_model(*master_id, component_id))
+      beside = placement_beside_in_source(*doc_, *master, *mesh);
+  }
   tools::Vec3 at(0.0);
   if (doc_->state().active_master) {
     const tools::Aabb m = world_box(*doc_->state().active_master);
@@ -173,7 +182,7 @@ InstanceId Composer::add_component(std::int64_t component_id) {
       at = {c.x, m.max.y + gap, c.z};
   }
   const tools::Vec3 local_anchor(box.center().x, box.min.y, box.center().z);
-  const tools::Transform placement = tools::Transform::from_translation(at - local_anchor);
+  const tools::Transform placement = beside.value_or(tools::Transform::from_translation(at - local_anchor));
   const InstanceId id = doc_->state().next_id;
   apply(add_instance(hash, summary.name, placement));
   selected_ = id;

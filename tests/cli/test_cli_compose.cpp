@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -172,6 +173,29 @@ TEST(CliCompose, BuildsSnapsDeformsAndRendersFromTheBuiltinLibrary) {
   EXPECT_NE(r.err.find("no instance 1"), std::string::npos) << r.err;
   r = run("compose frobnicate --out " + quote(dir / "x.archcollage"), dir);
   EXPECT_EQ(r.exit_code, 2);
+}
+
+// Parts of one building added one onto the other go back as they were in it.
+TEST(CliCompose, PartsOfOneBuildingGoBackTogether) {
+  const auto dir = testsupport::scratch_dir("cli_compose_same_building");
+  const auto list = run("library list --json", dir);
+  ASSERT_EQ(list.exit_code, 0) << list.err;
+  std::map<std::string, int> clock_tower;
+  const auto all = nlohmann::json::parse(list.out);
+  for (const auto& c : all)
+    if (c["model"] == "Clock tower" && !clock_tower.count(c["label"])) clock_tower[c["label"]] = c["id"];
+  ASSERT_TRUE(clock_tower.count("bottom") && clock_tower.count("central")) << list.out;
+  const auto out = dir / "tower.archcollage";
+  const auto r = run("compose add lib:" + std::to_string(clock_tower["bottom"]) + " add lib:" +
+                         std::to_string(clock_tower["central"]) + " --out " + quote(out),
+                     dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("where it sits beside instance 1 in its model"), std::string::npos) << r.out;
+  const app::Composition doc = app::load_composition(out);
+  EXPECT_EQ(doc.instance(2).transform, doc.instance(1).transform);
+  // In place: snapping moves nothing.
+  const tools::SnapResult snap = app::snap_instances(doc, 1, 2);
+  EXPECT_LT(glm::length(snap.translation), 1e-9 * app::instance_world_mesh(doc, 1).bounding_box().diagonal());
 }
 
 TEST(CliDeform, LiftsTheCentreByNineSixteenthsAndStaysWatertight) {

@@ -33,14 +33,15 @@ namespace {
 #define REQUIRE_DISPLAY() \
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run, as scripts/run-tests.sh does)"
 
-// A bottom and a central component of the same source building (so they are
-// meant to stack), from the test's private copy of the built-in library.
+// A bottom and a central component, from the test's private copy of the
+// built-in library: of one building when `same_building` (Add then puts the
+// central back where it sat on the bottom), else of two.
 struct Parts {
   std::int64_t bottom = 0, central = 0;
   tools::PolygonMesh bottom_mesh, central_mesh;
 };
 
-Parts stacking_parts(const std::filesystem::path& dir) {
+Parts stacking_parts(const std::filesystem::path& dir, bool same_building = false) {
   // Any command creates the private library as a copy of the built-in one.
   const auto r = run("library list", dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -50,7 +51,7 @@ Parts stacking_parts(const std::filesystem::path& dir) {
   Parts p;
   for (const auto& b : bottoms)
     for (const auto& c : centrals)
-      if (!p.bottom && b.model_id == c.model_id) p.bottom = b.id, p.central = c.id;
+      if (!p.bottom && (b.model_id == c.model_id) == same_building) p.bottom = b.id, p.central = c.id;
   if (p.bottom) p.bottom_mesh = library.mesh(p.bottom), p.central_mesh = library.mesh(p.central);
   return p;
 }
@@ -149,6 +150,43 @@ TEST(GuiComposer, DraggedPartSnapsOntoItsMaster) {
   const auto image = engine::read_image(png);
   EXPECT_EQ(image.width, 900u);
   EXPECT_EQ(image.height, 600u);
+}
+
+// Parts of one building go back together: a central part added onto the
+// bottom it was cut from sits where it sat on it (snapping it changes
+// nothing); a top added onto that bottom, which it never touched, is placed
+// above it the usual way, with a gap.
+TEST(GuiComposer, APartAddedOntoItsOwnBuildingsNeighbourGoesBackInPlace) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_same_building");
+  const Parts parts = stacking_parts(dir, true);
+  ASSERT_NE(parts.bottom, 0) << "the built-in library has no bottom and central part of one building";
+  app::ComponentLibrary library(dir / "library.sqlite");
+  std::int64_t top = 0;
+  for (const auto& t : library.list("top"))
+    if (t.model_id == library.summary(parts.bottom).model_id) top = t.id;
+  ASSERT_NE(top, 0);
+  const auto both = dir / "both.archcollage", apart = dir / "apart.archcollage";
+  write(dir / "add.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                             "\nsave " + both.string() + "\nnew\nadd " + std::to_string(parts.bottom) +
+                             "\nadd " + std::to_string(top) + "\nsave " + apart.string() + "\n");
+  const auto r = run(gui(dir / "add.txt", dir / "add.png"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  const app::Composition together = app::load_composition(both);
+  ASSERT_EQ(together.instances().size(), 2u);
+  const app::InstanceId base = together.instances()[0].id, part = together.instances()[1].id;
+  const double size = parts.bottom_mesh.bounding_box().diagonal();
+  EXPECT_EQ(together.instance(part).transform, together.instance(base).transform) << "as in the building";
+  const tools::SnapResult again = app::snap_instances(together, base, part);
+  EXPECT_LT(glm::length(again.translation), 1e-9 * size);
+  EXPECT_NEAR(again.scale, 1.0, 1e-9);
+
+  const app::Composition separate = app::load_composition(apart);
+  ASSERT_EQ(separate.instances().size(), 2u);
+  const auto bottom_box = app::instance_world_mesh(separate, separate.instances()[0].id).bounding_box();
+  const auto top_box = app::instance_world_mesh(separate, separate.instances()[1].id).bounding_box();
+  EXPECT_GT(top_box.min.y, bottom_box.max.y) << "above, with a gap";
 }
 
 // A central part of two pieces (a building's block and its tower, cut
@@ -565,7 +603,7 @@ Highlight palette_highlight(const engine::RgbaImage& image) {
 TEST(GuiComposer, PaletteShowsAComponentInItsSourceModel) {
   REQUIRE_DISPLAY();
   const auto dir = testsupport::scratch_dir("gui_source_preview");
-  const Parts parts = stacking_parts(dir);
+  const Parts parts = stacking_parts(dir, true);  // one model, so one preview shows both
   ASSERT_NE(parts.bottom, 0);
   std::array<Highlight, 2> seen;
   for (int k = 0; k < 2; ++k) {
