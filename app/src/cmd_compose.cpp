@@ -255,7 +255,8 @@ int run_compose(const ParsedArgs& args) {
   composer.quiet = args.flag("json");
   for (const auto& a : actions) composer.run(a);
 
-  if (is_composition_file(*out))
+  const bool composition = is_composition_file(*out);
+  if (composition)
     save_composition(doc, *out);
   else
     export_composition(doc, *out);
@@ -271,7 +272,7 @@ int run_compose(const ParsedArgs& args) {
                            {"texture", i.texture}});
     std::cout << nlohmann::json{{"instances", instances}, {"last_snap", composer.last_snap()}}.dump(2) << "\n";
   } else {
-    std::cout << "saved " << doc.instances().size() << " instances to " << *out << "\n";
+    std::cout << (composition ? "saved " : "exported ") << doc.instances().size() << " instances to " << *out << "\n";
   }
   return 0;
 }
