@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "composition.hpp"
+#include "composition_geometry.hpp"
 #include "tools/edge_topology.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/normal_table.hpp"
@@ -20,7 +22,8 @@ const CommandSpec& info_spec() {
       "Reads MODEL (any format Assimp reads: OBJ, glTF/GLB, PLY, STL, DAE, 3DS, FBX, ...)\n"
       "and prints its vertices (welded), faces (as the file's polygons, not triangulated),\n"
       "triangles, distinct face normals (0.5 degree tolerance), planar regions, boundary\n"
-      "and non-manifold edges, and bounding box.",
+      "and non-manifold edges, and bounding box. For a .archcollage composition: its\n"
+      "parts (JSON key instances), then the same counts for all of them together, in place.",
       {{"json", "", "print JSON (keys vertices, faces, triangles, normals, planar_regions, boundary_edges, "
                     "non_manifold_edges, bbox{min,max})"}},
       1,
@@ -28,52 +31,103 @@ const CommandSpec& info_spec() {
   return spec;
 }
 
-int run_info(const ParsedArgs& args) {
-  const std::string path = args.positionals()[0];
-  const auto start = std::chrono::steady_clock::now();
-  const tools::ImportedModel model = tools::import_mesh(path);
-  const tools::PolygonMesh& mesh = model.mesh;
+namespace {
+
+// The counts `info` prints for a mesh, as JSON (the keys --json documents).
+nlohmann::json mesh_facts(const tools::PolygonMesh& mesh) {
   const auto topo = tools::build_edge_topology(mesh);
   const tools::NormalTable normals(mesh);
   const auto regions = tools::find_planar_regions(mesh, topo);
   const auto box = mesh.bounding_box();
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return {
+      {"vertices", mesh.vertex_count()},
+      {"faces", mesh.face_count()},
+      {"triangles", mesh.triangle_count()},
+      {"normals", normals.distinct_count()},
+      {"planar_regions", regions.size()},
+      {"boundary_edges", topo.boundary_edge_count()},
+      {"non_manifold_edges", topo.non_manifold_edge_count()},
+      {"materials", mesh.materials().size()},
+      {"bbox", {{"min", {box.min.x, box.min.y, box.min.z}}, {"max", {box.max.x, box.max.y, box.max.z}}}},
+  };
+}
 
-  if (args.flag("json")) {
-    nlohmann::json j = {
-        {"file", path},
-        {"vertices", mesh.vertex_count()},
-        {"faces", mesh.face_count()},
-        {"triangles", mesh.triangle_count()},
-        {"normals", normals.distinct_count()},
-        {"planar_regions", regions.size()},
-        {"boundary_edges", topo.boundary_edge_count()},
-        {"non_manifold_edges", topo.non_manifold_edge_count()},
-        {"materials", mesh.materials().size()},
-        {"bbox", {{"min", {box.min.x, box.min.y, box.min.z}}, {"max", {box.max.x, box.max.y, box.max.z}}}},
-        {"import",
-         {{"stored_faces", model.report.stored_faces},
-          {"dropped_degenerate_faces", model.report.dropped_degenerate_faces},
-          {"dropped_points", model.report.dropped_points},
-          {"dropped_lines", model.report.dropped_lines},
-          {"missing_textures", model.report.missing_textures},
-          {"warnings", model.report.warnings}}},
-        {"time_ms", ms},
-    };
+void print_facts(const nlohmann::json& j) {
+  const auto& mn = j["bbox"]["min"];
+  const auto& mx = j["bbox"]["max"];
+  std::cout << "  vertices            " << j["vertices"] << "\n"
+            << "  faces               " << j["faces"] << "\n"
+            << "  triangles           " << j["triangles"] << "\n"
+            << "  distinct normals    " << j["normals"] << "\n"
+            << "  planar regions      " << j["planar_regions"] << "\n"
+            << "  boundary edges      " << j["boundary_edges"] << "\n"
+            << "  non-manifold edges  " << j["non_manifold_edges"] << "\n"
+            << "  materials           " << j["materials"] << "\n"
+            << std::setprecision(6) << "  bbox min            " << mn[0].get<double>() << " " << mn[1].get<double>()
+            << " " << mn[2].get<double>() << "\n"
+            << "  bbox max            " << mx[0].get<double>() << " " << mx[1].get<double>() << " "
+            << mx[2].get<double>() << "\n";
+}
+
+// A composition: its parts, and the counts of all of them together, in place.
+int info_composition(const std::string& path, bool json) {
+  const Composition doc = load_composition(path);
+  tools::PolygonMesh all;
+  nlohmann::json parts = nlohmann::json::array();
+  for (const Instance& i : doc.instances()) {
+    const tools::PolygonMesh part = instance_world_mesh(doc, i.id);
+    all.append(part);
+    parts.push_back({{"id", i.id},
+                     {"name", i.name},
+                     {"master", i.master ? nlohmann::json(*i.master) : nlohmann::json()},
+                     {"faces", part.face_count()},
+                     {"deformations", i.deformations.size()},
+                     {"texture", i.texture}});
+  }
+  nlohmann::json j = mesh_facts(all);
+  j["file"] = path;
+  j["instances"] = parts;
+  if (json) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << path << "\n"
-            << "  vertices            " << mesh.vertex_count() << "\n"
-            << "  faces               " << mesh.face_count() << "\n"
-            << "  triangles           " << mesh.triangle_count() << "\n"
-            << "  distinct normals    " << normals.distinct_count() << "\n"
-            << "  planar regions      " << regions.size() << "\n"
-            << "  boundary edges      " << topo.boundary_edge_count() << "\n"
-            << "  non-manifold edges  " << topo.non_manifold_edge_count() << "\n"
-            << "  materials           " << mesh.materials().size() << "\n"
-            << std::setprecision(6) << "  bbox min            " << box.min.x << " " << box.min.y << " " << box.min.z << "\n"
-            << "  bbox max            " << box.max.x << " " << box.max.y << " " << box.max.z << "\n";
+  std::cout << path << "\n  a composition of " << parts.size() << (parts.size() == 1 ? " part" : " parts") << "\n";
+  for (const auto& p : parts) {
+    std::cout << "    " << p["id"] << "  " << p["name"].get<std::string>() << "  (" << p["faces"] << " faces";
+    if (!p["master"].is_null()) std::cout << ", on " << p["master"];
+    if (!p["texture"].get<std::string>().empty()) std::cout << ", painted " << p["texture"].get<std::string>();
+    if (p["deformations"].get<std::size_t>() > 0) std::cout << ", " << p["deformations"] << " deformed faces";
+    std::cout << ")\n";
+  }
+  std::cout << "  all parts together, in place:\n";
+  print_facts(j);
+  return 0;
+}
+
+}  // namespace
+
+int run_info(const ParsedArgs& args) {
+  const std::string path = args.positionals()[0];
+  if (is_composition_file(path)) return info_composition(path, args.flag("json"));
+  const auto start = std::chrono::steady_clock::now();
+  const tools::ImportedModel model = tools::import_mesh(path);
+  nlohmann::json j = mesh_facts(model.mesh);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  if (args.flag("json")) {
+    j["file"] = path;
+    j["import"] = {{"stored_faces", model.report.stored_faces},
+                   {"dropped_degenerate_faces", model.report.dropped_degenerate_faces},
+                   {"dropped_points", model.report.dropped_points},
+                   {"dropped_lines", model.report.dropped_lines},
+                   {"missing_textures", model.report.missing_textures},
+                   {"warnings", model.report.warnings}};
+    j["time_ms"] = ms;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << path << "\n";
+  print_facts(j);
   if (model.report.dropped_degenerate_faces)
     std::cout << "  note: " << model.report.dropped_degenerate_faces << " degenerate faces dropped on import\n";
   if (!model.report.missing_textures.empty())

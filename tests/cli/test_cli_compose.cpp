@@ -196,6 +196,18 @@ TEST(CliCompose, PartsOfOneBuildingGoBackTogether) {
   // In place: snapping moves nothing.
   const tools::SnapResult snap = app::snap_instances(doc, 1, 2);
   EXPECT_LT(glm::length(snap.translation), 1e-9 * app::instance_world_mesh(doc, 1).bounding_box().diagonal());
+
+  // info describes a composition: its parts, and all of them together.
+  const auto info = run("info --json " + quote(out), dir);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  ASSERT_EQ(j["instances"].size(), 2u);
+  EXPECT_EQ(j["instances"][1]["master"], 1);
+  const std::size_t faces = app::instance_world_mesh(doc, 1).face_count() + app::instance_world_mesh(doc, 2).face_count();
+  EXPECT_EQ(j["instances"][0]["faces"].get<std::size_t>() + j["instances"][1]["faces"].get<std::size_t>(), faces);
+  EXPECT_EQ(j["faces"].get<std::size_t>(), faces);
+  const auto text = run("info " + quote(out), dir);
+  EXPECT_NE(text.out.find("a composition of 2 parts"), std::string::npos) << text.out;
 }
 
 TEST(CliDeform, LiftsTheCentreByNineSixteenthsAndStaysWatertight) {
