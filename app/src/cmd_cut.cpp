@@ -4,6 +4,7 @@
 
 #include "export_images.hpp"
 #include "commands.hpp"
+#include "component_source.hpp"
 #include "cut_spec.hpp"
 #include "tools/mesh_io.hpp"
 
@@ -44,7 +45,7 @@ int run_cut(const ParsedArgs& args) {
       make_cut_plane(plane_numbers, extent.empty() ? nullptr : &extent, up.empty() ? nullptr : &up);
   check_cut_plane(plane, "--plane");
 
-  const auto model = tools::import_mesh(args.positionals()[0]);
+  const auto model = import_model_file(args.positionals()[0]);
   const tools::CutResult result = tools::cut_by_plane(model.mesh, plane);
   const tools::CutReport& r = result.report;
   auto empty_part = [&](const char* side) {

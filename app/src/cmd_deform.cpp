@@ -5,6 +5,7 @@
 
 #include "export_images.hpp"
 #include "commands.hpp"
+#include "component_source.hpp"
 #include "face_at_point.hpp"
 #include "tools/bezier_patch.hpp"
 #include "tools/mesh_io.hpp"
@@ -88,7 +89,7 @@ int run_deform(const ParsedArgs& args) {
   const auto p = parse_numbers("--face-at", *at, 3);
 
   const auto start = std::chrono::steady_clock::now();
-  const tools::ImportedModel model = tools::import_mesh(args.positionals()[0]);
+  const tools::ImportedModel model = import_model_file(args.positionals()[0]);
   const tools::PolygonMesh& mesh = model.mesh;
   const FaceAtPoint picked = face_at_point(mesh, {p[0], p[1], p[2]});
   tools::BezierDeformation d = tools::make_bezier_deformation(mesh, picked.face, resolution, resolution);

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "component_source.hpp"
 #include "component_library.hpp"
 #include "composition_geometry.hpp"
 #include "cut_spec.hpp"
@@ -67,7 +68,7 @@ int run_library_add(const ParsedArgs& args) {
   std::vector<tools::CutPlane> cuts;
   if (auto f = args.value("cuts")) cuts = read_cut_file(*f);
   for (const std::string& c : args.values("cut")) cuts.push_back(parse_cut_argument("cut", c));
-  tools::ImportedModel imported = tools::import_mesh(path);
+  tools::ImportedModel imported = import_model_file(path);
   // Faces with three distinct corners on one line survive import: a model of
   // nothing else has no plane to cut or to snap to.
   if (!(tools::mesh_area(imported.mesh) > 0.0))

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cli_args.hpp"
+#include "composition.hpp"
 #include "tools/mesh_io.hpp"
 
 namespace app {
@@ -22,10 +23,17 @@ SourcedComponent load_component(const std::string& reference, const std::optiona
     return c;
   }
   c.name = std::filesystem::path(reference).stem().string();
-  tools::ImportedModel model = tools::import_mesh(reference);
+  tools::ImportedModel model = import_model_file(reference);
   c.mesh = std::move(model.mesh);
   c.textures = std::move(model.textures);
   return c;
+}
+
+tools::ImportedModel import_model_file(const std::filesystem::path& path) {
+  if (is_composition_file(path))
+    throw UsageError(path.string() + " is a composition, and this takes a model file; write one with: archcollage "
+                                     "compose --from " + path.string() + " --out " + path.stem().string() + ".glb");
+  return tools::import_mesh(path);
 }
 
 tools::Transform transform_from_json(const nlohmann::json& j, const std::string& where) {

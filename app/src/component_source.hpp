@@ -22,6 +22,12 @@ struct SourcedComponent {
   std::vector<tools::EmbeddedTexture> textures;  ///< its source model's, which materials name "*N"
 };
 
+/// Imports a model file for the commands that take one (cut, deform, library
+/// add, a file part in compose).
+/// \throw UsageError for a composition, saying how to make a model of it;
+///        tools::MeshIoError as tools::import_mesh.
+[[nodiscard]] tools::ImportedModel import_model_file(const std::filesystem::path& path);
+
 /// "lib:ID" reads from the library at `library_path` (default: per-user); anything else is a model file.
 [[nodiscard]] SourcedComponent load_component(const std::string& reference,
                                               const std::optional<std::string>& library_path);

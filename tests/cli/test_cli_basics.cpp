@@ -51,6 +51,13 @@ TEST(Cli, MistakesExitNonZeroWithAMessage) {
   r = run("compose add lib:1 move 1 a,b,c --out " + quote(dir / "x.archcollage"), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("action 'move 1 a,b,c': 'a' is not a finite number"), std::string::npos) << r.err;
+  // A composition where a model file is wanted: how to make one.
+  ASSERT_EQ(run("compose add lib:1 --out " + quote(dir / "one.archcollage"), dir).exit_code, 0);
+  r = run("cut " + quote(dir / "one.archcollage") + " --plane 0,1,0,0,1,0 --out-front " + quote(dir / "a.obj"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is a composition, and this takes a model file; write one with: archcollage compose --from"),
+            std::string::npos)
+      << r.err;
   r = run("library show abc", dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("component ID: 'abc' is not a whole number"), std::string::npos) << r.err;
