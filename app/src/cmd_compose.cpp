@@ -47,14 +47,6 @@ class Composer {
  public:
   Composer(Composition& doc, const std::optional<std::string>& library) : doc_(doc), undo_(doc), library_(library) {}
 
-  // Whether the part comes from the library model the master's part came from.
-  bool from_same_model(InstanceId master, const SourcedComponent& part) {
-    const auto& master_id = doc_.asset(doc_.instance(master).component).library_id;
-    if (!master_id || !part.library_id) return false;
-    ComponentLibrary library = open_library(library_ ? std::optional<std::filesystem::path>(*library_) : std::nullopt);
-    return library.same_source_model(*master_id, *part.library_id);
-  }
-
   void run(const std::vector<std::string>& action) {
     const std::string& verb = action[0];
     const std::string where = "action '" + join(action) + "'";
@@ -85,7 +77,10 @@ class Composer {
       } else if (action.size() >= 3) {
         throw UsageError(where + ": expected 'add REF' or 'add REF at x,y,z'");
       } else if (master) {
-        if (from_same_model(*master, c)) beside = placement_beside_in_source(doc_, *master, c.mesh);
+        if (c.library_id) {
+          ComponentLibrary library = open_library(library_ ? std::optional<std::filesystem::path>(*library_) : std::nullopt);
+          beside = placement_beside_in_source(doc_, *master, library, *c.library_id, c.mesh);
+        }
         const tools::Aabb below = instance_world_mesh(doc_, *master).bounding_box();
         target = {below.center().x, below.max.y, below.center().z};
       }

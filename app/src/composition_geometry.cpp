@@ -105,7 +105,10 @@ void export_composition(const Composition& doc, const std::filesystem::path& pat
 }
 
 std::optional<tools::Transform> placement_beside_in_source(const Composition& doc, InstanceId master,
+                                                          ComponentLibrary& library, std::int64_t component_id,
                                                           const tools::PolygonMesh& part) {
+  const auto& master_id = doc.asset(doc.instance(master).component).library_id;
+  if (!master_id || !library.same_source_model(*master_id, component_id)) return std::nullopt;
   const tools::Transform placement = doc.instance(master).transform;
   try {
     const tools::PolygonMesh master_mesh = instance_local_mesh(doc, master);

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "component_library.hpp"
 #include "composition.hpp"
 #include "content/paint_textures.hpp"
 #include "tools/bezier_patch.hpp"
@@ -52,11 +53,14 @@ namespace app {
 /// \throw tools::MeshIoError (the model) / tools::FileError (an image) naming the file and the problem.
 void export_composition(const Composition& doc, const std::filesystem::path& path);
 
-/// Where a part cut from the same source model as `master` goes: as it sits
-/// beside the master in that model (the master's own transform), when it
-/// then touches the master, a face of each held against the other. Nothing
-/// when it would not (they were not neighbours there) or cannot be judged.
+/// Where library component `component_id` (mesh `part`) goes when added onto
+/// `master`, if it was cut from the master's own source model: as it sits
+/// beside the master there (the master's own transform), when it then
+/// touches the master, a face of each held against the other. Nothing when
+/// it comes from elsewhere, was not the master's neighbour, or cannot be judged.
 [[nodiscard]] std::optional<tools::Transform> placement_beside_in_source(const Composition& doc, InstanceId master,
+                                                                         ComponentLibrary& library,
+                                                                         std::int64_t component_id,
                                                                          const tools::PolygonMesh& part);
 
 /// Snaps `slave` onto `master` along their centroid line (paper 3.3.2).

@@ -164,11 +164,8 @@ InstanceId Composer::add_component(std::int64_t component_id) {
   // it for top and central parts, below it for bottom parts, beside it for
   // side parts; on the ground when alone.
   std::optional<tools::Transform> beside;
-  if (const auto master = doc_->state().active_master) {
-    const auto& master_id = doc_->asset(doc_->instance(*master).component).library_id;
-    if (master_id && library_.same_source_model(*master_id, component_id))
-      beside = placement_beside_in_source(*doc_, *master, *mesh);
-  }
+  if (const auto master = doc_->state().active_master)
+    beside = placement_beside_in_source(*doc_, *master, library_, component_id, *mesh);
   tools::Vec3 at(0.0);
   if (doc_->state().active_master) {
     const tools::Aabb m = world_box(*doc_->state().active_master);

@@ -294,15 +294,17 @@ BENCHMARK(BM_FindAttachableFaces)->Unit(benchmark::kMicrosecond)->Repetitions(5)
 BENCHMARK(BM_SnapFaces)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SnapWhileDragging)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SnapRealModelOntoBigBox)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, town_hall_contact_then_centroid_line,
-                  std::string("rauma-town-hall/rauma_town_hall.glb"), true)
-    ->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, town_hall_centroid_line_only,
-                  std::string("rauma-town-hall/rauma_town_hall.glb"), false)
-    ->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, castle_village_contact_then_centroid_line,
-                  std::string("castle-village/medieval_castle_with_village.glb"), true)
-    ->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(BM_FindFacesOfRealPieces, castle_village_centroid_line_only,
-                  std::string("castle-village/medieval_castle_with_village.glb"), false)
-    ->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+// Both real-model cases, each with its baseline.
+const bool kRealPiecesRegistered = [] {
+  for (const auto& [name, model] : {std::pair{"town_hall", "rauma-town-hall/rauma_town_hall.glb"},
+                                    std::pair{"castle_village", "castle-village/medieval_castle_with_village.glb"}})
+    for (const bool contact : {true, false})
+      benchmark::RegisterBenchmark(("BM_FindFacesOfRealPieces/" + std::string(name) +
+                                    (contact ? "_contact_then_centroid_line" : "_centroid_line_only"))
+                                       .c_str(),
+                                   BM_FindFacesOfRealPieces, std::string(model), contact)
+          ->Unit(benchmark::kMicrosecond)
+          ->Repetitions(5)
+          ->ReportAggregatesOnly(true);
+  return true;
+}();

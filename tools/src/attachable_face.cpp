@@ -5,7 +5,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 #include <unordered_map>
 #include <utility>
 
@@ -361,15 +360,17 @@ AttachableFaces find_attachable_faces(const SnapComponent& master, const Transfo
   faces.master_centroid = master_transform.apply_point(master.local_centroid);
   faces.slave_centroid = slave_transform.apply_point(slave.local_centroid);
   if (const auto contact = contact_pair(master, master_transform, slave, slave_transform)) {
-    for (auto [self, placement, region, face] :
-         {std::tuple{&master, &master_transform, contact->first, &faces.master},
-          std::tuple{&slave, &slave_transform, contact->second, &faces.slave}}) {
-      face->region = region;
-      face->seed_face = self->regions[region].faces.front();
-      face->source = AttachableFace::Source::contact;
-      fill_from_region(*self, *placement, *face);
-      face->hit_point = face->centroid;
-    }
+    auto in_contact = [](const SnapComponent& self, const Transform& placement, PolygonMesh::Index region) {
+      AttachableFace face;
+      face.region = region;
+      face.seed_face = self.regions[region].faces.front();
+      face.source = AttachableFace::Source::contact;
+      fill_from_region(self, placement, face);
+      face.hit_point = face.centroid;
+      return face;
+    };
+    faces.master = in_contact(master, master_transform, contact->first);
+    faces.slave = in_contact(slave, slave_transform, contact->second);
     return faces;
   }
   faces.master = find_attachable_face(master, master_transform, faces.slave_centroid);
