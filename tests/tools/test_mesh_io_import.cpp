@@ -346,7 +346,9 @@ TEST(MeshImportReport, AssimpWarningsAreCollected) {
   ASSERT_FALSE(model.report.warnings.empty());
   EXPECT_NE(model.report.warnings[0].find("failed to resolve vertex layer element"), std::string::npos)
       << model.report.warnings[0];
-  EXPECT_GT(model.report.unit_scale_factor, 0.0);
+  // Kenney's castle kit states UnitScaleFactor 100: a unit is a metre.
+  ASSERT_TRUE(model.report.stated_metres_per_unit.has_value());
+  EXPECT_DOUBLE_EQ(*model.report.stated_metres_per_unit, 1.0);
   // And a clean file reports nothing.
   const auto clean = tools::import_mesh(testsupport::model_path("kenney-city-builder/building-garage.glb"));
   EXPECT_TRUE(clean.report.warnings.empty());

@@ -424,7 +424,9 @@ TEST(SnapFaces, CutPiecesPutBackSnapInPlaceOnRealModels) {
     EXPECT_NEAR(r.scale, 1.0, 1e-9);
     // (NaN where a cap is simple only but for an unwelded spike, which the
     // exact booleans refuse: building-garage.glb.)
-    if (!std::isnan(r.fit.master_covered)) EXPECT_NEAR(r.fit.master_covered, 1.0, 1e-6);
+    if (!std::isnan(r.fit.master_covered)) {
+      EXPECT_NEAR(r.fit.master_covered, 1.0, 1e-6);
+    }
     ++checked;
   }
   EXPECT_GE(checked, 10);

@@ -117,6 +117,23 @@ std::string lower_extension(const fs::path& path) {
   return ext;
 }
 
+// Only what the format itself defines: a file that states no unit is left to
+// choose_model_units rather than guessed here.
+std::optional<double> stated_unit(const aiScene& scene, const fs::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".gltf" || ext == ".glb") return 1.0;  // glTF 2.0, section 3.3: metres
+  if (ext == ".dae") return 1.0;                    // Assimp scales COLLADA's <unit> into the root node
+  if (ext == ".fbx" && scene.mMetaData) {
+    // Centimetres per unit. AI_CONFIG_FBX_CONVERT_TO_M stays off, so
+    // coordinates stay as the file has them.
+    double scale = 0.0;
+    float scale_f = 0.0f;
+    if (scene.mMetaData->Get(std::string("UnitScaleFactor"), scale) && scale > 0.0) return scale / 100.0;
+    if (scene.mMetaData->Get(std::string("UnitScaleFactor"), scale_f) && scale_f > 0.0f) return scale_f / 100.0;
+  }
+  return std::nullopt;
+}
+
 glm::dmat4 to_dmat4(const aiMatrix4x4& m) {
   // Assimp is row-major (a1..a4 is the first row), glm column-major.
   return glm::dmat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4, m.d4);
@@ -421,14 +438,7 @@ ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
 
   std::error_code ec;
   const fs::path model_dir = fs::absolute(path, ec).parent_path();
-  if (scene->mMetaData) {
-    // FBX: the file's unit in centimetres. We leave AI_CONFIG_FBX_CONVERT_TO_M
-    // off and report the value, so coordinates stay as the file has them.
-    double scale = 0.0;
-    float scale_f = 0.0f;
-    if (scene->mMetaData->Get(std::string("UnitScaleFactor"), scale)) report.unit_scale_factor = scale;
-    else if (scene->mMetaData->Get(std::string("UnitScaleFactor"), scale_f)) report.unit_scale_factor = scale_f;
-  }
+  report.stated_metres_per_unit = stated_unit(*scene, path);
   for (unsigned t = 0; t < scene->mNumTextures; ++t) model.textures.push_back(convert_texture(*scene->mTextures[t]));
 
   PolygonMesh& mesh = model.mesh;

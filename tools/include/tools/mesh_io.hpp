@@ -88,9 +88,12 @@ struct ImportReport {
   std::size_t meshes = 0;                ///< meshes in the file
   std::size_t unused_meshes = 0;         ///< meshes no node refers to (imported untransformed)
   std::size_t mirrored_instances = 0;    ///< mesh instances whose transform flips orientation
-  /// The file's own unit, in centimetres per unit, where it states one (FBX
-  /// "UnitScaleFactor"); 0 when it states none. Informational: not applied.
-  double unit_scale_factor = 0.0;
+  /// The file's own unit, in metres, where the format has one: glTF is
+  /// metres by definition, FBX states its "UnitScaleFactor" (centimetres per
+  /// unit), Assimp has already applied a COLLADA file's <unit>. Empty for
+  /// formats without units (OBJ, STL, PLY, 3DS, ...). Not applied here: see
+  /// tools/model_units.hpp.
+  std::optional<double> stated_metres_per_unit;
   /// Texture files the materials name that do not exist on disk (the
   /// material keeps the path).
   std::vector<std::string> missing_textures;
@@ -111,8 +114,8 @@ struct ImportedModel {
 ///   refers to it; a transform with negative determinant reverses the face
 ///   winding so normals keep pointing outwards.
 /// - Units are what Assimp gives (node transforms included), with no
-///   scaling of our own. FBX files state their unit, reported as
-///   ImportReport::unit_scale_factor and left unapplied, so an FBX whose
+///   scaling of our own. The unit a file states is reported as
+///   ImportReport::stated_metres_per_unit and left unapplied, so an FBX whose
 ///   unit is the centimetre comes out in centimetres.
 /// - Materials keep name, base colour (glTF base colour, else diffuse; alpha
 ///   from opacity) and the first base-colour/diffuse texture. Texture paths
