@@ -1,9 +1,12 @@
 #include "cli_args.hpp"
 
+#include "tools/model_units.hpp"
+
 #include <iostream>
 
 #include <charconv>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace app {
@@ -134,6 +137,23 @@ std::array<int, 2> parse_size(const std::string& what, const std::string& text) 
 void print_notes(const std::vector<std::string>& notes) {
   for (std::size_t k = 0; k < notes.size() && k < 5; ++k) std::cerr << "note: " << notes[k] << "\n";
   if (notes.size() > 5) std::cerr << "note: and " << notes.size() - 5 << " more like these\n";
+}
+
+std::string metres_text(double metres) {
+  std::ostringstream out;
+  if (metres >= 100.0)
+    out << std::fixed << std::setprecision(0);
+  else if (metres >= 1.0)
+    out << std::fixed << std::setprecision(1);
+  else
+    out << std::setprecision(2);
+  out << metres << " m";
+  return out.str();
+}
+
+std::string unit_phrase(double metres_per_unit) {
+  const std::string d = tools::describe_unit(metres_per_unit);
+  return d.starts_with("1 unit") ? "units of " + metres_text(metres_per_unit) : "the " + d;
 }
 
 }  // namespace app

@@ -60,6 +60,11 @@ class ParsedArgs {
 /// a model with dozens of missing textures should not bury the output.
 void print_notes(const std::vector<std::string>& notes);
 
+/// A length for people: "4017 m", "40.2 m", "0.55 m".
+[[nodiscard]] std::string metres_text(double metres);
+/// A model's unit in a sentence: "the centimetre", or "units of 10.0 m".
+[[nodiscard]] std::string unit_phrase(double metres_per_unit);
+
 // Value parsers: each throws UsageError starting with `what` (the option as
 // typed, "--plane", or the action or argument it is part of) and saying what
 // was expected.

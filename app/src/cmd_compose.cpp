@@ -60,7 +60,9 @@ class Composer {
       return id;
     };
     if (verb == "add") {
-      const SourcedComponent c = load_component(arg(1), library_);
+      // A model file joins library parts in metres, as `library add` would take it.
+      const SourcedComponent c = load_component(arg(1), library_, FileUnits::metres);
+
       // Parts keep the coordinates of the model they were cut from, which say
       // nothing about where they go here. So a part is placed by the centre of
       // its bottom: at x,y,z when given, else on top of the active master.
@@ -87,8 +89,12 @@ class Composer {
       const std::string hash =
           doc_.add_asset(make_component_asset(c.name, c.label, c.library_id, c.mesh, c.textures));
       undo_.apply(add_instance(hash, c.name, beside.value_or(tools::Transform::from_translation(target - bottom_centre))));
+      const bool rescaled = c.units && c.units->metres_per_unit != 1.0;
       say("added instance " + std::to_string(doc_.instances().back().id) + " (" + c.name + ")" +
-          (beside ? ", where it sits beside instance " + std::to_string(*master) + " in its model" : ""));
+          (beside ? ", where it sits beside instance " + std::to_string(*master) + " in its model" : "") +
+          (rescaled ? ", its unit taken as " + unit_phrase(c.units->metres_per_unit) + " (" +
+                          metres_text(tools::largest_extent(c.mesh.bounding_box())) + " across)"
+                    : ""));
     } else if (verb == "make-master") {
       undo_.apply(make_master(instance(1)));
     } else if (verb == "snap") {
@@ -201,6 +207,8 @@ const CommandSpec& compose_spec() {
       "  add REF [at x,y,z]      load a component (lib:ID or a model file) with the centre of\n"
       "                          its bottom at x,y,z (default: on top of the current master);\n"
       "                          it becomes a slave of the current master, then the master\n"
+      "                          (a model file comes in metres, its unit taken as library add\n"
+      "                          takes it)\n"
       "  make-master N           the next add attaches to instance N\n"
       "  snap N [no-resize]      snap instance N onto its master\n"
       "  swap N                  swap instance N with its master\n"

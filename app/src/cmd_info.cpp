@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -8,7 +9,9 @@
 #include "composition.hpp"
 #include "composition_geometry.hpp"
 #include "tools/edge_topology.hpp"
+#include "library_ingest.hpp"
 #include "tools/mesh_io.hpp"
+#include "tools/model_units.hpp"
 #include "tools/normal_table.hpp"
 #include "tools/planar_regions.hpp"
 
@@ -22,10 +25,12 @@ const CommandSpec& info_spec() {
       "Reads MODEL (any format Assimp reads: OBJ, glTF/GLB, PLY, STL, DAE, 3DS, FBX, ...)\n"
       "and prints its vertices (welded), faces (as the file's polygons, not triangulated),\n"
       "triangles, distinct face normals (0.5 degree tolerance), planar regions, boundary\n"
-      "and non-manifold edges, and bounding box. For a .archcollage composition: its\n"
+      "and non-manifold edges, bounding box, and the unit the file states (and the one\n"
+      "`library add` would take, when that gives no building's size). For a .archcollage composition: its\n"
       "parts (JSON key instances), then the same counts for all of them together, in place.",
       {{"json", "", "print JSON (keys vertices, faces, triangles, normals, planar_regions, boundary_edges, "
-                    "non_manifold_edges, bbox{min,max})"}},
+                    "non_manifold_edges, bbox{min,max}, units{stated_metres_per_unit, library_metres_per_unit, "
+                    "library_basis})"}},
       1,
       1};
   return spec;
@@ -113,6 +118,12 @@ int run_info(const ParsedArgs& args) {
   const tools::ImportedModel model = tools::import_mesh(path);
   nlohmann::json j = mesh_facts(model.mesh);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  // What `library add` would take the unit to be (the file's own, if any, is not applied here).
+  const std::optional<double> stated = model.report.stated_metres_per_unit;
+  const tools::ModelUnits units = tools::choose_model_units(model.mesh.bounding_box(), stated);
+  j["units"] = {{"stated_metres_per_unit", stated ? nlohmann::json(*stated) : nlohmann::json()},
+                {"library_metres_per_unit", units.metres_per_unit},
+                {"library_basis", unit_basis_name(units.basis)}};
 
   if (args.flag("json")) {
     j["file"] = path;
@@ -128,6 +139,12 @@ int run_info(const ParsedArgs& args) {
   }
   std::cout << path << "\n";
   print_facts(j);
+  std::cout << "  unit                "
+            << (stated ? "the file states " + unit_phrase(*stated) : std::string("the file states none"));
+  if (units.basis == tools::UnitBasis::from_size)
+    std::cout << "; as no building is " << metres_text(tools::largest_extent(model.mesh.bounding_box()) * stated.value_or(1.0))
+              << " across, library add takes it as " << unit_phrase(units.metres_per_unit) << " (--units to choose)";
+  std::cout << "\n";
   if (model.report.dropped_degenerate_faces)
     std::cout << "  note: " << model.report.dropped_degenerate_faces << " degenerate faces dropped on import\n";
   if (!model.report.missing_textures.empty())

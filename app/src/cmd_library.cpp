@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 #include <set>
 
@@ -38,6 +39,34 @@ nlohmann::json summary_json(const ComponentSummary& c) {
           {"normals", c.normals},   {"planar_regions", c.regions}, {"mesh_hash", c.mesh_hash}};
 }
 
+// The library scales every model to metres; the user hears which unit it took
+// the file's to be whenever that is not simply the metre the file states.
+void print_unit_note(const tools::ModelUnits& units, std::optional<double> stated, const tools::Aabb& box,
+                     double metres_across) {
+  const std::string unit = unit_phrase(units.metres_per_unit);
+  const std::string across = metres_text(metres_across);
+  const char* choose = "; --units m|cm|mm|in|ft|NUMBER names another";
+  switch (units.basis) {
+    case tools::UnitBasis::given:
+      if (units.metres_per_unit != 1.0) std::cout << "note: scaled from " << unit << " to metres (" << across << " across)\n";
+      return;
+    case tools::UnitBasis::file:
+      if (units.metres_per_unit != 1.0)
+        std::cout << "note: the file's unit is " << unit << "; kept in metres (" << across << " across)\n";
+      return;
+    case tools::UnitBasis::assumed:
+      std::cout << "note: the file states no unit; taken as metres (" << across << " across)" << choose << "\n";
+      return;
+    case tools::UnitBasis::from_size: {
+      const double as_stated = tools::largest_extent(box) * stated.value_or(1.0);
+      std::cout << "note: in " << (stated ? "the file's unit, " + unit_phrase(*stated) + "," : std::string("metres"))
+                << " the model is " << metres_text(as_stated) << " across, no building's size; taken as " << unit
+                << ", it is " << across << " across" << choose << "\n";
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 const CommandSpec& library_add_spec() {
@@ -48,7 +77,9 @@ const CommandSpec& library_add_spec() {
       "Imports MODEL, cuts it by each plane in turn (every plane cuts every piece made so\n"
       "far), caps the holes, suggests a label for each piece (top, central, bottom, side),\n"
       "computes its normal metadata and planar regions, renders a thumbnail, and adds the\n"
-      "model with its components to the library in one transaction.\n"
+      "model with its components to the library in one transaction. The library keeps\n"
+      "models in metres, so parts of any two buildings fit together: cut planes are in\n"
+      "the file's units, and the model is scaled to metres after reading them.\n"
       "SPEC: px,py,pz,nx,ny,nz (an infinite plane) or px,py,pz,nx,ny,nz,hw,hh,ux,uy,uz\n"
       "(a rectangle of half extents hw,hh with height along u). A cut file holds\n"
       "{\"cuts\": [{\"point\": [..], \"normal\": [..], \"extent\": [hw, hh], \"up\": [..]}]}.",
@@ -56,6 +87,8 @@ const CommandSpec& library_add_spec() {
        {"cuts", "FILE.json", "cut planes from a JSON file (before any --cut)"},
        {"name", "NAME", "the model's name (default: the file name)"},
        {"attribution", "TEXT", "author and licence, kept with the model"},
+       {"units", "UNIT", "the file's unit: m, cm, mm, in, ft, ... or metres per unit (default: what the file "
+                         "states, else metres, unless that gives no building's size)"},
        {"no-thumbnails", "", "skip rendering thumbnails (no Vulkan needed)"},
        kLibraryOption, kJsonOption},
       1,
@@ -81,6 +114,16 @@ int run_library_add(const ParsedArgs& args) {
   print_notes(missing);
   IngestInput input{args.value("name").value_or(path.stem().string()), std::filesystem::absolute(path).string(),
                     args.value("attribution").value_or(""), imported.mesh, cuts};
+  const tools::Aabb box = imported.mesh.bounding_box();
+  if (const auto given = args.value("units")) {
+    try {
+      input.units = {tools::parse_metres_per_unit(*given), tools::UnitBasis::given};
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--units: ") + e.what());
+    }
+  } else {
+    input.units = tools::choose_model_units(box, imported.report.stated_metres_per_unit);
+  }
   std::unique_ptr<engine::Context> context;
   std::unique_ptr<ThumbnailMaker> thumbnails;
   if (!args.flag("no-thumbnails")) {
@@ -104,6 +147,7 @@ int run_library_add(const ParsedArgs& args) {
   ComponentLibrary library = library_from(args);
   const std::int64_t model_id = library.add(model);
   const auto all = library.list();
+  const double across = tools::largest_extent(box) * input.units.metres_per_unit;
   if (args.flag("json")) {
     nlohmann::json comps = nlohmann::json::array();
     for (const auto& c : all)
@@ -111,7 +155,11 @@ int run_library_add(const ParsedArgs& args) {
     std::cout << nlohmann::json{{"model_id", model_id}, {"components", comps}, {"loops_cut", report.loops_cut},
                                 {"loops_skipped", report.loops_skipped}, {"open_chains", report.open_chains},
                                 {"time_ms", {{"segment", report.segment_ms}, {"metadata", report.metadata_ms},
-                                             {"thumbnails", report.thumbnail_ms}}}}
+                                             {"thumbnails", report.thumbnail_ms}}},
+                                {"units", {{"metres_per_unit", input.units.metres_per_unit},
+                                           {"unit", tools::describe_unit(input.units.metres_per_unit)},
+                                           {"basis", unit_basis_name(input.units.basis)},
+                                           {"metres_across", across}}}}
                      .dump(2)
               << "\n";
   } else {
@@ -120,6 +168,7 @@ int run_library_add(const ParsedArgs& args) {
     for (const auto& c : all)
       if (c.model_id == model_id) std::cout << "  " << c.id << "  " << c.label << "  " << c.name << "\n";
     // Only what happened, each with what it means for the parts.
+    print_unit_note(input.units, imported.report.stated_metres_per_unit, box, across);
     if (report.pieces_without_area)
       std::cout << "note: " << report.pieces_without_area
                 << (report.pieces_without_area == 1 ? " piece has" : " pieces have")
@@ -212,6 +261,17 @@ int run_library_show(const ParsedArgs& args) {
               << " planar regions\n";
     const std::size_t cuts = j["placement"]["cuts"].size();
     std::cout << "  made by " << cuts << (cuts == 1 ? " cut" : " cuts") << "\n";
+    // Libraries from before units were kept have no record of them.
+    if (const auto& placement = j["placement"]; placement.contains("units")) {
+      const double m = placement["units"].value("metres_per_unit", 1.0);
+      const std::string basis = placement["units"].value("basis", "");
+      std::cout << "  in metres; its model's unit was " << unit_phrase(m)
+                << (basis == "file"      ? " (as the file states)"
+                    : basis == "size"    ? " (taken from the model's size)"
+                    : basis == "assumed" ? " (the file states none)"
+                                         : "")
+                << "\n";
+    }
     if (!used.empty()) {
       std::cout << "  textures";
       for (const std::string& t : used) std::cout << " " << t;

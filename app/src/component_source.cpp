@@ -8,7 +8,8 @@
 
 namespace app {
 
-SourcedComponent load_component(const std::string& reference, const std::optional<std::string>& library_path) {
+SourcedComponent load_component(const std::string& reference, const std::optional<std::string>& library_path,
+                                FileUnits file_units) {
   SourcedComponent c;
   if (reference.rfind("lib:", 0) == 0) {
     const std::int64_t id = parse_int("'" + reference + "'", reference.substr(4), 1, std::numeric_limits<int>::max());
@@ -26,6 +27,11 @@ SourcedComponent load_component(const std::string& reference, const std::optiona
   tools::ImportedModel model = import_model_file(reference);
   c.mesh = std::move(model.mesh);
   c.textures = std::move(model.textures);
+  if (file_units == FileUnits::metres) {
+    c.units = tools::choose_model_units(c.mesh.bounding_box(), model.report.stated_metres_per_unit);
+    if (c.units->metres_per_unit != 1.0)
+      for (tools::Vec3& p : c.mesh.positions()) p *= c.units->metres_per_unit;
+  }
   return c;
 }
 

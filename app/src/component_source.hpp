@@ -9,6 +9,7 @@
 
 #include "component_library.hpp"
 #include "tools/mesh_io.hpp"
+#include "tools/model_units.hpp"
 #include "tools/polygon_mesh.hpp"
 #include "tools/transform.hpp"
 
@@ -20,6 +21,15 @@ struct SourcedComponent {
   std::optional<std::int64_t> library_id;
   tools::PolygonMesh mesh;
   std::vector<tools::EmbeddedTexture> textures;  ///< its source model's, which materials name "*N"
+  /// For a model file read with FileUnits::metres: the unit it was taken in
+  /// and scaled from (library components are in metres already).
+  std::optional<tools::ModelUnits> units;
+};
+
+/// What becomes of a model file's coordinates.
+enum class FileUnits {
+  as_stored,  ///< as the file has them (snap: a file-to-file tool)
+  metres,     ///< scaled to metres as `library add` would (a part joining library parts)
 };
 
 /// Imports a model file for the commands that take one (cut, deform, library
@@ -30,7 +40,8 @@ struct SourcedComponent {
 
 /// "lib:ID" reads from the library at `library_path` (default: per-user); anything else is a model file.
 [[nodiscard]] SourcedComponent load_component(const std::string& reference,
-                                              const std::optional<std::string>& library_path);
+                                              const std::optional<std::string>& library_path,
+                                              FileUnits file_units = FileUnits::as_stored);
 
 /// A transform as JSON: {"translation": [x,y,z], "rotation": [w,x,y,z], "scale": s or [sx,sy,sz]},
 /// every key optional. \throw UsageError naming what is wrong.

@@ -1,6 +1,7 @@
 #include "library_ingest.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <numbers>
 
@@ -41,9 +42,38 @@ nlohmann::json component_metadata_json(const tools::PolygonMesh& mesh) {
           {"regions", out_regions}};
 }
 
-NewSourceModel ingest(const IngestInput& input, const ThumbnailRenderer& thumbnails, IngestReport* report) {
+const char* unit_basis_name(tools::UnitBasis basis) {
+  switch (basis) {
+    case tools::UnitBasis::given: return "given";
+    case tools::UnitBasis::file: return "file";
+    case tools::UnitBasis::assumed: return "assumed";
+    case tools::UnitBasis::from_size: return "size";
+  }
+  return "given";
+}
+
+NewSourceModel ingest(const IngestInput& given, const ThumbnailRenderer& thumbnails, IngestReport* report) {
   IngestReport r;
   auto t = Clock::now();
+  // Scaled before cutting rather than after: every stored coordinate (pieces,
+  // the whole model, placement, regions) is then in metres alike, and the
+  // cut's tolerances are relative to the model's size anyway.
+  const double s = given.units.metres_per_unit;
+  if (!(std::isfinite(s) && s > 0.0))
+    throw std::invalid_argument("ingest: metres per unit must be positive and finite (got " + std::to_string(s) + ")");
+  IngestInput scaled;
+  const IngestInput& input = s == 1.0 ? given : scaled;
+  if (s != 1.0) {
+    scaled = given;
+    for (tools::Vec3& p : scaled.mesh.positions()) p *= s;
+    for (tools::CutPlane& c : scaled.cuts) {
+      c.point *= s;
+      if (c.rectangle) {
+        c.rectangle->half_width *= s;
+        c.rectangle->half_height *= s;
+      }
+    }
+  }
   const tools::SegmentResult segments = tools::segment_by_planes(input.mesh, input.cuts);
   r.segment_ms = ms_since(t);
   r.pieces = segments.pieces.size();
@@ -103,7 +133,8 @@ NewSourceModel ingest(const IngestInput& input, const ThumbnailRenderer& thumbna
     c.placement = {{"cuts", made_by},
                    {"bbox", {{"min", vec(box.min)}, {"max", vec(box.max)}}},
                    {"source_bbox", {{"min", vec(input.mesh.bounding_box().min)}, {"max", vec(input.mesh.bounding_box().max)}}},
-                   {"cap_faces", cap_faces}};
+                   {"cap_faces", cap_faces},
+                   {"units", {{"metres_per_unit", s}, {"basis", unit_basis_name(given.units.basis)}}}};
     t = Clock::now();
     c.metadata = component_metadata_json(piece.mesh);
     r.metadata_ms += ms_since(t);

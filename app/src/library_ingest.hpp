@@ -11,6 +11,7 @@
 
 #include "component_library.hpp"
 #include "tools/cut_by_plane.hpp"
+#include "tools/model_units.hpp"
 #include "tools/polygon_mesh.hpp"
 
 namespace app {
@@ -23,8 +24,11 @@ struct IngestInput {
   std::string name;
   std::string source;
   std::string attribution;
-  tools::PolygonMesh mesh;
-  std::vector<tools::CutPlane> cuts;
+  tools::PolygonMesh mesh;             ///< in the file's units
+  std::vector<tools::CutPlane> cuts;   ///< in the file's units, as the user gave them
+  /// The library keeps models in metres: the mesh and the cuts are scaled by
+  /// this before cutting, and the unit is recorded in each component's placement.
+  tools::ModelUnits units{1.0, tools::UnitBasis::given};
 };
 
 struct IngestReport {
@@ -38,6 +42,10 @@ struct IngestReport {
 /// {"tolerance_degrees", "normals": [{"normal", "faces"}], "regions": [{"normal",
 /// "centroid", "area", "faces"}]}.
 [[nodiscard]] nlohmann::json component_metadata_json(const tools::PolygonMesh& mesh);
+
+/// "given", "file", "assumed" or "size": how a model's unit was decided, as
+/// placement JSON stores it.
+[[nodiscard]] const char* unit_basis_name(tools::UnitBasis basis);
 
 /// Segments and describes the model; nothing is written yet.
 [[nodiscard]] NewSourceModel ingest(const IngestInput& input, const ThumbnailRenderer& thumbnails,

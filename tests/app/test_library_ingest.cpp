@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include <glm/geometric.hpp>
+
 #include "content/builtin_buildings.hpp"
 #include "library_ingest.hpp"
 #include "test_support.hpp"
@@ -48,4 +50,39 @@ TEST(LibraryIngest, BuiltinLibraryHasFullPalettes) {
   std::map<std::string, int> per_label;
   for (const auto& c : lib.list()) ++per_label[c.label];
   for (const char* label : {"top", "central", "bottom", "side"}) EXPECT_GE(per_label[label], 3) << label;
+}
+
+TEST(LibraryIngest, AModelInCentimetresIsKeptInMetresAndCutWhereItsOwnCoordinatesSaid) {
+  // The clock tower drawn in centimetres, its cuts given in centimetres too.
+  const auto* tower = content::find_builtin_building("clock-tower");
+  const tools::PolygonMesh metres = tower->generate();
+  IngestInput in_cm{"Clock tower", "test", "test", metres, builtin_cut_planes("clock-tower")};
+  for (tools::Vec3& p : in_cm.mesh.positions()) p *= 100.0;
+  for (tools::CutPlane& c : in_cm.cuts) c.point *= 100.0;
+  in_cm.units = {0.01, tools::UnitBasis::from_size};
+  const NewSourceModel scaled = ingest(in_cm, {});
+  const NewSourceModel plain = ingest({"Clock tower", "test", "test", metres, builtin_cut_planes("clock-tower")}, {});
+  ASSERT_EQ(scaled.components.size(), plain.components.size());
+  const double diag = metres.bounding_box().diagonal();
+  EXPECT_NEAR(glm::length(scaled.mesh.bounding_box().max - metres.bounding_box().max), 0.0, 1e-12 * diag);
+  for (std::size_t i = 0; i < plain.components.size(); ++i) {
+    const NewComponent& a = scaled.components[i];
+    const NewComponent& b = plain.components[i];
+    EXPECT_EQ(a.label, b.label);
+    EXPECT_EQ(a.mesh.face_count(), b.mesh.face_count());
+    EXPECT_NEAR(tools::mesh_volume(a.mesh), tools::mesh_volume(b.mesh), 1e-9 * tools::mesh_volume(b.mesh));
+    EXPECT_NEAR(glm::length(a.mesh.bounding_box().min - b.mesh.bounding_box().min), 0.0, 1e-12 * diag);
+    EXPECT_EQ(a.metadata["regions"].size(), b.metadata["regions"].size());
+    // The stored cuts and the unit: in metres, and how the unit was decided.
+    ASSERT_EQ(a.placement["cuts"].size(), b.placement["cuts"].size());
+    for (std::size_t k = 0; k < b.placement["cuts"].size(); ++k)
+      for (int axis = 0; axis < 3; ++axis)
+        EXPECT_NEAR(a.placement["cuts"][k]["point"][axis].get<double>(),
+                    b.placement["cuts"][k]["point"][axis].get<double>(), 1e-12 * diag);
+    EXPECT_DOUBLE_EQ(a.placement["units"]["metres_per_unit"].get<double>(), 0.01);
+    EXPECT_EQ(a.placement["units"]["basis"], "size");
+    EXPECT_EQ(b.placement["units"]["basis"], "given");
+  }
+  in_cm.units.metres_per_unit = 0.0;
+  EXPECT_THROW((void)ingest(in_cm, {}), std::invalid_argument);
 }

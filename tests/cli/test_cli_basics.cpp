@@ -211,7 +211,8 @@ TEST(Cli, LibraryAddSaysWhatTheCutsCouldNotDo) {
   EXPECT_NE(r.out.find("note: 1 cut loop crosses the border"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("does not close"), std::string::npos) << r.out;
 
-  r = run("library add " + quote(write_cube_obj(dir, 3.0)) + " --cut 0,1,0,0,1,0 --no-thumbnails", dir);
+  // A clean cut of a model in a unit it was given: nothing to note.
+  r = run("library add " + quote(write_cube_obj(dir, 3.0)) + " --cut 0,1,0,0,1,0 --units m --no-thumbnails", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find("note:"), std::string::npos) << r.out;
 }

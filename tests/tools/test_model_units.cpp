@@ -85,6 +85,8 @@ TEST(ModelUnits, UnitsByNameOrNumber) {
   EXPECT_EQ(tools::describe_unit(0.01), "centimetre");
   EXPECT_EQ(tools::describe_unit(0.3048), "foot");
   EXPECT_EQ(tools::describe_unit(0.5), "1 unit = 0.5 m");
+  EXPECT_EQ(tools::describe_unit(10.0), "1 unit = 10 m");  // read as "dam", said plainly
+  EXPECT_DOUBLE_EQ(tools::parse_metres_per_unit("dam"), 10.0);
 }
 
 TEST(ModelUnits, GltfStatesMetresAndObjStatesNothing) {

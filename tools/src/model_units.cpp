@@ -16,6 +16,7 @@ struct NamedUnit {
   std::string_view singular;
   std::string_view plural;
   double metres;
+  bool named_back = true;  ///< describe_unit says it by name (few people think in decametres)
 };
 
 // Both spellings of metre: users write either.
@@ -24,11 +25,11 @@ constexpr std::array<NamedUnit, 9> kUnits{{
     {"cm", "centimetre", "centimetres", 0.01},
     {"mm", "millimetre", "millimetres", 0.001},
     {"km", "kilometre", "kilometres", 1000.0},
-    {"dm", "decimetre", "decimetres", 0.1},
+    {"dm", "decimetre", "decimetres", 0.1, false},
     {"in", "inch", "inches", 0.0254},
     {"ft", "foot", "feet", 0.3048},
     {"yd", "yard", "yards", 0.9144},
-    {"dam", "decametre", "decametres", 10.0},
+    {"dam", "decametre", "decametres", 10.0, false},
 }};
 
 std::string american(std::string_view s) {
@@ -41,10 +42,14 @@ bool same_factor(double a, double b) { return std::abs(a - b) <= 1e-12 * std::ma
 
 }  // namespace
 
+double largest_extent(const Aabb& box) {
+  const Vec3 size = box.size();
+  return std::max({size.x, size.y, size.z});
+}
+
 ModelUnits choose_model_units(const Aabb& box, std::optional<double> stated_metres_per_unit) {
   if (box.empty()) throw std::invalid_argument("choose_model_units: the model has no vertices");
-  const Vec3 size = box.size();
-  const double extent = std::max({size.x, size.y, size.z});
+  const double extent = largest_extent(box);
   if (!std::isfinite(extent) || !(extent > 0.0))
     throw std::invalid_argument("choose_model_units: the model's bounding box is not finite or is a single point");
   const bool stated = stated_metres_per_unit && std::isfinite(*stated_metres_per_unit) && *stated_metres_per_unit > 0.0;
@@ -74,7 +79,7 @@ double parse_metres_per_unit(std::string_view text) {
 
 std::string describe_unit(double metres_per_unit) {
   for (const NamedUnit& u : kUnits)
-    if (same_factor(metres_per_unit, u.metres)) return std::string(u.singular);
+    if (u.named_back && same_factor(metres_per_unit, u.metres)) return std::string(u.singular);
   char buffer[32];
   const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, metres_per_unit);
   return "1 unit = " + std::string(buffer, ec == std::errc() ? ptr : buffer) + " m";

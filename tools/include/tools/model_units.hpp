@@ -35,6 +35,10 @@ inline constexpr double kMaxBuildingMetres = 500.0;
 /// The size a guessed unit brings a model nearest to (in ratio).
 inline constexpr double kTypicalBuildingMetres = 30.0;
 
+/// The largest of the box's three extents (0 for an empty box): the size
+/// the unit is judged by.
+[[nodiscard]] double largest_extent(const Aabb& box);
+
 /// Decides the unit of a model of bounding box `box`.
 ///
 /// The stated unit (else metres) is kept when it makes the model's largest
@@ -53,8 +57,8 @@ inline constexpr double kTypicalBuildingMetres = 30.0;
 /// \throw std::invalid_argument naming the text and what is accepted.
 [[nodiscard]] double parse_metres_per_unit(std::string_view text);
 
-/// The unit in words: "metre", "centimetre", "inch", ..., or "1 unit = 0.1 m"
-/// for any other factor.
+/// The unit in words: "metre", "centimetre", "millimetre", "kilometre",
+/// "inch", "foot", "yard", or "1 unit = 0.1 m" for any other factor.
 [[nodiscard]] std::string describe_unit(double metres_per_unit);
 
 }  // namespace tools
