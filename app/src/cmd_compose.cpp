@@ -64,34 +64,29 @@ class Composer {
       const SourcedComponent c = load_component(arg(1), library_, FileUnits::metres);
 
       // Parts keep the coordinates of the model they were cut from, which say
-      // nothing about where they go here. So a part is placed by the centre of
-      // its bottom: at x,y,z when given, else on top of the active master.
-      // A part from the master's own model that touched the master there
-      // goes back where it was beside it.
-      const tools::Aabb local = c.mesh.bounding_box();
-      const tools::Vec3 bottom_centre(local.center().x, local.min.y, local.center().z);
-      tools::Vec3 target(0.0);
-      std::optional<tools::Transform> beside;
-      const std::optional<InstanceId> master = doc_.state().active_master;
+      // nothing about where they go here: at x,y,z (the centre of its bottom)
+      // when given, else onto the current master (place_added_part).
+      AddedPartPlacement placed;
       if (action.size() >= 4 && action[2] == "at") {
         const auto v = parse_numbers(where, action[3], 3);
-        target = {v[0], v[1], v[2]};
+        const tools::Aabb local = c.mesh.bounding_box();
+        placed.transform = tools::Transform::from_translation(tools::Vec3(v[0], v[1], v[2]) -
+                                                              tools::Vec3(local.center().x, local.min.y, local.center().z));
       } else if (action.size() >= 3) {
         throw UsageError(where + ": expected 'add REF' or 'add REF at x,y,z'");
-      } else if (master) {
-        if (c.library_id) {
-          ComponentLibrary library = open_library(library_ ? std::optional<std::filesystem::path>(*library_) : std::nullopt);
-          beside = placement_beside_in_source(doc_, *master, library, *c.library_id, c.mesh);
-        }
-        const tools::Aabb below = instance_world_mesh(doc_, *master).bounding_box();
-        target = {below.center().x, below.max.y, below.center().z};
+      } else {
+        std::optional<ComponentLibrary> library;
+        if (c.library_id && doc_.state().active_master)
+          library.emplace(open_library(library_ ? std::optional<std::filesystem::path>(*library_) : std::nullopt));
+        placed = place_added_part(doc_, library ? &*library : nullptr, c.library_id, c.label, c.mesh, 0.0);
       }
+      const std::optional<InstanceId> master = doc_.state().active_master;
       const std::string hash =
           doc_.add_asset(make_component_asset(c.name, c.label, c.library_id, c.mesh, c.textures));
-      undo_.apply(add_instance(hash, c.name, beside.value_or(tools::Transform::from_translation(target - bottom_centre))));
+      undo_.apply(add_instance(hash, c.name, placed.transform));
       const bool rescaled = c.units && c.units->metres_per_unit != 1.0;
       say("added instance " + std::to_string(doc_.instances().back().id) + " (" + c.name + ")" +
-          (beside ? ", where it sits beside instance " + std::to_string(*master) + " in its model" : "") +
+          (placed.beside_in_source ? ", where it sits beside instance " + std::to_string(*master) + " in its model" : "") +
           (rescaled ? ", its unit taken as " + unit_phrase(c.units->metres_per_unit) + " (" +
                           metres_text(tools::largest_extent(c.mesh.bounding_box())) + " across)"
                     : ""));
@@ -205,7 +200,9 @@ const CommandSpec& compose_spec() {
       "Runs actions in order, each as an undoable edit, and saves the composition.\n"
       "Actions (instances are numbered 1, 2, ... in load order):\n"
       "  add REF [at x,y,z]      load a component (lib:ID or a model file) with the centre of\n"
-      "                          its bottom at x,y,z (default: on top of the current master);\n"
+      "                          its bottom at x,y,z (default: on the current master's top face;\n"
+      "                          a bottom part under its bottom face, a side part beside it;\n"
+      "                          a part of the master's building where it sat beside it);\n"
       "                          it becomes a slave of the current master, then the master\n"
       "                          (a model file comes in metres, its unit taken as library add\n"
       "                          takes it)\n"

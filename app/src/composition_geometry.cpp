@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <numbers>
 #include <map>
 #include <set>
 
@@ -9,7 +11,10 @@
 #include "export_images.hpp"
 #include "paints.hpp"
 #include "tools/atomic_file.hpp"
+#include "tools/edge_topology.hpp"
 #include "tools/mesh_io.hpp"
+#include "tools/planar_regions.hpp"
+#include "tools/triangulate.hpp"
 
 namespace app {
 
@@ -119,6 +124,73 @@ std::optional<tools::Transform> placement_beside_in_source(const Composition& do
     // No faces to judge by (an empty or degenerate part): placed the usual way.
   }
   return std::nullopt;
+}
+
+namespace {
+
+// The point of the master's largest planar region facing `up` (or down) at
+// its top (bottom) that a part added there is centred on: the region's
+// centroid where that lies on the region, else (a ring's centroid lies in its
+// hole) the centroid of the region's triangle nearest it. Nothing when no
+// such region exists.
+std::optional<tools::Vec3> landing_point(const tools::PolygonMesh& world, bool up) {
+  const tools::Aabb box = world.bounding_box();
+  const double height = box.size().y;
+  const double level = up ? box.max.y : box.min.y;
+  const double cos_max_tilt = std::cos(5.0 * std::numbers::pi / 180.0);
+  const auto regions = tools::find_planar_regions(world, tools::build_edge_topology(world));
+  std::optional<tools::PlanarRegionSet::View> best;
+  for (const auto r : regions) {
+    const bool facing = up ? r.normal.y >= cos_max_tilt : -r.normal.y >= cos_max_tilt;
+    if (!facing || std::abs(r.centroid.y - level) > 0.02 * height) continue;
+    if (!best || r.area > best->area) best = r;
+  }
+  if (!best) return std::nullopt;
+  const tools::Triangulation tris = tools::triangulate(world);
+  const tools::Vec2 target(best->centroid.x, best->centroid.z);
+  // Seen from above (the region is within 5 degrees of level).
+  auto cross = [](const tools::Vec2& o, const tools::Vec2& a, const tools::Vec2& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  std::optional<tools::Vec3> nearest;
+  for (std::size_t t = 0; t < tris.triangles.size(); ++t) {
+    if (!std::binary_search(best->faces.begin(), best->faces.end(), tris.triangle_face[t])) continue;
+    const auto& [a, b, c] = tris.triangles[t];
+    const tools::Vec3 &pa = world.position(a), &pb = world.position(b), &pc = world.position(c);
+    const tools::Vec2 qa(pa.x, pa.z), qb(pb.x, pb.z), qc(pc.x, pc.z);
+    const double d1 = cross(qa, qb, target), d2 = cross(qb, qc, target), d3 = cross(qc, qa, target);
+    if ((d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0)) return best->centroid;
+    const tools::Vec3 centre = (pa + pb + pc) / 3.0;
+    if (!nearest || glm::distance(centre, best->centroid) < glm::distance(*nearest, best->centroid)) nearest = centre;
+  }
+  return nearest;
+}
+
+}  // namespace
+
+AddedPartPlacement place_added_part(const Composition& doc, ComponentLibrary* library,
+                                    std::optional<std::int64_t> component_id, const std::string& label,
+                                    const tools::PolygonMesh& part, double gap) {
+  const tools::Aabb box = part.bounding_box();
+  const std::optional<InstanceId> master = doc.state().active_master;
+  const tools::Vec3 bottom_centre(box.center().x, box.min.y, box.center().z);
+  if (!master) return {tools::Transform::from_translation(-bottom_centre)};
+  if (library && component_id)
+    if (auto beside = placement_beside_in_source(doc, *master, *library, *component_id, part))
+      return {*beside, true};
+
+  const tools::PolygonMesh world = instance_world_mesh(doc, *master);
+  const tools::Aabb m = world.bounding_box();
+  const double lift = gap * std::max(box.diagonal(), m.diagonal());
+  if (label == "side") {
+    const tools::Vec3 at(m.max.x + lift + 0.5 * box.size().x, m.min.y, m.center().z);
+    return {tools::Transform::from_translation(at - bottom_centre)};
+  }
+  const bool below = label == "bottom";
+  const tools::Vec3 anchor(box.center().x, below ? box.max.y : box.min.y, box.center().z);
+  tools::Vec3 at = landing_point(world, !below).value_or(tools::Vec3(m.center().x, below ? m.min.y : m.max.y, m.center().z));
+  at.y += below ? -lift : lift;
+  return {tools::Transform::from_translation(at - anchor)};
 }
 
 tools::SnapResult snap_instances(const Composition& doc, InstanceId master, InstanceId slave,

@@ -63,6 +63,30 @@ void export_composition(const Composition& doc, const std::filesystem::path& pat
                                                                          std::int64_t component_id,
                                                                          const tools::PolygonMesh& part);
 
+/// Where a part added to the composition goes (the composer's Add, compose's
+/// `add REF`), with the current master as the one it joins:
+/// - no master: its bottom centre at the origin;
+/// - a library part of the master's own building that touched it there:
+///   beside it as in the building (placement_beside_in_source);
+/// - otherwise by `label`: top and central parts stand on the master's top
+///   face, bottom parts hang under its bottom face, side parts stand beside
+///   it (on +x). That face is the master's largest planar region facing up
+///   (down) within 2% of its height of its top (bottom), and the part is
+///   centred over the triangle of it nearest the region's centroid, so it
+///   lands on the face even when the face is a ring round a courtyard; a
+///   master with no such face (a pitched roof) gets the middle of its
+///   bounding box's top (bottom). So a part of another building lands on a
+///   cut cap, held against it, and snapping picks that face.
+/// `gap` lifts the part off the face by that fraction of the larger of the
+/// two bounding-box diagonals (the composer shows it apart, to be dragged on).
+struct AddedPartPlacement {
+  tools::Transform transform;
+  bool beside_in_source = false;
+};
+[[nodiscard]] AddedPartPlacement place_added_part(const Composition& doc, ComponentLibrary* library,
+                                                  std::optional<std::int64_t> component_id, const std::string& label,
+                                                  const tools::PolygonMesh& part, double gap);
+
 /// Snaps `slave` onto `master` along their centroid line (paper 3.3.2).
 /// The result's slave_transform is the slave's new placement.
 [[nodiscard]] tools::SnapResult snap_instances(const Composition& doc, InstanceId master, InstanceId slave,

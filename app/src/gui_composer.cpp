@@ -155,31 +155,11 @@ InstanceId Composer::add_component(std::int64_t component_id) {
   const ComponentSummary summary = library_.summary(component_id);
   ComponentAsset asset = make_component_asset(summary.name, summary.label, component_id, library_.mesh(component_id),
                                               library_.textures(summary.model_id));
-  const tools::Aabb box = asset.mesh->bounding_box();
   const std::shared_ptr<const tools::PolygonMesh> mesh = asset.mesh;
   const std::string hash = doc_->add_asset(std::move(asset));
-
-  // A part from the master's own model that touched the master there goes
-  // back where it was beside it. Otherwise next to the active master: above
-  // it for top and central parts, below it for bottom parts, beside it for
-  // side parts; on the ground when alone.
-  std::optional<tools::Transform> beside;
-  if (const auto master = doc_->state().active_master)
-    beside = placement_beside_in_source(*doc_, *master, library_, component_id, *mesh);
-  tools::Vec3 at(0.0);
-  if (doc_->state().active_master) {
-    const tools::Aabb m = world_box(*doc_->state().active_master);
-    const tools::Vec3 c = m.center();
-    const double gap = 0.05 * std::max(box.diagonal(), m.diagonal());
-    if (summary.label == "bottom")
-      at = {c.x, m.min.y - gap - box.size().y, c.z};
-    else if (summary.label == "side")
-      at = {m.max.x + gap + 0.5 * box.size().x, m.min.y, c.z};
-    else
-      at = {c.x, m.max.y + gap, c.z};
-  }
-  const tools::Vec3 local_anchor(box.center().x, box.min.y, box.center().z);
-  const tools::Transform placement = beside.value_or(tools::Transform::from_translation(at - local_anchor));
+  // Held a little off the face it lands on, so it reads as not yet attached.
+  const tools::Transform placement =
+      place_added_part(*doc_, &library_, component_id, summary.label, *mesh, 0.05).transform;
   const InstanceId id = doc_->state().next_id;
   apply(add_instance(hash, summary.name, placement));
   selected_ = id;
