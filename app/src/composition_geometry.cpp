@@ -128,8 +128,8 @@ std::optional<tools::Transform> placement_beside_in_source(const Composition& do
 
 namespace {
 
-// The point of the master's largest planar region facing `up` (or down) at
-// its top (bottom) that a part added there is centred on: the region's
+// The point of a mesh's largest planar region facing `up` (or down) at its
+// top (bottom) by which an added part and its master meet: the region's
 // centroid where that lies on the region, else (a ring's centroid lies in its
 // hole) the centroid of the region's triangle nearest it. Nothing when no
 // such region exists.
@@ -187,7 +187,11 @@ AddedPartPlacement place_added_part(const Composition& doc, ComponentLibrary* li
     return {tools::Transform::from_translation(at - bottom_centre)};
   }
   const bool below = label == "bottom";
-  const tools::Vec3 anchor(box.center().x, below ? box.max.y : box.min.y, box.center().z);
+  // The part is set down by its own largest face looking the other way (a
+  // hall and its tower by the hall's floor, not by the middle between them),
+  // so that that face and the master's are the ones held against each other.
+  const tools::Vec3 anchor =
+      landing_point(part, below).value_or(tools::Vec3(box.center().x, below ? box.max.y : box.min.y, box.center().z));
   tools::Vec3 at = landing_point(world, !below).value_or(tools::Vec3(m.center().x, below ? m.min.y : m.max.y, m.center().z));
   at.y += below ? -lift : lift;
   return {tools::Transform::from_translation(at - anchor)};

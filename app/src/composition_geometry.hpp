@@ -75,8 +75,10 @@ void export_composition(const Composition& doc, const std::filesystem::path& pat
 ///   centred over the triangle of it nearest the region's centroid, so it
 ///   lands on the face even when the face is a ring round a courtyard; a
 ///   master with no such face (a pitched roof) gets the middle of its
-///   bounding box's top (bottom). So a part of another building lands on a
-///   cut cap, held against it, and snapping picks that face.
+///   bounding box's top (bottom). The part is set down the same way, by the
+///   point of its own largest face looking down (up) at its bottom (top).
+///   So a part of another building lands on a cut cap, held against it by
+///   one of its own, and snapping picks those faces.
 /// `gap` lifts the part off the face by that fraction of the larger of the
 /// two bounding-box diagonals (the composer shows it apart, to be dragged on).
 struct AddedPartPlacement {

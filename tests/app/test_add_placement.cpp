@@ -146,3 +146,20 @@ TEST(AddPlacement, AMasterWithoutAFlatTopTakesTheMiddleOfItsBox) {
   const Vec3 at = anchor_after(place_added_part(s.doc, nullptr, std::nullopt, "top", part, 0.0), part, false);
   EXPECT_LT(glm::length(at - Vec3(5, 6, 5)), 1e-9);
 }
+
+TEST(AddPlacement, APartOfSeveralPiecesIsSetDownByItsLargestBottomFace) {
+  Scene s;
+  tools::PolygonMesh base;
+  add_box(base, {-5, 0, -5}, {5, 4, 5});
+  s.undo.apply(add_instance(s.add(base, "base"), "base", {}));
+  // The hall's floor (36 x 20, centre 22, 10) meets the base's top (centre 0, 4, 0),
+  // not the middle of the pair's bounding box (20, 0, 10).
+  const tools::PolygonMesh part = tower_and_hall();
+  const AddedPartPlacement p = place_added_part(s.doc, nullptr, std::nullopt, "central", part, 0.0);
+  const Vec3 hall_floor = p.transform.apply_point({22, 0, 10});
+  EXPECT_LT(glm::length(hall_floor - Vec3(0, 4, 0)), 1e-9) << hall_floor.x << " " << hall_floor.y << " " << hall_floor.z;
+  // A bottom part hangs by its largest top face: the tower's roof, the only one at its top.
+  const AddedPartPlacement under = place_added_part(s.doc, nullptr, std::nullopt, "bottom", part, 0.0);
+  const Vec3 tower_roof = under.transform.apply_point({2, 30, 2});
+  EXPECT_LT(glm::length(tower_roof - Vec3(0, 0, 0)), 1e-9);
+}
