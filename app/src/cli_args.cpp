@@ -141,7 +141,9 @@ void print_notes(const std::vector<std::string>& notes) {
 
 std::string metres_text(double metres) {
   std::ostringstream out;
-  if (metres >= 100.0)
+  if (metres >= 1e5 || (metres > 0.0 && metres < 1e-3))
+    out << std::setprecision(2);  // 1.3e+03 km is no building's size anyway
+  else if (metres >= 100.0)
     out << std::fixed << std::setprecision(0);
   else if (metres >= 1.0)
     out << std::fixed << std::setprecision(1);

@@ -121,6 +121,13 @@ int run_library_add(const ParsedArgs& args) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--units: ") + e.what());
     }
+    // A unit that makes a building smaller than a millimetre or larger than a
+    // continent is a typo (--units mm for m), and past that the coordinates
+    // would underflow or overflow.
+    const double metres = tools::largest_extent(box) * input.units.metres_per_unit;
+    if (!(metres >= 1e-3 && metres <= 1e7))
+      throw UsageError("--units " + *given + ": the model would be " + metres_text(metres) +
+                       " across, which no building is (a millimetre to 10 000 km is accepted)");
   } else {
     input.units = tools::choose_model_units(box, imported.report.stated_metres_per_unit);
   }

@@ -146,6 +146,8 @@ NewSourceModel ingest(const IngestInput& given, const ThumbnailRenderer& thumbna
     }
     model.components.push_back(std::move(c));
   }
+  if (model.components.empty())
+    throw std::runtime_error(input.name + ": the cuts left no piece with any area, so there is no component to add");
   if (report) *report = r;
   return model;
 }

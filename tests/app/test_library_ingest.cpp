@@ -85,4 +85,8 @@ TEST(LibraryIngest, AModelInCentimetresIsKeptInMetresAndCutWhereItsOwnCoordinate
   }
   in_cm.units.metres_per_unit = 0.0;
   EXPECT_THROW((void)ingest(in_cm, {}), std::invalid_argument);
+  // Scaled to nothing (every coordinate underflows): no piece has area, and
+  // that is an error rather than a model without components.
+  in_cm.units.metres_per_unit = 1e-320;
+  EXPECT_THROW((void)ingest(in_cm, {}), std::runtime_error);
 }

@@ -105,6 +105,15 @@ TEST(CliUnits, AUnitTheUserNamesWins) {
   const auto bad = run("library add " + quote(shed) + " --cut 0,10,0,0,1,0 --units cubit --no-thumbnails", dir);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--units: 'cubit' is not a unit"), std::string::npos) << bad.err;
+  // A unit that would underflow or overflow the coordinates: refused, nothing added.
+  for (const char* absurd : {"1e-300", "1e300"}) {
+    const auto r2 = run("library add " + quote(shed) + " --cut 0,10,0,0,1,0 --units " + absurd + " --no-thumbnails", dir);
+    EXPECT_EQ(r2.exit_code, 2) << absurd;
+    EXPECT_NE(r2.err.find(std::string("--units ") + absurd + ": the model would be"), std::string::npos) << r2.err;
+  }
+  int sheds = 0;
+  for (const auto& c : nlohmann::json::parse(run("library list --json", dir).out)) sheds += c["model"] == "shed";
+  EXPECT_EQ(sheds, 2) << "only the shed added in feet: a bottom and a top";
 }
 
 TEST(CliUnits, AModelOfABuildingsSizeIsTakenAsMetresAndSaidSo) {
