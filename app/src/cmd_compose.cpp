@@ -118,23 +118,13 @@ class Composer {
       const auto v = parse_numbers(where, arg(2), 4);
       const tools::Vec3 axis(v[0], v[1], v[2]);
       if (glm::length(axis) == 0) throw UsageError(where + ": the axis is zero");
-      const tools::Quat q = glm::angleAxis(v[3] * std::numbers::pi / 180.0, glm::normalize(axis));
-      tools::Transform t = doc_.instance(id).transform;
-      const tools::Vec3 c = doc_.world_centroid(id);
-      t.rotation = glm::normalize(q * t.rotation);
-      t.translation = c + q * (t.translation - c);
-      undo_.apply(move_with_slaves(id, t));
+      undo_.apply(move_with_slaves(id, turned_in_place(doc_, id, axis, v[3])));
     } else if (verb == "scale") {
       // Scale about the centre of the instance's bottom, so it stays standing where it is.
       const InstanceId id = instance(1);
       const double s = parse_number(where, arg(2));
       if (!(s > 0)) throw UsageError(where + ": the scale must be positive");
-      const tools::Aabb box = instance_world_mesh(doc_, id).bounding_box();
-      const tools::Vec3 anchor(box.center().x, box.min.y, box.center().z);
-      tools::Transform t = doc_.instance(id).transform;
-      t.scale *= s;
-      t.translation = anchor + s * (t.translation - anchor);
-      undo_.apply(move_with_slaves(id, t));
+      undo_.apply(move_with_slaves(id, scaled_in_place(doc_, id, s)));
     } else if (verb == "paint") {
       if (!paint_colour(arg(2))) {
         std::string names;

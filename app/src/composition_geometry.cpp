@@ -197,6 +197,28 @@ AddedPartPlacement place_added_part(const Composition& doc, ComponentLibrary* li
   return {tools::Transform::from_translation(at - anchor)};
 }
 
+tools::Transform turned_in_place(const Composition& doc, InstanceId id, const tools::Vec3& axis, double degrees) {
+  const double length = glm::length(axis);
+  if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(degrees))
+    throw CompositionError("a turn needs a non-zero axis and a finite angle");
+  const tools::Quat q = glm::angleAxis(degrees * std::numbers::pi / 180.0, axis / length);
+  tools::Transform t = doc.instance(id).transform;
+  const tools::Vec3 c = doc.world_centroid(id);
+  t.rotation = glm::normalize(q * t.rotation);
+  t.translation = c + q * (t.translation - c);
+  return t;
+}
+
+tools::Transform scaled_in_place(const Composition& doc, InstanceId id, double factor) {
+  if (!(factor > 0.0) || !std::isfinite(factor)) throw CompositionError("the scale must be a positive number");
+  const tools::Aabb box = instance_world_mesh(doc, id).bounding_box();
+  const tools::Vec3 anchor(box.center().x, box.min.y, box.center().z);
+  tools::Transform t = doc.instance(id).transform;
+  t.scale *= factor;
+  t.translation = anchor + factor * (t.translation - anchor);
+  return t;
+}
+
 tools::SnapResult snap_instances(const Composition& doc, InstanceId master, InstanceId slave,
                                  const tools::SnapOptions& options) {
   const tools::PolygonMesh master_mesh = instance_local_mesh(doc, master);

@@ -89,6 +89,16 @@ struct AddedPartPlacement {
                                                   std::optional<std::int64_t> component_id, const std::string& label,
                                                   const tools::PolygonMesh& part, double gap);
 
+/// The instance's transform turned by `degrees` about `axis` through its
+/// world centroid (it turns where it stands).
+/// \throw CompositionError for a zero or non-finite axis or angle.
+[[nodiscard]] tools::Transform turned_in_place(const Composition& doc, InstanceId id, const tools::Vec3& axis,
+                                               double degrees);
+/// The instance's transform scaled by `factor` about the centre of its
+/// bottom (it stays standing where it is).
+/// \throw CompositionError unless factor is positive and finite.
+[[nodiscard]] tools::Transform scaled_in_place(const Composition& doc, InstanceId id, double factor);
+
 /// Snaps `slave` onto `master` along their centroid line (paper 3.3.2).
 /// The result's slave_transform is the slave's new placement.
 [[nodiscard]] tools::SnapResult snap_instances(const Composition& doc, InstanceId master, InstanceId slave,

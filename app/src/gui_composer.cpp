@@ -188,6 +188,18 @@ void Composer::snap_to_master(InstanceId id) {
   apply(c);
 }
 
+void Composer::turn(InstanceId id, double degrees) {
+  Command c = move_with_slaves(id, turned_in_place(*doc_, id, tools::Vec3(0, 1, 0), degrees));
+  c.name = "Turn " + doc_->instance(id).name;
+  apply(c);
+}
+
+void Composer::scale(InstanceId id, double factor) {
+  Command c = move_with_slaves(id, scaled_in_place(*doc_, id, factor));
+  c.name = "Scale " + doc_->instance(id).name;
+  apply(c);
+}
+
 void Composer::remove(InstanceId id) {
   apply(remove_instance(id));
   if (selected_ == id) selected_.reset();
@@ -966,6 +978,25 @@ void Composer::build_inspector() {
       ImGui::EndDisabled();
       ImGui::SameLine();
       if (ImGui::Button("Remove")) remove(id);
+      // The paper's affine edits besides moving: turning about the vertical
+      // and resizing, each one undo step that carries the part's slaves.
+      ImGui::AlignTextToFramePadding();
+      ImGui::TextUnformatted("Turn");
+      for (const auto& [label, degrees] : {std::pair{"-90", -90.0}, {"-15", -15.0}, {"+15", 15.0}, {"+90", 90.0}}) {
+        ImGui::SameLine();
+        ImGui::PushID(label);
+        if (ImGui::Button(label)) turn(id, degrees);
+        ImGui::PopID();
+      }
+      ImGui::AlignTextToFramePadding();
+      ImGui::TextUnformatted("Size");
+      ImGui::SameLine();
+      if (ImGui::Button("-10%")) scale(id, 1.0 / 1.1);
+      ImGui::SameLine();
+      if (ImGui::Button("+10%")) scale(id, 1.1);
+      ImGui::SameLine();
+      const tools::Vec3 size = world_box(id).size();
+      ImGui::Text("%.1f x %.1f x %.1f m", size.x, size.y, size.z);
       if (auto it = geometry_.find(id); it != geometry_.end() && !it->second->error.empty())
         ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", it->second->error.c_str());
     }

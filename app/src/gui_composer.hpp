@@ -66,6 +66,10 @@ class Composer {
   void swap_with_master(InstanceId id);
   /// Snaps `id` onto its master (snap_instances), one move_with_slaves.
   void snap_to_master(InstanceId id);
+  /// Turns `id` (and what it carries) by `degrees` about the vertical through its centroid.
+  void turn(InstanceId id, double degrees);
+  /// Scales `id` (and what it carries) by `factor` about the centre of its bottom.
+  void scale(InstanceId id, double factor);
   void remove(InstanceId id);
   void undo();
   void redo();

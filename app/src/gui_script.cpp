@@ -20,7 +20,7 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
       {"deform", {3, 4}},  {"auto-resize", {1, 1}}, {"save", {1, 1}},  {"open", {1, 1}},
       {"export", {1, 1}},  {"screenshot", {1, 1}}, {"frame", {0, 1}},  {"wait", {1, 1}},
       {"quit", {0, 0}},    {"touch", {1, 1}},   {"new", {0, 0}},    {"discard", {1, 1}},  {"await", {1, 1}},
-      {"preview", {1, 1}}, {"find", {0, 8}},
+      {"preview", {1, 1}}, {"find", {0, 8}},    {"turn", {2, 2}},      {"scale", {2, 2}},
   };
   return all;
 }
@@ -113,6 +113,8 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
     else if (a == "swap") composer.swap_with_master(id_at(line, 1, composer));
     else if (a == "snap") composer.snap_to_master(id_at(line, 1, composer));
     else if (a == "remove") composer.remove(id_at(line, 1, composer));
+    else if (a == "turn") composer.turn(id_at(line, 1, composer), number(line, 2));
+    else if (a == "scale") composer.scale(id_at(line, 1, composer), number(line, 2));
     else if (a == "undo") composer.undo();
     else if (a == "redo") composer.redo();
     else if (a == "mode") {

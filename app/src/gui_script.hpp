@@ -13,6 +13,8 @@
 //   new                       discard yes|no   (answers "discard unsaved changes?")
 //   preview COMPONENT_ID      (shows the component in its source model below the palette)
 //   find [WORDS...]           (types into the palette's find box; none clears it)
+//   turn ID DEGREES           (about the vertical through its centroid, as the Turn buttons)
+//   scale ID FACTOR           (about the centre of its bottom, as the Size buttons)
 //
 // touch and await let an outside driver take turns with the script (a test
 // moving the real mouse with xdotool): touch creates FILE, await pauses the

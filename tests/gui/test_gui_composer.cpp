@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -23,6 +24,7 @@
 #include "engine/png.hpp"
 #include "paints.hpp"
 #include "tools/mesh_io.hpp"
+#include "tools/transform.hpp"
 #include "test_support.hpp"
 
 using clitest::quote;
@@ -278,6 +280,48 @@ TEST(GuiComposer, DraggingAMasterCarriesItsSlave) {
   const double size = parts.bottom_mesh.bounding_box().diagonal();
   EXPECT_LT(glm::length(app::snap_instances(after, base, part).translation), 1e-6 * size) << "no longer snapped";
   EXPECT_EQ(app::load_composition(undone).state(), before.state()) << "one undo did not put the stack back";
+}
+
+// Turning and resizing (the Turn and Size buttons): about the vertical
+// through the part's centroid and about its bottom centre, carrying its
+// slave, one undo step each.
+TEST(GuiComposer, TurningAndResizingAPartCarryItsSlaveAndUndo) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_turn_scale");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const auto placed = dir / "placed.archcollage", turned = dir / "turned.archcollage",
+             edited = dir / "edited.archcollage", undone = dir / "undone.archcollage";
+  write(dir / "turn.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                              "\nsave " + placed.string() + "\nturn 1 90\nsave " + turned.string() + "\nscale 1 1.5\nsave " +
+                              edited.string() +
+                              "\nundo\nundo\nsave " + undone.string() + "\n");
+  const auto r = run(gui(dir / "turn.txt", dir / "turn.png"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+
+  const app::Composition before = app::load_composition(placed), after = app::load_composition(edited);
+  const app::InstanceId base = before.instances()[0].id, part = before.instances()[1].id;
+  const double size = parts.bottom_mesh.bounding_box().diagonal();
+  // The base: a quarter turn about +y and half as large again, standing where it stood.
+  const tools::Transform& t = after.instance(base).transform;
+  const tools::Quat quarter = glm::angleAxis(std::numbers::pi / 2, tools::Vec3(0, 1, 0));
+  EXPECT_NEAR(std::abs(glm::dot(t.rotation, quarter * before.instance(base).transform.rotation)), 1.0, 1e-12);
+  EXPECT_NEAR(t.scale.x, 1.5 * before.instance(base).transform.scale.x, 1e-12);
+  // Turned where it stands (its centroid stays), then scaled about its bottom centre.
+  const app::Composition turned_doc = app::load_composition(turned);
+  EXPECT_LT(glm::length(turned_doc.world_centroid(base) - before.world_centroid(base)), 1e-9 * size);
+  const tools::Aabb b0 = app::instance_world_mesh(turned_doc, base).bounding_box();
+  const tools::Aabb b1 = app::instance_world_mesh(after, base).bounding_box();
+  EXPECT_NEAR(b1.min.y, b0.min.y, 1e-9 * size) << "it no longer stands where it stood";
+  EXPECT_NEAR(b1.size().y, 1.5 * b0.size().y, 1e-9 * size);
+  EXPECT_LT(glm::length(tools::Vec2(b1.center().x - b0.center().x, b1.center().z - b0.center().z)), 1e-9 * size);
+  // The slave went along: the same pose relative to its master.
+  const tools::Transform rel0 = tools::compose(tools::inverse(before.instance(base).transform), before.instance(part).transform);
+  const tools::Transform rel1 = tools::compose(tools::inverse(after.instance(base).transform), after.instance(part).transform);
+  EXPECT_LT(glm::length(rel1.translation - rel0.translation), 1e-9 * size) << "the slave was left behind";
+  EXPECT_NEAR(std::abs(glm::dot(rel1.rotation, rel0.rotation)), 1.0, 1e-12);
+  EXPECT_EQ(app::load_composition(undone).state(), before.state()) << "two undos did not put it back";
 }
 
 // Texture mode draws every part in its paint (cement when it has none); the
