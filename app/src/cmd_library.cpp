@@ -101,17 +101,9 @@ int run_library_add(const ParsedArgs& args) {
   std::vector<tools::CutPlane> cuts;
   if (auto f = args.value("cuts")) cuts = read_cut_file(*f);
   for (const std::string& c : args.values("cut")) cuts.push_back(parse_cut_argument("cut", c));
-  tools::ImportedModel imported = import_model_file(path);
-  // Faces with three distinct corners on one line survive import: a model of
-  // nothing else has no plane to cut or to snap to.
-  if (!(tools::mesh_area(imported.mesh) > 0.0))
-    throw std::runtime_error(path.string() + ": no face has any area (the corners of every face lie on one line or "
-                                             "coincide), so there is nothing to cut, snap or show");
-  // The library keeps the model's texture files too: its parts must not
-  // depend on the download staying where it was.
-  std::vector<std::string> missing = embed_texture_files(imported);
-  for (std::string& m : missing) m.insert(0, "texture not kept, the parts keep the colour of ");
-  print_notes(missing);
+  ModelFileForLibrary file = read_model_file_for_library(path);
+  print_notes(file.notes);
+  const tools::ImportedModel& imported = file.imported;
   IngestInput input{args.value("name").value_or(path.stem().string()), std::filesystem::absolute(path).string(),
                     args.value("attribution").value_or(""), imported.mesh, cuts};
   const tools::Aabb box = imported.mesh.bounding_box();
@@ -140,17 +132,7 @@ int run_library_add(const ParsedArgs& args) {
   }
   IngestReport report;
   NewSourceModel model = ingest(input, thumbnails ? ThumbnailRenderer(std::ref(*thumbnails)) : ThumbnailRenderer(), &report);
-  // Every embedded texture, in the file's order: materials name them "*N"
-  // by that order (raw ones stored as PNG).
-  for (std::size_t n = 0; n < imported.textures.size(); ++n) {
-    const tools::EmbeddedTexture& t = imported.textures[n];
-    std::string name = t.name;
-    if (name.empty()) {
-      name = "embedded";
-      name.append(std::to_string(n)).append(".").append(t.compressed() ? t.format_hint : "png");
-    }
-    model.textures.push_back({name, t.compressed() ? t.bytes : engine::encode_png(embedded_texture_image(t))});
-  }
+  model.textures = library_textures(imported);
   ComponentLibrary library = library_from(args);
   const std::int64_t model_id = library.add(model);
   const auto all = library.list();

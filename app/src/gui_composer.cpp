@@ -53,13 +53,29 @@ Composer::Composer(engine::Context& context, engine::Window& window, ComponentLi
     : context_(context), window_(window), library_(std::move(library)) {
   doc_ = std::make_unique<Composition>();
   undo_ = std::make_unique<UndoStack>(*doc_);
-  for (const std::string& label : component_labels()) palette_[label] = library_.list(label);
+  library_changed();
   scene_.lines_on_top = true;
   scene_.line_width = 2.0f;
   scene_.point_size = 10.0f;
 }
 
 Composer::~Composer() { vkDeviceWaitIdle(context_.device()); }
+
+void Composer::library_changed(std::optional<std::int64_t> model_id) {
+  for (const std::string& label : component_labels()) palette_[label] = library_.list(label);
+  if (!model_id) return;
+  for (const ComponentSummary& c : library_.list())
+    if (c.model_id == *model_id) {
+      previewed_ = c.id;
+      break;
+    }
+}
+
+SegmentPanel& Composer::segment_panel() {
+  if (!segment_) segment_ = std::make_unique<SegmentPanel>(context_, library_);
+  segment_open_ = true;
+  return *segment_;
+}
 
 // Panel buttons run while the frame's commands are being recorded, so a GPU
 // mesh that an edit replaces may already be bound: it is kept until the next
@@ -736,6 +752,12 @@ void Composer::build_ui() {
   build_menu();
   build_palette();
   build_inspector();
+  if (segment_open_ && segment_) {
+    if (const auto added = segment_->build(&segment_open_)) {
+      library_changed(*added);
+      report("the palettes now hold the new model's components");
+    }
+  }
   build_popups();
 }
 
@@ -751,6 +773,8 @@ void Composer::build_menu() {
       }
       if (ImGui::MenuItem("Save as...")) path_purpose_ = "save", ask_path_ = true;
       if (ImGui::MenuItem("Export (.glb/.obj)...")) path_purpose_ = "export", ask_path_ = true;
+      ImGui::Separator();
+      if (ImGui::MenuItem("Segment a model into the library...")) (void)segment_panel();
       ImGui::Separator();
       if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(window_.glfw_window(), GLFW_TRUE);
       ImGui::EndMenu();

@@ -21,6 +21,7 @@
 #include "component_library.hpp"
 #include "composition.hpp"
 #include "engine/engine.hpp"
+#include "gui_segment.hpp"
 #include "gui_thumbnail.hpp"
 #include "paints.hpp"
 #include "render_bridge.hpp"
@@ -59,6 +60,11 @@ class Composer {
   /// (paper Figure 6): the model's components, this one highlighted. The
   /// palette does this for the component last hovered or added.
   void preview_source(std::int64_t component_id) { previewed_ = component_id; }
+  /// The Segment window (gui_segment.hpp), opened: cut a model file into library components.
+  SegmentPanel& segment_panel();
+  /// After components were added to the library: the palettes show them,
+  /// and the source preview the model's first one.
+  void library_changed(std::optional<std::int64_t> model_id = std::nullopt);
   /// What the palette's find box holds (palette_filter.hpp); the pages show only matches.
   void set_palette_filter(const std::string& text);
   void select(std::optional<InstanceId> id);
@@ -215,6 +221,9 @@ class Composer {
   std::map<std::int64_t, std::optional<SourcePreview>> source_previews_;  // made on first show; none: not in the library
   std::unique_ptr<ThumbnailMaker> preview_maker_;
   const SourcePreview* source_preview(std::int64_t component_id);
+
+  std::unique_ptr<SegmentPanel> segment_;
+  bool segment_open_ = false;
 
   // file dialogs and messages
   Pending pending_ = Pending::none;

@@ -15,6 +15,12 @@
 //   find [WORDS...]           (types into the palette's find box; none clears it)
 //   turn ID DEGREES           (about the vertical through its centroid, as the Turn buttons)
 //   scale ID FACTOR           (about the centre of its bottom, as the Size buttons)
+//   segment-open MODEL        (File > Segment a model: opens the window on a model file)
+//   segment-cut x|y|z POSITION [CENTRE_U CENTRE_V HALF_U HALF_V]
+//                             (a cut across that axis at 0..1 of the model's extent;
+//                             bounded with the rectangle's centre and half size as
+//                             fractions of the other two extents, in x, y, z order)
+//   segment-add NAME          (segments by the cuts and adds the model to the library)
 //
 // touch and await let an outside driver take turns with the script (a test
 // moving the real mouse with xdotool): touch creates FILE, await pauses the

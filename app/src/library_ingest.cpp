@@ -5,7 +5,10 @@
 #include <map>
 #include <numbers>
 
+#include "component_source.hpp"
 #include "cut_spec.hpp"
+#include "engine/png.hpp"
+#include "model_source.hpp"
 #include "tools/component_label.hpp"
 #include "tools/edge_topology.hpp"
 #include "tools/mesh_measures.hpp"
@@ -40,6 +43,32 @@ nlohmann::json component_metadata_json(const tools::PolygonMesh& mesh) {
   return {{"tolerance_degrees", table.tolerance() * 180.0 / std::numbers::pi},
           {"normals", normals},
           {"regions", out_regions}};
+}
+
+ModelFileForLibrary read_model_file_for_library(const std::filesystem::path& path) {
+  ModelFileForLibrary out{import_model_file(path), {}};
+  // Faces with three distinct corners on one line survive import: a model of
+  // nothing else has no plane to cut or to snap to.
+  if (!(tools::mesh_area(out.imported.mesh) > 0.0))
+    throw std::runtime_error(path.string() + ": no face has any area (the corners of every face lie on one line or "
+                                             "coincide), so there is nothing to cut, snap or show");
+  out.notes = embed_texture_files(out.imported);
+  for (std::string& m : out.notes) m.insert(0, "texture not kept, the parts keep the colour of ");
+  return out;
+}
+
+std::vector<NewTexture> library_textures(const tools::ImportedModel& model) {
+  std::vector<NewTexture> out;
+  for (std::size_t n = 0; n < model.textures.size(); ++n) {
+    const tools::EmbeddedTexture& t = model.textures[n];
+    std::string name = t.name;
+    if (name.empty()) {
+      name = "embedded";
+      name.append(std::to_string(n)).append(".").append(t.compressed() ? t.format_hint : "png");
+    }
+    out.push_back({name, t.compressed() ? t.bytes : engine::encode_png(embedded_texture_image(t))});
+  }
+  return out;
 }
 
 const char* unit_basis_name(tools::UnitBasis basis) {

@@ -2,6 +2,7 @@
 // each piece's label, compute its normal metadata and render its thumbnail.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <span>
 #include <string>
@@ -42,6 +43,23 @@ struct IngestReport {
 /// {"tolerance_degrees", "normals": [{"normal", "faces"}], "regions": [{"normal",
 /// "centroid", "area", "faces"}]}.
 [[nodiscard]] nlohmann::json component_metadata_json(const tools::PolygonMesh& mesh);
+
+/// A model file read for the library (`library add`, the composer's Segment
+/// window): imported, the image files its materials name read in (they
+/// then name "*N" like embedded ones), so its parts never depend on the
+/// download staying where it was.
+struct ModelFileForLibrary {
+  tools::ImportedModel imported;
+  /// Textures that could not be kept ("texture not kept, ..."), for the user.
+  std::vector<std::string> notes;
+};
+/// \throw UsageError for a composition, tools::MeshIoError as tools::import_mesh,
+///        std::runtime_error when no face has any area.
+[[nodiscard]] ModelFileForLibrary read_model_file_for_library(const std::filesystem::path& path);
+
+/// The model's images as the library stores them: every embedded texture in
+/// the file's order (materials name them "*N" by that order), raw ones as PNG.
+[[nodiscard]] std::vector<NewTexture> library_textures(const tools::ImportedModel& model);
 
 /// "given", "file", "assumed" or "size": how a model's unit was decided, as
 /// placement JSON stores it.

@@ -688,3 +688,57 @@ TEST(GuiComposer, APaintedPartStaysPaintedWhileAFaceIsDeformed) {
   EXPECT_GT(pixels_like(engine::read_image(png), copper.r, copper.g, copper.b), 500u)
       << "the part being deformed is not shown in its paint";
 }
+
+// File > Segment a model: a model file cut in the window goes into the
+// library as labelled components, a bounded cut cutting only the tower its
+// rectangle holds, and the window shows the pieces by label with the planes.
+TEST(GuiComposer, SegmentingAModelFileAddsItsPiecesToTheLibrary) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_segment");
+  // Two towers 30 m and 10 m tall, 10 m apart (an OBJ states no unit: metres).
+  const auto model = dir / "towers.obj";
+  {
+    std::ofstream f(model);
+    int base = 1;
+    for (const auto& [x0, height] : {std::pair{0.0, 30.0}, std::pair{20.0, 10.0}}) {
+      for (int i = 0; i < 8; ++i)
+        f << "v " << x0 + 10.0 * (i & 1) << " " << height * ((i >> 1) & 1) << " " << 10.0 * ((i >> 2) & 1) << "\n";
+      for (const std::array<int, 4>& q : {std::array{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2},
+                                          {1, 3, 7, 5}})
+        f << "f " << base + q[0] << " " << base + q[1] << " " << base + q[2] << " " << base + q[3] << "\n";
+      base += 8;
+    }
+  }
+  // Across y at a quarter of the height (7.5 m), within a rectangle round the
+  // tall tower only: x from -3 to 13 m of the 30, all of z.
+  const auto png = dir / "segment.png";
+  write(dir / "segment.txt", "segment-open " + model.string() + "\nsegment-cut y 0.25 0.1667 0.5 0.2667 0.6\nwait 2\n" +
+                                 "screenshot " + png.string() + "\nsegment-add towers\nquit\n");
+  const auto r = run("gui --size 1000x800 --script " + quote(dir / "segment.txt"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+
+  app::ComponentLibrary library(dir / "library.sqlite");
+  std::vector<app::ComponentSummary> pieces;
+  for (const auto& c : library.list())
+    if (c.model_name == "towers") pieces.push_back(c);
+  ASSERT_EQ(pieces.size(), 2u);
+  for (const auto& c : pieces) {
+    const tools::Aabb box = library.mesh(c.id).bounding_box();
+    if (c.label == "top") {
+      EXPECT_NEAR(box.min.y, 7.5, 1e-9);
+      EXPECT_NEAR(box.max.y, 30.0, 1e-9);
+      EXPECT_NEAR(box.max.x, 10.0, 1e-9) << "the short tower was cut too";
+    } else {
+      EXPECT_EQ(c.label, "bottom");
+      EXPECT_NEAR(box.max.y, 10.0, 1e-9) << "the short tower was cut too";
+      EXPECT_NEAR(box.max.x, 30.0, 1e-9);
+    }
+    EXPECT_TRUE(c.has_thumbnail);
+  }
+  // The window's preview: the top in orange, the bottom in green, the plane in yellow.
+  const auto image = engine::read_image(png);
+  EXPECT_GT(pixels_like(image, 0.95, 0.55, 0.15), 100u) << "no top piece in the preview";
+  EXPECT_GT(pixels_like(image, 0.35, 0.70, 0.35), 100u) << "no bottom piece in the preview";
+  EXPECT_GT(pixels_like(image, 1.0, 0.9, 0.1), 30u) << "no cut plane in the preview";
+}

@@ -1,0 +1,285 @@
+#include "gui_segment.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+
+#include <glm/geometric.hpp>
+
+#include "cli_args.hpp"
+#include "engine/png.hpp"
+
+namespace app {
+
+namespace {
+
+constexpr int kPreviewWidth = 360, kPreviewHeight = 260;
+
+// What each label's pieces are drawn in, and the planes.
+glm::vec4 label_colour(const std::string& label) {
+  if (label == "top") return {0.95f, 0.55f, 0.15f, 1.0f};
+  if (label == "bottom") return {0.35f, 0.70f, 0.35f, 1.0f};
+  if (label == "side") return {0.65f, 0.40f, 0.80f, 1.0f};
+  return {0.30f, 0.55f, 0.90f, 1.0f};
+}
+constexpr glm::vec4 kPlaneColour{1.0f, 0.9f, 0.1f, 1.0f};
+
+// The two axes a cut across `axis` is measured along, in x, y, z order.
+std::array<int, 2> other_axes(int axis) {
+  if (axis == 0) return {1, 2};
+  if (axis == 1) return {0, 2};
+  return {0, 1};
+}
+
+tools::Vec3 unit(int axis) {
+  tools::Vec3 v(0.0);
+  v[axis] = 1.0;
+  return v;
+}
+
+tools::CutPlane plane_of(const SegmentCut& cut, const tools::Aabb& box) {
+  const tools::Vec3 size = box.size();
+  const std::array<int, 2> uv = other_axes(cut.axis);
+  tools::CutPlane p;
+  p.normal = unit(cut.axis);
+  p.point = box.center();
+  p.point[cut.axis] = box.min[cut.axis] + double(cut.position) * size[cut.axis];
+  if (cut.bounded) {
+    for (int k = 0; k < 2; ++k) p.point[uv[k]] = box.min[uv[k]] + double(cut.centre[k]) * size[uv[k]];
+    // Height along the second of the other axes (y for an upright cut, z for a horizontal one).
+    p.rectangle = tools::CutRectangle{unit(uv[1]), double(cut.half_extent[0]) * size[uv[0]],
+                                      double(cut.half_extent[1]) * size[uv[1]]};
+  }
+  return p;
+}
+
+// A thin box from a to b, for drawing a plane's outline.
+void add_bar(tools::PolygonMesh& mesh, const tools::Vec3& a, const tools::Vec3& b, const tools::Vec3& across,
+             double thickness) {
+  const tools::Vec3 d = glm::normalize(b - a);
+  const tools::Vec3 u = glm::normalize(across) * thickness, w = glm::normalize(glm::cross(d, across)) * thickness;
+  const auto base = static_cast<tools::PolygonMesh::Index>(mesh.vertex_count());
+  for (const tools::Vec3& end : {a - d * thickness, b + d * thickness})
+    for (const tools::Vec3& corner : {-u - w, u - w, u + w, -u + w}) mesh.add_vertex(end + corner);
+  const tools::Vec3 centre = 0.5 * (a + b);
+  auto quad = [&](std::array<tools::PolygonMesh::Index, 4> q) {
+    for (auto& i : q) i += base;
+    const tools::Vec3 n = glm::cross(mesh.position(q[1]) - mesh.position(q[0]), mesh.position(q[2]) - mesh.position(q[0]));
+    if (glm::dot(n, mesh.position(q[0]) - centre) < 0) std::swap(q[1], q[3]);
+    mesh.add_face(q);
+  };
+  quad({0, 1, 2, 3});
+  quad({4, 5, 6, 7});
+  for (tools::PolygonMesh::Index k = 0; k < 4; ++k) quad({k, (k + 1) % 4, 4 + (k + 1) % 4, 4 + k});
+}
+
+// The rectangle a plane cuts in (its own, or one a little larger than the model).
+void add_plane_outline(tools::PolygonMesh& mesh, const tools::CutPlane& plane, const tools::Aabb& box) {
+  tools::Vec3 up = plane.rectangle ? plane.rectangle->up : (std::abs(plane.normal.y) > 0.9 ? unit(2) : unit(1));
+  const tools::Vec3 right = glm::normalize(glm::cross(up, plane.normal));
+  up = glm::normalize(glm::cross(plane.normal, right));
+  double hw = 0.0, hh = 0.0;
+  if (plane.rectangle) {
+    hw = plane.rectangle->half_width, hh = plane.rectangle->half_height;
+  } else {
+    const tools::Vec3 size = box.size() * 0.55;
+    hw = std::abs(right.x) * size.x + std::abs(right.y) * size.y + std::abs(right.z) * size.z;
+    hh = std::abs(up.x) * size.x + std::abs(up.y) * size.y + std::abs(up.z) * size.z;
+  }
+  tools::Vec3 c = plane.point;
+  if (!plane.rectangle) {
+    // Centred on the model within the plane.
+    const tools::Vec3 to_centre = box.center() - plane.point;
+    c += to_centre - glm::dot(to_centre, plane.normal) * plane.normal;
+  }
+  const std::array<tools::Vec3, 4> corner{c - right * hw - up * hh, c + right * hw - up * hh, c + right * hw + up * hh,
+                                          c - right * hw + up * hh};
+  const double thickness = 0.006 * box.diagonal();
+  for (int k = 0; k < 4; ++k) add_bar(mesh, corner[k], corner[(k + 1) % 4], plane.normal, thickness);
+}
+
+}  // namespace
+
+SegmentPanel::SegmentPanel(engine::Context& context, ComponentLibrary& library) : context_(context), library_(library) {}
+
+void SegmentPanel::open(const std::filesystem::path& path) {
+  ModelFileForLibrary model = read_model_file_for_library(path);
+  const tools::ImportReport& report = model.imported.report;
+  units_ = tools::choose_model_units(model.imported.mesh.bounding_box(), report.stated_metres_per_unit);
+  model_ = std::move(model);
+  path_ = path;
+  cuts_.clear();
+  const std::string stem = path.stem().string();
+  name_buffer_.fill('\0');
+  std::copy_n(stem.begin(), std::min(stem.size(), name_buffer_.size() - 1), name_buffer_.begin());
+  const std::string p = path.string();
+  path_buffer_.fill('\0');
+  std::copy_n(p.begin(), std::min(p.size(), path_buffer_.size() - 1), path_buffer_.begin());
+  preview_dirty_ = true;
+  message_ = "read " + path.filename().string() + ", " + std::to_string(model_->imported.mesh.face_count()) +
+             " faces; its unit taken as " + unit_phrase(units_.metres_per_unit);
+  for (const std::string& note : model_->notes) message_ += "\n" + note;
+  message_error_ = false;
+}
+
+void SegmentPanel::add_cut(const SegmentCut& cut) {
+  cuts_.push_back(cut);
+  preview_dirty_ = true;
+}
+
+std::vector<tools::CutPlane> SegmentPanel::planes() const {
+  std::vector<tools::CutPlane> out;
+  if (!model_) return out;
+  const tools::Aabb box = model_->imported.mesh.bounding_box();
+  for (const SegmentCut& c : cuts_) out.push_back(plane_of(c, box));
+  return out;
+}
+
+std::int64_t SegmentPanel::add_to_library(const std::string& name) {
+  if (!model_) throw std::runtime_error("open a model to segment first");
+  if (name.empty()) throw std::runtime_error("give the model a name");
+  IngestInput input{name, std::filesystem::absolute(path_).string(), "", model_->imported.mesh, planes(), units_};
+  ThumbnailMaker thumbnails(context_);
+  thumbnails.set_embedded_textures(model_->imported.textures);
+  NewSourceModel model = ingest(input, std::ref(thumbnails));
+  model.textures = library_textures(model_->imported);
+  const std::int64_t id = library_.add(model);
+  message_ = "added model " + std::to_string(id) + " '" + name + "' with " + std::to_string(model.components.size()) +
+             (model.components.size() == 1 ? " component" : " components") + " to the library";
+  message_error_ = false;
+  return id;
+}
+
+// The pieces the cuts make, each in its label's colour, with the planes.
+void SegmentPanel::update_preview() {
+  preview_dirty_ = false;
+  preview_.reset();
+  preview_summary_.clear();
+  if (!model_) return;
+  try {
+    const std::string name(name_buffer_.data());
+    IngestInput input{name, "", "", model_->imported.mesh, planes(), units_};
+    const NewSourceModel pieces = ingest(input, {});
+    tools::PolygonMesh shown;
+    std::map<std::string, int> count;
+    for (const NewComponent& c : pieces.components) {
+      tools::PolygonMesh part = c.mesh;
+      tools::Material m;
+      m.name = c.label;
+      m.base_color = label_colour(c.label);
+      part.materials() = {m};
+      for (tools::PolygonMesh::Index f = 0; f < part.face_count(); ++f) part.set_face_material(f, 0);
+      shown.append(part);
+      ++count[c.label];
+    }
+    tools::PolygonMesh outlines;
+    tools::Material plane_material;
+    plane_material.name = "cut plane";
+    plane_material.base_color = kPlaneColour;
+    outlines.materials() = {plane_material};
+    const tools::Aabb box = pieces.mesh.bounding_box();
+    for (const tools::CutPlane& p : input.cuts) {
+      // In the library's metres, as the pieces are.
+      tools::CutPlane scaled = p;
+      scaled.point *= units_.metres_per_unit;
+      if (scaled.rectangle) {
+        scaled.rectangle->half_width *= units_.metres_per_unit;
+        scaled.rectangle->half_height *= units_.metres_per_unit;
+      }
+      add_plane_outline(outlines, scaled, box);
+    }
+    shown.append(outlines);
+    if (!preview_maker_) preview_maker_ = std::make_unique<ThumbnailMaker>(context_, kPreviewWidth, kPreviewHeight);
+    preview_ = make_thumbnail_cells(engine::decode_image((*preview_maker_)(shown)), kPreviewWidth, kPreviewHeight);
+    preview_summary_ = std::to_string(pieces.components.size());
+    preview_summary_.append(pieces.components.size() == 1 ? " piece:" : " pieces:");
+    for (const auto& [label, n] : count) preview_summary_.append(" ").append(std::to_string(n)).append(" ").append(label);
+  } catch (const std::exception& e) {
+    preview_summary_ = e.what();
+  }
+}
+
+std::optional<std::int64_t> SegmentPanel::build(bool* open) {
+  std::optional<std::int64_t> added;
+  // Over the view, beside the palette; as tall as what it holds.
+  ImGui::SetNextWindowPos({280.0f, 40.0f}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(1.0f);
+  if (!ImGui::Begin("Segment a model", open, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::End();
+    return added;
+  }
+  try {
+    ImGui::TextWrapped("Cut a model file into components for the palettes.");
+    ImGui::SetNextItemWidth(-70.0f);
+    ImGui::InputTextWithHint("##path", "model file (.glb, .obj, .fbx, ...)", path_buffer_.data(), path_buffer_.size());
+    ImGui::SameLine();
+    if (ImGui::Button("Open")) {
+      try {
+        this->open(path_buffer_.data());
+      } catch (const std::exception& e) {
+        message_ = e.what();
+        message_error_ = true;
+      }
+    }
+    if (model_) {
+      ImGui::Separator();
+      int remove = -1;
+      for (std::size_t k = 0; k < cuts_.size(); ++k) {
+        SegmentCut& c = cuts_[k];
+        ImGui::PushID(int(k));
+        ImGui::Text("Cut %zu", k + 1);
+        ImGui::SameLine();
+        bool changed = ImGui::RadioButton("horizontal", &c.axis, 1);
+        ImGui::SameLine();
+        changed |= ImGui::RadioButton("across x", &c.axis, 0);
+        ImGui::SameLine();
+        changed |= ImGui::RadioButton("across z", &c.axis, 2);
+        ImGui::SameLine();
+        if (ImGui::SmallButton("x")) remove = int(k);
+        changed |= ImGui::SliderFloat("position", &c.position, 0.0f, 1.0f, "%.3f");
+        changed |= ImGui::Checkbox("bounded (a rectangle)", &c.bounded);
+        if (c.bounded) {
+          changed |= ImGui::SliderFloat2("centre", c.centre.data(), 0.0f, 1.0f, "%.3f");
+          changed |= ImGui::SliderFloat2("half size", c.half_extent.data(), 0.01f, 1.0f, "%.3f");
+        }
+        preview_dirty_ |= changed;
+        ImGui::PopID();
+      }
+      if (remove >= 0) {
+        cuts_.erase(cuts_.begin() + remove);
+        preview_dirty_ = true;
+      }
+      if (ImGui::Button("+ cut")) add_cut(SegmentCut{});
+      // Made when the mouse is up: dragging a slider would cut every frame.
+      if (preview_dirty_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) update_preview();
+      if (preview_) draw_thumbnail(*preview_);
+      ImGui::TextWrapped("%s", preview_summary_.c_str());
+      ImGui::TextDisabled("top orange, central blue, bottom green, side purple; planes yellow");
+      ImGui::SetNextItemWidth(-150.0f);
+      ImGui::InputText("##name", name_buffer_.data(), name_buffer_.size());
+      ImGui::SameLine();
+      if (ImGui::Button("Add to library")) {
+        try {
+          added = add_to_library(name_buffer_.data());
+        } catch (const std::exception& e) {
+          message_ = e.what();
+          message_error_ = true;
+        }
+      }
+    }
+    if (!message_.empty()) {
+      if (message_error_) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.3f, 0.2f, 1));
+      ImGui::TextWrapped("%s", message_.c_str());
+      if (message_error_) ImGui::PopStyleColor();
+    }
+  } catch (const std::exception& e) {
+    message_ = e.what();
+    message_error_ = true;
+  }
+  ImGui::End();
+  return added;
+}
+
+}  // namespace app
