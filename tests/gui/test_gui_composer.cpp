@@ -92,6 +92,16 @@ std::string gui(const std::filesystem::path& script, const std::filesystem::path
   return "gui --size 900x600 --script " + quote(script) + " --screenshot " + quote(png);
 }
 
+// Writes `script` to dir/NAME.txt and runs it in the composer (a screenshot
+// to dir/NAME.png at the end); fails the test on a non-zero exit or any
+// validation message. Call through ASSERT_NO_FATAL_FAILURE.
+void run_gui_script(const std::filesystem::path& dir, const std::string& name, const std::string& script) {
+  write(dir / (name + ".txt"), script);
+  const auto r = run(gui(dir / (name + ".txt"), dir / (name + ".png")), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+}
+
 // Pixels whose colour is clearly the paint's hue (the shading scales all channels alike).
 std::size_t pixels_like(const engine::RgbaImage& image, double r, double g, double b) {
   std::size_t n = 0;
@@ -262,13 +272,11 @@ TEST(GuiComposer, DraggingAMasterCarriesItsSlave) {
   const auto snapped = dir / "snapped.archcollage", moved = dir / "moved.archcollage",
              undone = dir / "undone.archcollage";
   // Instance 1 is the bottom part, 2 the central part (its slave).
-  write(dir / "carry.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
-                               "\ndrag 0.01 0 0.01\nrelease\nsave " + snapped.string() +
-                               "\nselect 1\ndrag 3 0 -2\nrelease\nsave " + moved.string() + "\nundo\nsave " +
-                               undone.string() + "\n");
-  const auto r = run(gui(dir / "carry.txt", dir / "carry.png"), dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(dir, "carry",
+                                         "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                                             "\ndrag 0.01 0 0.01\nrelease\nsave " + snapped.string() +
+                                             "\nselect 1\ndrag 3 0 -2\nrelease\nsave " + moved.string() +
+                                             "\nundo\nsave " + undone.string() + "\n"));
 
   const app::Composition before = app::load_composition(snapped), after = app::load_composition(moved);
   const app::InstanceId base = before.instances()[0].id, part = before.instances()[1].id;
@@ -292,13 +300,11 @@ TEST(GuiComposer, TurningAndResizingAPartCarryItsSlaveAndUndo) {
   ASSERT_NE(parts.bottom, 0);
   const auto placed = dir / "placed.archcollage", turned = dir / "turned.archcollage",
              edited = dir / "edited.archcollage", undone = dir / "undone.archcollage";
-  write(dir / "turn.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
-                              "\nsave " + placed.string() + "\nturn 1 90\nsave " + turned.string() + "\nscale 1 1.5\nsave " +
-                              edited.string() +
-                              "\nundo\nundo\nsave " + undone.string() + "\n");
-  const auto r = run(gui(dir / "turn.txt", dir / "turn.png"), dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(dir, "turn",
+                                         "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                                             "\nsave " + placed.string() + "\nturn 1 90\nsave " + turned.string() +
+                                             "\nscale 1 1.5\nsave " + edited.string() + "\nundo\nundo\nsave " +
+                                             undone.string() + "\n"));
 
   const app::Composition before = app::load_composition(placed), after = app::load_composition(edited);
   const app::InstanceId base = before.instances()[0].id, part = before.instances()[1].id;
