@@ -161,6 +161,7 @@ void SegmentPanel::update_preview() {
   try {
     const std::string name(name_buffer_.data());
     IngestInput input{name, "", "", model_->imported.mesh, planes(), units_};
+    input.with_metadata = false;
     const NewSourceModel pieces = ingest(input, {});
     tools::PolygonMesh shown;
     std::map<std::string, int> count;

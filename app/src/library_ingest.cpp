@@ -165,7 +165,7 @@ NewSourceModel ingest(const IngestInput& given, const ThumbnailRenderer& thumbna
                    {"cap_faces", cap_faces},
                    {"units", {{"metres_per_unit", s}, {"basis", unit_basis_name(given.units.basis)}}}};
     t = Clock::now();
-    c.metadata = component_metadata_json(piece.mesh);
+    if (input.with_metadata) c.metadata = component_metadata_json(piece.mesh);
     r.metadata_ms += ms_since(t);
     c.mesh = piece.mesh;
     if (thumbnails) {

@@ -30,6 +30,9 @@ struct IngestInput {
   /// The library keeps models in metres: the mesh and the cuts are scaled by
   /// this before cutting, and the unit is recorded in each component's placement.
   tools::ModelUnits units{1.0, tools::UnitBasis::given};
+  /// Off for a preview of the pieces (the Segment window): no normal tables
+  /// or planar regions, most of the time on a large model.
+  bool with_metadata = true;
 };
 
 struct IngestReport {

@@ -90,3 +90,18 @@ TEST(LibraryIngest, AModelInCentimetresIsKeptInMetresAndCutWhereItsOwnCoordinate
   in_cm.units.metres_per_unit = 1e-320;
   EXPECT_THROW((void)ingest(in_cm, {}), std::runtime_error);
 }
+
+TEST(LibraryIngest, APreviewWithoutMetadataHasThePiecesAndLabelsOnly) {
+  const auto* tower = content::find_builtin_building("clock-tower");
+  IngestInput input{"Clock tower", "test", "test", tower->generate(), builtin_cut_planes("clock-tower")};
+  const NewSourceModel full = ingest(input, {});
+  input.with_metadata = false;
+  const NewSourceModel preview = ingest(input, {});
+  ASSERT_EQ(preview.components.size(), full.components.size());
+  for (std::size_t i = 0; i < full.components.size(); ++i) {
+    EXPECT_EQ(preview.components[i].label, full.components[i].label);
+    EXPECT_EQ(preview.components[i].mesh.face_count(), full.components[i].mesh.face_count());
+    EXPECT_FALSE(full.components[i].metadata.empty());
+    EXPECT_TRUE(preview.components[i].metadata.is_null() || preview.components[i].metadata.empty());
+  }
+}
