@@ -191,7 +191,7 @@ const CommandSpec& compose_spec() {
       "Actions (instances are numbered 1, 2, ... in load order):\n"
       "  add REF [at x,y,z]      load a component (lib:ID or a model file) with the centre of\n"
       "                          its bottom at x,y,z (default: on the current master's top face;\n"
-      "                          a bottom part under its bottom face, a side part beside it;\n"
+      "                          a bottom part under its bottom face, a side part against a wall;\n"
       "                          a part of the master's building where it sat beside it);\n"
       "                          it becomes a slave of the current master, then the master\n"
       "                          (a model file comes in metres, its unit taken as library add\n"

@@ -69,8 +69,10 @@ void export_composition(const Composition& doc, const std::filesystem::path& pat
 /// - a library part of the master's own building that touched it there:
 ///   beside it as in the building (placement_beside_in_source);
 /// - otherwise by `label`: top and central parts stand on the master's top
-///   face, bottom parts hang under its bottom face, side parts stand beside
-///   it (on +x). That face is the master's largest planar region facing up
+///   face, bottom parts hang under its bottom face, side parts are held by
+///   their largest face looking sideways against the master's largest wall
+///   looking back (within 15% of its depth of its outermost point; else
+///   beside it on +x). That face is the master's largest planar region facing up
 ///   (down) within 2% of its height of its top (bottom), and the part is
 ///   centred over the triangle of it nearest the region's centroid, so it
 ///   lands on the face even when the face is a ring round a courtyard; a

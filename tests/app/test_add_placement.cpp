@@ -122,10 +122,35 @@ TEST(AddPlacement, TopsStandOnTheHighestFaceAndBottomsHangUnderTheLargestLowest)
   const double diag = master.bounding_box().diagonal();
   at = anchor_after(place_added_part(s.doc, nullptr, std::nullopt, "top", part, 0.05), part, false);
   EXPECT_NEAR(at.y, 30 + 0.05 * diag, 1e-9);
-  // A side part stands beside it, on the ground.
-  const tools::PolygonMesh moved = transformed(part, place_added_part(s.doc, nullptr, std::nullopt, "side", part, 0.0).transform);
-  EXPECT_NEAR(moved.bounding_box().min.x, 40.0, 1e-9);
-  EXPECT_NEAR(moved.bounding_box().min.y, 0.0, 1e-9);
+}
+
+TEST(AddPlacement, ASidePartIsHeldByItsLargestSideFaceAgainstTheWallFacingIt) {
+  Scene s;
+  s.undo.apply(add_instance(s.add(tower_and_hall(), "pair"), "pair", {}));
+  // A wedge 3 high whose face at x = 0 (6 wide) is its largest looking sideways.
+  tools::PolygonMesh wing;
+  for (double y : {0.0, 3.0})
+    for (const Vec3& p : {Vec3(0, y, 0), Vec3(0, y, 6), Vec3(2, y, 4), Vec3(2, y, 2)}) wing.add_vertex(p);
+  add_quad(wing, {0, 1, 5, 4}, {-1, 0, 0});
+  add_quad(wing, {2, 3, 7, 6}, {1, 0, 0});
+  add_quad(wing, {1, 2, 6, 5}, {1, 0, 1});
+  add_quad(wing, {3, 0, 4, 7}, {1, 0, -1});
+  add_quad(wing, {0, 1, 2, 3}, {0, -1, 0});
+  add_quad(wing, {4, 5, 6, 7}, {0, 1, 0});
+  const AddedPartPlacement p = place_added_part(s.doc, nullptr, std::nullopt, "side", wing, 0.0);
+  // Its x = 0 face's centre on the centre of the hall's wall at x = 40.
+  const Vec3 at = p.transform.apply_point({0, 1.5, 3});
+  EXPECT_LT(glm::length(at - Vec3(40, 4, 10)), 1e-9) << at.x << " " << at.y << " " << at.z;
+  EXPECT_NEAR(transformed(wing, p.transform).bounding_box().min.x, 40.0, 1e-9);
+
+  // A wall standing back behind a buttress (2 of the 42 m of depth) still takes it.
+  Scene buttressed;
+  tools::PolygonMesh master = tower_and_hall();
+  add_box(master, {40, 0, 0}, {42, 8, 2});
+  buttressed.undo.apply(add_instance(buttressed.add(master, "pair"), "pair", {}));
+  const Vec3 behind = place_added_part(buttressed.doc, nullptr, std::nullopt, "side", wing, 0.0).transform.apply_point({0, 1.5, 3});
+  EXPECT_NEAR(behind.x, 40.0, 1e-9);
+  EXPECT_NEAR(behind.y, 4.0, 1e-9);
 }
 
 TEST(AddPlacement, AMasterWithoutAFlatTopTakesTheMiddleOfItsBox) {

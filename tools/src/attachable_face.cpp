@@ -229,12 +229,15 @@ std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> contact_pair(co
     outline_box(slave, slave_transform, s.region, e1, e2, slo, shi);
     const Vec2 size = glm::min(mhi, shi) - glm::max(mlo, slo);
     if (!(size.x > 0.0) || !(size.y > 0.0)) return;
-    // Intersection over union, so that faces of one size beat a small face
-    // inside a large one (an island cap inside a ring cap's box).
+    // In contact when a good part of the smaller face lies on the larger one
+    // (a canopy's thin back edge against a wall); ranked by intersection over
+    // union, so that faces of one size beat a small face inside a large one
+    // (an island cap inside a ring cap's box).
     const Vec2 ms = mhi - mlo, ss = shi - slo;
     const double common = size.x * size.y, either = ms.x * ms.y + ss.x * ss.y - common;
+    const double smaller = std::min(ms.x * ms.y, ss.x * ss.y);
+    if (!(smaller > 0.0) || common / smaller < kContactMinOverlap) return;
     const double overlap = either > 0.0 ? common / either : 0.0;
-    if (overlap < kContactMinOverlap) return;
     const double offset = glm::length(along);
     // The nearest across; between equally near, the most overlap, then the nearest along the plane.
     const double band = 1e-9 * (m.radius + s.radius);

@@ -31,10 +31,11 @@
 // normals are opposed within kContactMaxAngleRadians, the slave face's
 // centroid lies within kContactMaxGap of the smaller face's diameter of the
 // master face's plane (either side), and their outlines' bounding rectangles
-// in that plane overlap by at least kContactMinOverlap (intersection over
-// union: faces of about one size in about one place). Of such pairs the one
+// in that plane overlap by at least kContactMinOverlap of the smaller
+// rectangle (a thin cap held against a wall counts). Of such pairs the one
 // with the smallest gap wins (the face it is held against, not one behind
-// it), then the one overlapping most, then the one whose centroids are
+// it), then the one overlapping most by intersection over union (faces of
+// about one size in about one place), then the one whose centroids are
 // nearer along the plane. So a
 // part put back where it was cut from snaps onto the cap it was cut from
 // and stays put, and a part held just over a face snaps onto that face.
@@ -55,7 +56,7 @@ namespace tools {
 inline constexpr double kContactMaxAngleRadians = 5.0 * 3.14159265358979323846 / 180.0;
 /// ... and the slave face within a quarter of the smaller face's diameter of the master face's plane.
 inline constexpr double kContactMaxGap = 0.25;
-/// ... and their outlines' bounding rectangles in the plane overlapping by this much (intersection over union).
+/// ... and their outlines' bounding rectangles in the plane overlapping by this much of the smaller one.
 inline constexpr double kContactMinOverlap = 0.25;
 
 /// What snapping needs of a component, built once (O(n log n)) and reused for
