@@ -208,3 +208,24 @@ TEST(AttachableFace, OfTwoFacesInContactTheOneOverlappedMoreWins) {
     EXPECT_NEAR(faces.master.centroid.x, expected_centroid_x, 1e-12) << x;
   }
 }
+
+TEST(AttachableFace, AThinEdgeHeldAgainstALargeWallIsInContact) {
+  // A wall 30 wide and 60 tall (x = 15 face), its centroid far below; a slab
+  // 20 long, 0.3 thick and 4 deep held by its thin end against the wall,
+  // high up. The end (0.3 x 4) covers a thousandth of the wall's rectangle,
+  // yet lies wholly on it.
+  const PolygonMesh wall = snaptest::grid_box(Vec3(30, 60, 30), 1, Vec3(0, -20, 0));
+  const PolygonMesh slab = snaptest::grid_box(Vec3(20, 0.3, 4), 1);
+  const auto master = tools::make_snap_component(wall);
+  const auto slave = tools::make_snap_component(slab, Transform::from_translation(Vec3(25, 8, 0)));
+  // The paper's line from the slab's centroid towards the wall's leaves the
+  // slab through its underside.
+  const AttachableFace by_line =
+      tools::find_attachable_face(slave, slave.transform, master.transform.apply_point(master.local_centroid));
+  ASSERT_GT(std::abs(by_line.normal.y), 0.5) << "the configuration must defeat the centroid line";
+  const auto faces = tools::find_attachable_faces(master, slave);
+  EXPECT_EQ(faces.slave.source, AttachableFace::Source::contact);
+  EXPECT_NEAR(glm::dot(faces.master.normal, Vec3(1, 0, 0)), 1.0, 1e-12);
+  EXPECT_NEAR(glm::dot(faces.slave.normal, Vec3(-1, 0, 0)), 1.0, 1e-12);
+  EXPECT_NEAR(faces.slave.area, 1.2, 1e-9);
+}
