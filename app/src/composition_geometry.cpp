@@ -130,10 +130,11 @@ std::optional<tools::Transform> placement_beside_in_source(const Composition& do
 namespace {
 
 // Where an added part and its master meet: on a mesh's largest planar region
-// facing `dir` (within 5 degrees) that lies at the mesh's extreme along
-// `dir` (within `depth_fraction` of its extent that way), the region's centroid where that
-// lies on the region, else (a ring's centroid lies in its hole) the centroid
-// of the region's triangle nearest it. Nothing when no such region exists.
+// facing `dir` (within 5 degrees) that lies at the mesh's extreme along `dir`
+// (within `depth_fraction` of its extent that way), the region's centroid
+// where that lies on the region, else (a ring's centroid lies in its hole)
+// the centroid of the region's triangle nearest it. Nothing when no such
+// region exists (of the 32 largest facing `dir`).
 // With `any_side`, `dir` is ignored and the largest region facing
 // sideways (within 5 degrees of level) at its own extreme is taken.
 struct Landing {
@@ -210,10 +211,10 @@ AddedPartPlacement place_added_part(const Composition& doc, ComponentLibrary* li
   const tools::Vec3 up(0, 1, 0);
   if (label == "side") {
     // Its largest face looking sideways (a side part's cut cap, usually)
-    // against the master's largest face looking back at it; else beside
-    // the master on +x, on the ground.
-    // Walls stand back behind towers, buttresses and columns: a face within
-    // 15% of the depth of the master's outermost point counts.
+    // against the master's largest face looking back at it, else beside the
+    // master on +x, on the ground. Walls stand back behind towers, buttresses
+    // and columns: a face within 15% of the depth of the master's outermost
+    // point counts.
     if (const auto own = landing(part, up, 0.02, true))
       if (const auto wall = landing(world, -own->normal, 0.15))
         return {tools::Transform::from_translation(wall->point + wall->normal * lift - own->point)};
