@@ -15,6 +15,7 @@
 #include "tools/edge_topology.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/planar_regions.hpp"
+#include "tools/polygon2d.hpp"
 #include "tools/triangulate.hpp"
 
 namespace app {
@@ -169,20 +170,18 @@ std::optional<Landing> landing(const tools::PolygonMesh& mesh, const tools::Vec3
   if (!best) return std::nullopt;
   // The region's triangles seen along its normal.
   const tools::Vec3 n = best->normal;
-  const tools::Vec3 helper = std::abs(n.x) < 0.9 ? tools::Vec3(1, 0, 0) : tools::Vec3(0, 1, 0);
-  const tools::Vec3 e1 = glm::normalize(glm::cross(n, helper)), e2 = glm::cross(n, e1);
-  auto flat = [&](const tools::Vec3& p) { return tools::Vec2(glm::dot(p, e1), glm::dot(p, e2)); };
+  const tools::PlaneFrame frame = tools::plane_frame(n);
   auto cross = [](const tools::Vec2& o, const tools::Vec2& a, const tools::Vec2& b) {
     return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
   };
   const tools::Triangulation tris = tools::triangulate(mesh);
-  const tools::Vec2 target = flat(best->centroid);
+  const tools::Vec2 target = frame.flat(best->centroid);
   std::optional<tools::Vec3> nearest;
   for (std::size_t t = 0; t < tris.triangles.size(); ++t) {
     if (!std::binary_search(best->faces.begin(), best->faces.end(), tris.triangle_face[t])) continue;
     const auto& [a, b, c] = tris.triangles[t];
     const tools::Vec3 &pa = mesh.position(a), &pb = mesh.position(b), &pc = mesh.position(c);
-    const tools::Vec2 qa = flat(pa), qb = flat(pb), qc = flat(pc);
+    const tools::Vec2 qa = frame.flat(pa), qb = frame.flat(pb), qc = frame.flat(pc);
     const double d1 = cross(qa, qb, target), d2 = cross(qb, qc, target), d3 = cross(qc, qa, target);
     if ((d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0)) return Landing{best->centroid, n};
     const tools::Vec3 centre = (pa + pb + pc) / 3.0;

@@ -1,4 +1,5 @@
 #include "tools/attachable_face.hpp"
+#include "tools/polygon2d.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -222,8 +223,8 @@ std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> contact_pair(co
     const Vec3 along = (s.centroid - m.centroid) - gap * m.normal;
     if (glm::length(along) >= m.radius + s.radius) return;
     // The outlines' rectangles in the master face's plane.
-    const Vec3 helper = std::abs(m.normal.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-    const Vec3 e1 = glm::normalize(glm::cross(m.normal, helper)), e2 = glm::cross(m.normal, e1);
+    // (The rectangles' overlap does not depend on which way the axes run.)
+    const auto [e1, e2] = plane_frame(m.normal);
     Vec2 mlo, mhi, slo, shi;
     outline_box(master, master_transform, m.region, e1, e2, mlo, mhi);
     outline_box(slave, slave_transform, s.region, e1, e2, slo, shi);

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "tools/edge_topology.hpp"
+#include "tools/polygon2d.hpp"
 
 namespace tools {
 
@@ -46,16 +47,7 @@ struct ChainEntry {
   bool is_base;
 };
 
-struct Frame {
-  Vec3 x, y;
-  [[nodiscard]] Vec2 flat(const Vec3& d) const { return {glm::dot(d, x), glm::dot(d, y)}; }
-};
-
-Frame frame_for(const Vec3& n) {
-  const Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-  const Vec3 x = glm::normalize(glm::cross(helper, n));
-  return {x, glm::cross(n, x)};
-}
+using Frame = PlaneFrame;
 
 // Picks four corners among the turning vertices (positions in the loop, in
 // loop order, with their turning angles), for more than four of them.
@@ -312,7 +304,7 @@ PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, co
   }
 
   const Vec3 normal = region.normal;
-  const Frame frame = frame_for(normal);
+  const Frame frame = plane_frame(normal);
   Aabb box;
   for (Index v : loop) box.extend(base.position(v));
   const double diameter = box.diagonal();

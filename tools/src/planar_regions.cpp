@@ -1,4 +1,5 @@
 #include "tools/planar_regions.hpp"
+#include "tools/polygon2d.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -242,13 +243,8 @@ class PlanarRegionSetBuilder {
     }
 
     // In-plane frame for choosing among several outgoing edges at a vertex.
-    const Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-    const Vec3 ax = glm::normalize(glm::cross(helper, n));
-    const Vec3 ay = glm::cross(n, ax);
-    auto flat = [&](Index from, Index to) {
-      const Vec3 d = mesh_.position(to) - mesh_.position(from);
-      return Vec2(glm::dot(d, ax), glm::dot(d, ay));
-    };
+    const PlaneFrame frame = plane_frame(n);
+    auto flat = [&](Index from, Index to) { return frame.flat(mesh_.position(to) - mesh_.position(from)); };
     // With the region on the left, the region's corner at v spans clockwise
     // from the edge we came in on to the next boundary edge leaving v; taking
     // that edge keeps loops from crossing at bowtie vertices.

@@ -255,9 +255,7 @@ SnapResult snap_attachable_faces(const AttachableFaces& faces, const Transform& 
 
   // The master face's 2D frame (u, v, normal right-handed).
   const Vec3 n = m.normal;
-  const Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-  const Vec3 u = glm::normalize(glm::cross(helper, n));
-  const Vec3 v = glm::cross(n, u);
+  const auto [u, v] = plane_frame(n);
 
   // Phase 1: slave normal onto the reversed master normal.
   const Quat phase1 = rotation_between(s.normal, -n, u);
