@@ -144,6 +144,9 @@ int run_info(const ParsedArgs& args) {
   if (units.basis == tools::UnitBasis::from_size)
     std::cout << "; as no building is " << metres_text(tools::largest_extent(model.mesh.bounding_box()) * stated.value_or(1.0))
               << " across, library add takes it as " << unit_phrase(units.metres_per_unit) << " (--units to choose)";
+  else if (units.basis == tools::UnitBasis::assumed)
+    std::cout << "; library add takes it as the metre (" << metres_text(tools::largest_extent(model.mesh.bounding_box()))
+              << " across; --units to choose)";
   std::cout << "\n";
   if (model.report.dropped_degenerate_faces)
     std::cout << "  note: " << model.report.dropped_degenerate_faces << " degenerate faces dropped on import\n";

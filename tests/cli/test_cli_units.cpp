@@ -118,7 +118,13 @@ TEST(CliUnits, AUnitTheUserNamesWins) {
 
 TEST(CliUnits, AModelOfABuildingsSizeIsTakenAsMetresAndSaidSo) {
   const auto dir = testsupport::scratch_dir("cli_units_assumed");
-  const auto r = run("library add " + quote(write_box_obj(dir, "hall", 24, 9)) + " --cut 0,3,0,0,1,0 --no-thumbnails", dir);
+  const fs::path hall = write_box_obj(dir, "hall", 24, 9);
+  // `info` says beforehand what library add will take.
+  const auto info = run("info " + quote(hall), dir);
+  EXPECT_NE(info.out.find("unit                the file states none; library add takes it as the metre (24.0 m across"),
+            std::string::npos)
+      << info.out;
+  const auto r = run("library add " + quote(hall) + " --cut 0,3,0,0,1,0 --no-thumbnails", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("note: the file states no unit; taken as metres (24.0 m across); --units"), std::string::npos)
       << r.out;
