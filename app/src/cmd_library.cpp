@@ -36,7 +36,9 @@ nlohmann::json summary_json(const ComponentSummary& c) {
   return {{"id", c.id},         {"model_id", c.model_id},   {"model", c.model_name},
           {"name", c.name},     {"label", c.label},         {"suggested_label", c.suggested_label},
           {"vertices", c.vertices}, {"faces", c.faces},     {"triangles", c.triangles},
-          {"normals", c.normals},   {"planar_regions", c.regions}, {"mesh_hash", c.mesh_hash}};
+          {"normals", c.normals},   {"planar_regions", c.regions}, {"mesh_hash", c.mesh_hash},
+          {"size", c.size ? nlohmann::json::array({c.size->x, c.size->y, c.size->z}) : nlohmann::json()},
+          {"size_in_metres", c.size_in_metres}};
 }
 
 // The library scales every model to metres; the user hears which unit it took
@@ -208,7 +210,8 @@ int run_library_list(const ParsedArgs& args) {
     std::cout << l << ":\n";
     for (const auto& c : all)
       if (c.label == l)
-        std::cout << "  " << c.id << "  " << c.name << "  (" << c.faces << " faces, from " << c.model_name << ")\n";
+        std::cout << "  " << c.id << "  " << c.name << "  (" << c.faces << " faces, "
+                  << (c.size ? size_text(c) + ", " : std::string()) << "from " << c.model_name << ")\n";
   }
   return 0;
 }
@@ -248,6 +251,7 @@ int run_library_show(const ParsedArgs& args) {
               << c.model_name << " (model " << c.model_id << ")\n  " << c.vertices << " vertices, " << c.faces
               << " faces, " << c.triangles << " triangles, " << c.normals << " distinct normals, " << c.regions
               << " planar regions\n";
+    if (c.size) std::cout << "  size " << size_text(c) << "\n";
     const std::size_t cuts = j["placement"]["cuts"].size();
     std::cout << "  made by " << cuts << (cuts == 1 ? " cut" : " cuts") << "\n";
     // Libraries from before units were kept have no record of them.

@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
+#include <iomanip>
+#include <sstream>
 #include <system_error>
+
+#include <glm/vector_relational.hpp>
 
 #include "tools/mesh_blob.hpp"
 
@@ -53,7 +57,21 @@ CREATE TABLE IF NOT EXISTS textures (
 
 const char* kSummaryColumns =
     "c.id, c.model_id, m.name, c.name, c.label, c.suggested_label, c.vertex_count, c.face_count, "
-    "c.triangle_count, c.normal_count, c.region_count, c.mesh_hash, c.thumbnail IS NOT NULL";
+    "c.triangle_count, c.normal_count, c.region_count, c.mesh_hash, c.thumbnail IS NOT NULL, "
+    "json_extract(c.placement, '$.bbox.min'), json_extract(c.placement, '$.bbox.max'), "
+    "json_type(c.placement, '$.units') IS NOT NULL";
+
+// A box corner as the placement stores it ("[x,y,z]"), or nothing if it is not one.
+std::optional<tools::Vec3> parse_corner(const std::string& text) {
+  const auto j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_array() || j.size() != 3) return std::nullopt;
+  tools::Vec3 p;
+  for (int i = 0; i < 3; ++i) {
+    if (!j[std::size_t(i)].is_number()) return std::nullopt;
+    p[i] = j[std::size_t(i)].get<double>();
+  }
+  return p;
+}
 
 ComponentSummary read_summary(const Statement& s) {
   ComponentSummary c;
@@ -70,6 +88,9 @@ ComponentSummary read_summary(const Statement& s) {
   c.regions = s.column_int(10);
   c.mesh_hash = s.column_text(11);
   c.has_thumbnail = s.column_int(12) != 0;
+  const auto lo = parse_corner(s.column_text(13)), hi = parse_corner(s.column_text(14));
+  if (lo && hi && glm::all(glm::lessThanEqual(*lo, *hi))) c.size = *hi - *lo;
+  c.size_in_metres = s.column_int(15) != 0;
   return c;
 }
 
@@ -309,5 +330,20 @@ ComponentLibrary open_library(const std::optional<std::filesystem::path>& path) 
   }
   return ComponentLibrary(target);
 }
+
+std::string size_text(const tools::Vec3& size, bool metres) {
+  std::ostringstream out;
+  for (int i = 0; i < 3; ++i) {
+    const double v = size[i];
+    if (i) out << " x ";
+    if (v >= 100.0) out << std::fixed << std::setprecision(0) << v;
+    else if (v >= 1.0) out << std::fixed << std::setprecision(1) << v;
+    else out << std::defaultfloat << std::setprecision(2) << v;
+  }
+  out << (metres ? " m" : " file units");
+  return out.str();
+}
+
+std::string size_text(const ComponentSummary& c) { return c.size ? size_text(*c.size, c.size_in_metres) : std::string(); }
 
 }  // namespace app

@@ -59,7 +59,18 @@ struct ComponentSummary {
   std::int64_t vertices = 0, faces = 0, triangles = 0, normals = 0, regions = 0;
   std::string mesh_hash;
   bool has_thumbnail = false;
+  /// The extent of its bounding box, from its placement (absent only if a
+  /// library's placement lacks the box); in metres when size_in_metres, else
+  /// in its file's units (libraries from before models were kept in metres).
+  std::optional<tools::Vec3> size;
+  bool size_in_metres = false;
 };
+
+/// "6.1 x 1.5 x 8.2 m" (each to a tenth from 1 to 100, two figures below);
+/// "... file units" when not in metres.
+[[nodiscard]] std::string size_text(const tools::Vec3& size, bool metres = true);
+/// The component's size as size_text, or "" when its placement has none.
+[[nodiscard]] std::string size_text(const ComponentSummary& c);
 
 struct ModelSummary {
   std::int64_t id = 0;

@@ -886,7 +886,14 @@ void Composer::build_palette() {
           }
           ImGui::BeginGroup();
           ImGui::TextWrapped("%s", c.name.c_str());
-          ImGui::TextDisabled("%lld faces", static_cast<long long>(c.faces));
+          // Its size is what picking a part goes by (the row has room for one
+          // line); the face count is in the tooltip.
+          if (c.size)
+            ImGui::TextDisabled("%s", size_text(c).c_str());
+          else
+            ImGui::TextDisabled("%lld faces", static_cast<long long>(c.faces));
+          if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%lld faces, from %s", static_cast<long long>(c.faces), c.model_name.c_str());
           if (ImGui::Button("Add")) {
             add_component(c.id);
             preview_source(c.id);
@@ -1019,8 +1026,7 @@ void Composer::build_inspector() {
       ImGui::SameLine();
       if (ImGui::Button("+10%")) scale(id, 1.1);
       ImGui::SameLine();
-      const tools::Vec3 size = world_box(id).size();
-      ImGui::Text("%.1f x %.1f x %.1f m", size.x, size.y, size.z);
+      ImGui::TextUnformatted(size_text(world_box(id).size()).c_str());
       if (auto it = geometry_.find(id); it != geometry_.end() && !it->second->error.empty())
         ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", it->second->error.c_str());
     }

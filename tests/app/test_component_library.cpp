@@ -82,6 +82,34 @@ TEST(ComponentLibrary, RoundTripsModelsAndComponents) {
   EXPECT_EQ(lib.models().at(0).components, 2);
 }
 
+TEST(ComponentLibrary, SummariesGiveEachComponentsSizeAndWhetherItIsInMetres) {
+  const auto dir = testsupport::scratch_dir("library_sizes");
+  ComponentLibrary lib(dir / "lib.sqlite");
+  app::NewSourceModel model = sample_model("sized");
+  // A library from before units were kept: a box, no units.
+  model.components[0].placement["bbox"] = {{"min", {1.0, 2.0, 3.0}}, {"max", {1.5, 12.0, 203.0}}};
+  // Today's: in metres.
+  model.components[1].placement["bbox"] = {{"min", {0.0, 0.0, 0.0}}, {"max", {4.0, 0.25, 30.0}}};
+  model.components[1].placement["units"] = {{"metres_per_unit", 0.01}, {"basis", "file"}};
+  lib.add(std::move(model));
+  const auto top = lib.list(std::string("top")).at(0), bottom = lib.list(std::string("bottom")).at(0);
+  ASSERT_TRUE(top.size && bottom.size);
+  EXPECT_EQ(*top.size, tools::Vec3(0.5, 10.0, 200.0));
+  EXPECT_FALSE(top.size_in_metres);
+  EXPECT_EQ(app::size_text(top), "0.5 x 10.0 x 200 file units");
+  EXPECT_TRUE(bottom.size_in_metres);
+  EXPECT_EQ(app::size_text(bottom), "4.0 x 0.25 x 30.0 m");
+  // A placement without a box (or a broken one) has no size, and no text.
+  app::NewSourceModel bare = sample_model("bare");
+  bare.components[0].placement["bbox"] = {{"min", {1.0, "x", 3.0}}, {"max", {1.0, 2.0, 3.0}}};
+  lib.add(std::move(bare));
+  for (const auto& c : lib.list())
+    if (c.model_name == "bare") {
+      EXPECT_FALSE(c.size) << c.name;
+      EXPECT_EQ(app::size_text(c), "");
+    }
+}
+
 TEST(ComponentLibrary, RelabelAndRemove) {
   const auto dir = testsupport::scratch_dir("library_relabel");
   ComponentLibrary lib(dir / "lib.sqlite");

@@ -86,6 +86,20 @@ TEST(CliUnits, AModelNoBuildingsSizeInMetresIsScaledAndCutWhereTheUserSaid) {
   const auto show = run("library show " + std::to_string(j["components"][0]["id"].get<std::int64_t>()), dir);
   EXPECT_NE(show.out.find("its model's unit was the centimetre (taken from the model's size)"), std::string::npos)
       << show.out;
+  // The palettes' listing gives each part's size in metres: the bottom is the
+  // tower's lowest 10 m, the top the 30 m above.
+  const auto list = run("library list", dir);
+  EXPECT_NE(list.out.find("tower bottom  (6 faces, 10.0 x 10.0 x 10.0 m, from tower)"), std::string::npos) << list.out;
+  EXPECT_NE(list.out.find("tower top  (6 faces, 10.0 x 30.0 x 10.0 m, from tower)"), std::string::npos) << list.out;
+  const auto list_json = nlohmann::json::parse(run("library list --json", dir).out);
+  int towers = 0;
+  for (const auto& c : list_json) {
+    if (c["model"] != "tower") continue;
+    ++towers;
+    EXPECT_TRUE(c["size_in_metres"].get<bool>());
+    EXPECT_NEAR(c["size"][1].get<double>(), c["label"] == "bottom" ? 10.0 : 30.0, 1e-9);
+  }
+  EXPECT_EQ(towers, 4);  // added twice above, two parts each
 }
 
 TEST(CliUnits, AUnitTheUserNamesWins) {
