@@ -72,7 +72,7 @@ void Composer::library_changed(std::optional<std::int64_t> model_id) {
 }
 
 SegmentPanel& Composer::segment_panel() {
-  if (!segment_) segment_ = std::make_unique<SegmentPanel>(context_, library_);
+  if (!segment_) segment_ = std::make_unique<SegmentPanel>(context_, library_, start_folder());
   segment_open_ = true;
   return *segment_;
 }
@@ -697,13 +697,47 @@ void Composer::key(int key, int action, int mods) {
     else if (ctrl && key == GLFW_KEY_Y) redo();
     else if (ctrl && key == GLFW_KEY_S) {
       if (path_) save(*path_);
-      else request(Pending::none), path_purpose_ = "save", ask_path_ = true;
+      else ask_for_path("save");
     } else if (key == GLFW_KEY_DELETE && selected_) remove(*selected_);
     else if (key == GLFW_KEY_ESCAPE) {
       if (drag_) drag_.reset();
       else if (deform_) end_deform();
       else selected_.reset();
     }
+  } catch (const std::exception& e) {
+    report(e.what(), true);
+  }
+}
+
+// --- the file panel -----------------------------------------------------------------------
+
+std::filesystem::path Composer::start_folder() const {
+  // Where the document is, else where a file panel was last, else here.
+  return path_ ? path_->parent_path() : last_folder_.value_or(std::filesystem::current_path());
+}
+
+void Composer::ask_for_path(const std::string& purpose) {
+  if (purpose != "open" && purpose != "save" && purpose != "export")
+    throw std::invalid_argument("no file panel for '" + purpose + "' (open, save or export)");
+  path_purpose_ = purpose;
+  ask_path_ = true;
+  status_error_ = false;
+  const std::filesystem::path folder = start_folder();
+  std::string name;
+  if (purpose == "save") name = path_ ? path_->filename().string() : "untitled.archcollage";
+  if (purpose == "export") name = (path_ ? path_->stem().string() : std::string("untitled")) + ".glb";
+  file_browser_.show(folder, name,
+                     purpose == "export" ? std::vector<std::string>{".glb", ".obj"} : std::vector<std::string>{".archcollage"});
+}
+
+void Composer::confirm_path() {
+  try {
+    const std::filesystem::path p = file_browser_.chosen();
+    if (p.empty()) throw std::runtime_error("no file named: pick one in the list or type its name");
+    if (path_purpose_ == "open") open(p);
+    else if (path_purpose_ == "export") export_model(p);
+    else save(p);
+    close_path_popup_ = true;
   } catch (const std::exception& e) {
     report(e.what(), true);
   }
@@ -723,8 +757,7 @@ void Composer::run_pending() {
   pending_ = Pending::none;
   if (what == Pending::new_document) new_document();
   if (what == Pending::open) {
-    path_purpose_ = "open";
-    ask_path_ = true;
+    ask_for_path("open");
   }
   if (what == Pending::close) {
     close_confirmed_ = true;
@@ -769,10 +802,10 @@ void Composer::build_menu() {
       if (ImGui::MenuItem("Open...")) request(Pending::open);
       if (ImGui::MenuItem("Save", "Ctrl+S")) {
         if (path_) save(*path_);
-        else path_purpose_ = "save", ask_path_ = true;
+        else ask_for_path("save");
       }
-      if (ImGui::MenuItem("Save as...")) path_purpose_ = "save", ask_path_ = true;
-      if (ImGui::MenuItem("Export (.glb/.obj)...")) path_purpose_ = "export", ask_path_ = true;
+      if (ImGui::MenuItem("Save as...")) ask_for_path("save");
+      if (ImGui::MenuItem("Export (.glb/.obj)...")) ask_for_path("export");
       ImGui::Separator();
       if (ImGui::MenuItem("Segment a model into the library...")) (void)segment_panel();
       ImGui::Separator();
@@ -1062,8 +1095,6 @@ void Composer::build_popups() {
   }
   if (ask_path_) {
     ImGui::OpenPopup("File");
-    const std::string initial = path_ ? path_->string() : std::string();
-    std::snprintf(path_buffer_, sizeof path_buffer_, "%s", path_purpose_ == "export" ? "" : initial.c_str());
     ask_path_ = false;
   }
   if (ImGui::BeginPopupModal("File", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -1071,22 +1102,16 @@ void Composer::build_popups() {
                        : path_purpose_ == "export" ? "Export as (.glb or .obj)"
                                                    : "Save composition as (.archcollage)";
     ImGui::TextUnformatted(what);
-    ImGui::SetNextItemWidth(420.0f);
-    const bool enter = ImGui::InputText("##path", path_buffer_, sizeof path_buffer_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button("OK") || enter) {
-      try {
-        const std::filesystem::path p(path_buffer_);
-        if (path_purpose_ == "open") open(p);
-        else if (path_purpose_ == "export") export_model(p);
-        else save(p);
-        ImGui::CloseCurrentPopup();
-      } catch (const std::exception& e) {
-        report(e.what(), true);
-      }
-    }
+    if (file_browser_.build(480.0f, 240.0f) | ImGui::Button("OK")) confirm_path();
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel")) close_path_popup_ = true;
     if (status_error_) ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", status_.c_str());
+    if (close_path_popup_) {
+      ImGui::CloseCurrentPopup();
+      last_folder_ = file_browser_.folder();
+      path_purpose_.clear();
+      close_path_popup_ = false;
+    }
     ImGui::EndPopup();
   }
 }

@@ -21,6 +21,7 @@
 #include "component_library.hpp"
 #include "composition.hpp"
 #include "engine/engine.hpp"
+#include "gui_file_browser.hpp"
 #include "gui_segment.hpp"
 #include "gui_thumbnail.hpp"
 #include "paints.hpp"
@@ -50,6 +51,14 @@ class Composer {
   void answer_discard(bool discard);
   [[nodiscard]] bool asking_to_discard() const { return pending_ != Pending::none; }
   void open(const std::filesystem::path& path);
+  /// The file panel (gui_file_browser.hpp) as File > Open, Save as and
+  /// Export bring it up: `purpose` is "open", "save" or "export".
+  void ask_for_path(const std::string& purpose);
+  /// The file panel while it is up (for scripts: a click on an entry), else null.
+  [[nodiscard]] FileBrowser* file_browser() { return path_purpose_.empty() ? nullptr : &file_browser_; }
+  /// The file panel's OK: opens, saves or exports the path it names, and
+  /// closes it when that worked (else says why, and stays up).
+  void confirm_path();
   /// Shows a composition loaded elsewhere (from `path`) as the unmodified document.
   void open(Composition doc, const std::filesystem::path& path);
   void save(const std::filesystem::path& path);
@@ -62,6 +71,8 @@ class Composer {
   void preview_source(std::int64_t component_id) { previewed_ = component_id; }
   /// The Segment window (gui_segment.hpp), opened: cut a model file into library components.
   SegmentPanel& segment_panel();
+  /// The Segment window if it is open, else null (opens nothing).
+  [[nodiscard]] SegmentPanel* open_segment_panel() { return segment_open_ ? segment_.get() : nullptr; }
   /// After components were added to the library: the palettes show them,
   /// and the source preview the model's first one.
   void library_changed(std::optional<std::int64_t> model_id = std::nullopt);
@@ -176,6 +187,8 @@ class Composer {
   const ThumbnailCells* thumbnail(const ComponentSummary& c);
   void build_inspector();
   void build_popups();
+  /// Where file panels start: the document's folder, else where one was last used, else here.
+  [[nodiscard]] std::filesystem::path start_folder() const;
   void request(Pending what);
   void run_pending();
   void report(const std::string& message, bool error = false);
@@ -229,9 +242,11 @@ class Composer {
   Pending pending_ = Pending::none;
   bool ask_discard_ = false;
   bool close_discard_popup_ = false;
-  bool ask_path_ = false;
-  std::string path_purpose_;  // "open", "save", "export"
-  char path_buffer_[1024] = {};
+  bool ask_path_ = false;         // open the file panel at the next frame
+  bool close_path_popup_ = false;  // the file panel's choice was carried out
+  std::string path_purpose_;       // "open", "save", "export"; empty while no file panel is up
+  FileBrowser file_browser_;
+  std::optional<std::filesystem::path> last_folder_;  // where the file panel was last used
   bool close_confirmed_ = false;
   std::string status_;
   bool status_error_ = false;

@@ -22,6 +22,7 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
       {"quit", {0, 0}},    {"touch", {1, 1}},   {"new", {0, 0}},    {"discard", {1, 1}},  {"await", {1, 1}},
       {"preview", {1, 1}}, {"find", {0, 8}},    {"turn", {2, 2}},      {"scale", {2, 2}},
       {"segment-open", {1, 1}}, {"segment-cut", {2, 6}}, {"segment-add", {1, 1}},
+      {"file-panel", {1, 1}}, {"browse", {1, 1}}, {"browse-ok", {0, 0}},
   };
   return all;
 }
@@ -130,6 +131,19 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
       }
       composer.segment_panel().add_cut(cut);
     } else if (a == "segment-add") composer.library_changed(composer.segment_panel().add_to_library(w[1]));
+    else if (a == "file-panel") {
+      if (w[1] == "segment") (void)composer.segment_panel();
+      else composer.ask_for_path(w[1]);
+    } else if (a == "browse" || a == "browse-ok") {
+      // The file panel if it is up, else the Segment window's model chooser.
+      SegmentPanel* segment = composer.open_segment_panel();
+      FileBrowser* browser = composer.file_browser();
+      if (!browser && segment) browser = segment->file_browser();
+      if (!browser) throw std::runtime_error("no file panel or model chooser is showing");
+      if (a == "browse") browser->pick(w[1]);
+      else if (composer.file_browser()) composer.confirm_path();
+      else segment->open_chosen();
+    }
     else if (a == "turn") composer.turn(id_at(line, 1, composer), number(line, 2));
     else if (a == "scale") composer.scale(id_at(line, 1, composer), number(line, 2));
     else if (a == "undo") composer.undo();

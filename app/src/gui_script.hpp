@@ -21,6 +21,11 @@
 //                             bounded with the rectangle's centre and half size as
 //                             fractions of the other two extents, in x, y, z order)
 //   segment-add NAME          (segments by the cuts and adds the model to the library)
+//   file-panel open|save|export|segment
+//                             (File > Open, Save as, Export, Segment: the file panel or
+//                             the Segment window's model chooser, as the menu shows them)
+//   browse NAME               (a click on an entry of the panel's listing: "..", a folder, a file)
+//   browse-ok                 (the panel's OK, or the chooser's Open)
 //
 // touch and await let an outside driver take turns with the script (a test
 // moving the real mouse with xdotool): touch creates FILE, await pauses the

@@ -102,7 +102,21 @@ void add_plane_outline(tools::PolygonMesh& mesh, const tools::CutPlane& plane, c
 
 }  // namespace
 
-SegmentPanel::SegmentPanel(engine::Context& context, ComponentLibrary& library) : context_(context), library_(library) {}
+SegmentPanel::SegmentPanel(engine::Context& context, ComponentLibrary& library, const std::filesystem::path& folder)
+    : context_(context), library_(library) {
+  browser_.show(folder, "", tools::import_extensions());
+}
+
+void SegmentPanel::open_chosen() {
+  try {
+    const std::filesystem::path p = browser_.chosen();
+    if (p.empty()) throw std::runtime_error("no model file named: pick one in the list or type its path");
+    open(p);
+  } catch (const std::exception& e) {
+    message_ = e.what();
+    message_error_ = true;
+  }
+}
 
 void SegmentPanel::open(const std::filesystem::path& path) {
   ModelFileForLibrary model = read_model_file_for_library(path);
@@ -114,9 +128,8 @@ void SegmentPanel::open(const std::filesystem::path& path) {
   const std::string stem = path.stem().string();
   name_buffer_.fill('\0');
   std::copy_n(stem.begin(), std::min(stem.size(), name_buffer_.size() - 1), name_buffer_.begin());
-  const std::string p = path.string();
-  path_buffer_.fill('\0');
-  std::copy_n(p.begin(), std::min(p.size(), path_buffer_.size() - 1), path_buffer_.begin());
+  choosing_ = false;
+  browser_.show(path.parent_path(), path.filename().string(), tools::import_extensions());
   preview_dirty_ = true;
   message_ = "read " + path.filename().string() + ", " + std::to_string(model_->imported.mesh.face_count()) +
              " faces; its unit taken as " + unit_phrase(units_.metres_per_unit);
@@ -213,16 +226,15 @@ std::optional<std::int64_t> SegmentPanel::build(bool* open) {
   }
   try {
     ImGui::TextWrapped("Cut a model file into components for the palettes.");
-    ImGui::SetNextItemWidth(-70.0f);
-    ImGui::InputTextWithHint("##path", "model file (.glb, .obj, .fbx, ...)", path_buffer_.data(), path_buffer_.size());
-    ImGui::SameLine();
-    if (ImGui::Button("Open")) {
-      try {
-        this->open(path_buffer_.data());
-      } catch (const std::exception& e) {
-        message_ = e.what();
-        message_error_ = true;
+    if (choosing_) {
+      if (browser_.build(460.0f, 200.0f) | ImGui::Button("Open")) open_chosen();
+      if (model_) {
+        ImGui::SameLine();
+        if (ImGui::Button("Keep the open model")) choosing_ = false;
       }
+    } else {
+      ImGui::Text("Model: %s", path_.string().c_str());
+      if (ImGui::Button("Choose another model")) choosing_ = true;
     }
     if (model_) {
       ImGui::Separator();

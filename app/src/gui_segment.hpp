@@ -14,6 +14,7 @@
 
 #include "component_library.hpp"
 #include "engine/context.hpp"
+#include "gui_file_browser.hpp"
 #include "gui_thumbnail.hpp"
 #include "library_ingest.hpp"
 #include "render_bridge.hpp"
@@ -35,7 +36,8 @@ struct SegmentCut {
 
 class SegmentPanel {
  public:
-  SegmentPanel(engine::Context& context, ComponentLibrary& library);
+  /// The model chooser starts in `folder`.
+  SegmentPanel(engine::Context& context, ComponentLibrary& library, const std::filesystem::path& folder);
 
   /// Reads a model to segment (replacing any open one).
   /// \throw as read_model_file_for_library.
@@ -50,6 +52,12 @@ class SegmentPanel {
   /// \throw std::runtime_error when there is no model, or as ingest and the library.
   std::int64_t add_to_library(const std::string& name);
 
+  /// The model chooser while the window shows it (until a model is open,
+  /// and again after "Choose another model"), else null.
+  [[nodiscard]] FileBrowser* file_browser() { return choosing_ ? &browser_ : nullptr; }
+  /// The chooser's Open: reads the model it names; a failure is said in the window.
+  void open_chosen();
+
   /// The ImGui window. Returns the model id when its button added one.
   std::optional<std::int64_t> build(bool* open);
 
@@ -62,7 +70,8 @@ class SegmentPanel {
   std::filesystem::path path_;
   tools::ModelUnits units_;
   std::vector<SegmentCut> cuts_;
-  std::array<char, 1024> path_buffer_{};
+  FileBrowser browser_;
+  bool choosing_ = true;
   std::array<char, 128> name_buffer_{};
   bool preview_dirty_ = true;
   std::optional<ThumbnailCells> preview_;

@@ -748,3 +748,47 @@ TEST(GuiComposer, SegmentingAModelFileAddsItsPiecesToTheLibrary) {
   EXPECT_GT(pixels_like(image, 0.35, 0.70, 0.35), 100u) << "no bottom piece in the preview";
   EXPECT_GT(pixels_like(image, 1.0, 0.9, 0.1), 30u) << "no cut plane in the preview";
 }
+
+// The file panels as a person uses them, clicking through folders: Save as
+// into a folder, Open from it, and the Segment window's model chooser.
+TEST(GuiComposer, FilePanelsSaveOpenAndChooseAModelByClickingThroughFolders) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_file_panels");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  std::filesystem::create_directories(dir / "projects");
+  std::filesystem::create_directories(dir / "models" / "kit");
+  {
+    std::ofstream f(dir / "models" / "kit" / "block.obj");  // a 10 m cube
+    for (int i = 0; i < 8; ++i) f << "v " << 10 * (i & 1) << " " << 10 * ((i >> 1) & 1) << " " << 10 * ((i >> 2) & 1) << "\n";
+    f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  }
+  const auto reopened = dir / "reopened.archcollage";
+  // The panels start where the document is (saved once into dir), then where one was last.
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(
+      dir, "panels",
+      "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) + "\nsave " +
+          (dir / "untitled.archcollage").string() +
+          "\nfile-panel save\nbrowse projects\nbrowse-ok\nnew\nfile-panel open\nbrowse untitled.archcollage\nbrowse-ok\n"
+          "save " + reopened.string() +
+          "\nfile-panel segment\nbrowse models\nbrowse kit\nbrowse block.obj\nbrowse-ok\n"
+          "segment-cut y 0.5\nsegment-add block\nquit\n"));
+  ASSERT_TRUE(std::filesystem::exists(dir / "projects" / "untitled.archcollage")) << "Save as did not save into the folder";
+  const app::Composition saved = app::load_composition(dir / "projects" / "untitled.archcollage");
+  EXPECT_EQ(saved.instances().size(), 2u);
+  EXPECT_EQ(app::load_composition(reopened).state(), saved.state()) << "Open did not open what was saved";
+  app::ComponentLibrary library(dir / "library.sqlite");
+  int blocks = 0;
+  for (const auto& c : library.list())
+    if (c.model_name == "block") {
+      ++blocks;
+      EXPECT_NEAR(c.size.value_or(tools::Vec3(0)).y, 5.0, 1e-9) << c.name;
+    }
+  EXPECT_EQ(blocks, 2) << "the chosen model was not segmented";
+
+  // A click on what the folder does not hold fails the script, naming it.
+  write(dir / "bad.txt", "file-panel open\nbrowse nothing.archcollage\nquit\n");
+  const auto r = run(gui(dir / "bad.txt", dir / "bad.png"), dir);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("(browse): no 'nothing.archcollage' in /"), std::string::npos) << r.err;
+}

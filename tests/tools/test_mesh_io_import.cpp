@@ -390,3 +390,17 @@ TEST(MeshImportMaterials, EmbeddedTexturePathsRoundTripAndFilesReadAsTextures) {
   EXPECT_TRUE(t.compressed());
   EXPECT_THROW((void)tools::read_texture_file(dir / "missing.png"), tools::FileError);
 }
+
+TEST(MeshImport, ExtensionsAreListedSortedAndLowerCase) {
+  const auto exts = tools::import_extensions();
+  // Every format of the shared models, and what export writes (a round trip).
+  for (const char* e : {".obj", ".ply", ".stl", ".gltf", ".glb", ".fbx", ".dae", ".3ds"})
+    EXPECT_TRUE(std::binary_search(exts.begin(), exts.end(), std::string(e))) << e;
+  EXPECT_TRUE(std::is_sorted(exts.begin(), exts.end()));
+  for (const std::string& e : exts) {
+    ASSERT_GE(e.size(), 2u);
+    EXPECT_EQ(e[0], '.') << e;
+    EXPECT_EQ(e.find_first_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ*;"), std::string::npos) << e;
+  }
+  EXPECT_FALSE(std::binary_search(exts.begin(), exts.end(), std::string(".archcollage")));
+}

@@ -692,6 +692,23 @@ std::vector<std::string> export_extensions() {
   return out;
 }
 
+std::vector<std::string> import_extensions() {
+  std::string list;  // "*.3ds;*.obj;..."
+  Assimp::Importer().GetExtensionList(list);
+  std::set<std::string> out;
+  std::string::size_type start = 0;
+  while (start < list.size()) {
+    auto end = list.find(';', start);
+    if (end == std::string::npos) end = list.size();
+    std::string e = list.substr(start, end - start);
+    if (e.starts_with("*")) e.erase(0, 1);
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (e.size() > 1 && e[0] == '.') out.insert(e);
+    start = end + 1;
+  }
+  return {out.begin(), out.end()};
+}
+
 void export_mesh(const PolygonMesh& mesh, const fs::path& path) {
   const ExportFormat* format = find_format(lower_extension(path));
   if (!format) {

@@ -151,5 +151,7 @@ void export_mesh(const PolygonMesh& mesh, const std::filesystem::path& path);
 
 /// File extensions (lower case, with the dot) that export_mesh writes.
 [[nodiscard]] std::vector<std::string> export_extensions();
+/// File extensions (lower case, with the dot, sorted) that import_mesh reads: Assimp's formats.
+[[nodiscard]] std::vector<std::string> import_extensions();
 
 }  // namespace tools

@@ -1,0 +1,137 @@
+#include "gui_file_browser.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+#include <system_error>
+
+namespace app {
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+void set_field(std::array<char, 1024>& field, const std::string& text) {
+  field.fill('\0');
+  std::copy_n(text.begin(), std::min(text.size(), field.size() - 1), field.begin());
+}
+
+}  // namespace
+
+std::vector<FolderEntry> list_folder(const std::filesystem::path& folder, std::span<const std::string> extensions) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec);
+  if (ec) throw std::runtime_error(folder.string() + ": cannot list the folder (" + ec.message() + ")");
+  std::vector<FolderEntry> out;
+  for (const fs::directory_iterator end; it != end; it.increment(ec)) {
+    if (ec) throw std::runtime_error(folder.string() + ": cannot list the folder (" + ec.message() + ")");
+    const std::string name = it->path().filename().string();
+    if (name.empty() || name[0] == '.') continue;
+    std::error_code type_ec;
+    // Follows links: a link to a folder is entered like one.
+    const bool is_folder = it->is_directory(type_ec);
+    if (type_ec) continue;  // a dangling link, or one we may not examine
+    if (!is_folder) {
+      if (!it->is_regular_file(type_ec) || type_ec) continue;
+      if (!extensions.empty() &&
+          std::find(extensions.begin(), extensions.end(), lower(it->path().extension().string())) == extensions.end())
+        continue;
+    }
+    out.push_back({name, is_folder});
+  }
+  std::sort(out.begin(), out.end(), [](const FolderEntry& a, const FolderEntry& b) {
+    if (a.is_folder != b.is_folder) return a.is_folder;
+    const std::string la = lower(a.name), lb = lower(b.name);
+    return la != lb ? la < lb : a.name < b.name;
+  });
+  return out;
+}
+
+void FileBrowser::show(const std::filesystem::path& folder, const std::string& name,
+                       std::vector<std::string> extensions) {
+  extensions_ = std::move(extensions);
+  set_field(field_, name);
+  enter(folder);
+}
+
+void FileBrowser::enter(const std::filesystem::path& folder) {
+  std::error_code ec;
+  std::filesystem::path absolute = std::filesystem::absolute(folder.empty() ? "." : folder, ec);
+  folder_ = (ec ? folder : absolute).lexically_normal();
+  // "/a/b/" and "/a/b" are one folder; without the slash, parent_path() goes up.
+  if (folder_.has_relative_path() && !folder_.has_filename()) folder_ = folder_.parent_path();
+  try {
+    entries_ = list_folder(folder_, extensions_);
+    error_.clear();
+  } catch (const std::exception& e) {
+    entries_.clear();
+    error_ = e.what();
+  }
+}
+
+void FileBrowser::pick(const std::string& name) {
+  if (name == "..") {
+    enter(folder_.parent_path());
+    return;
+  }
+  const auto it = std::find_if(entries_.begin(), entries_.end(), [&](const FolderEntry& e) { return e.name == name; });
+  if (it == entries_.end()) throw std::runtime_error("no '" + name + "' in " + folder_.string());
+  if (it->is_folder) enter(folder_ / name);
+  else set_field(field_, name);
+}
+
+std::filesystem::path FileBrowser::chosen() const {
+  const std::filesystem::path typed(field_.data());
+  if (typed.empty()) return {};
+  return typed.is_absolute() ? typed : folder_ / typed;
+}
+
+bool FileBrowser::build(float width, float listing_height) {
+  bool chose = false;
+  if (ImGui::Button("Up")) pick("..");
+  ImGui::SameLine();
+  ImGui::TextUnformatted(folder_.string().c_str());
+  if (ImGui::BeginChild("##listing", {width, listing_height}, true)) {
+    if (!error_.empty()) ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", error_.c_str());
+    else if (entries_.empty()) ImGui::TextDisabled("(no matching files here)");
+    // Picking changes entries_ (entering a folder): act after the loop.
+    std::string clicked;
+    bool double_clicked = false;
+    const std::string in_field = field_.data();
+    for (const FolderEntry& e : entries_) {
+      const std::string shown = e.is_folder ? e.name + "/" : e.name;
+      if (ImGui::Selectable(shown.c_str(), !e.is_folder && e.name == in_field, ImGuiSelectableFlags_AllowDoubleClick)) {
+        clicked = e.name;
+        double_clicked = ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left);
+      }
+    }
+    if (!clicked.empty()) {
+      const bool file = std::any_of(entries_.begin(), entries_.end(),
+                                    [&](const FolderEntry& e) { return e.name == clicked && !e.is_folder; });
+      pick(clicked);
+      chose = file && double_clicked;
+    }
+  }
+  ImGui::EndChild();
+  ImGui::SetNextItemWidth(width);
+  if (ImGui::InputText("##path", field_.data(), field_.size(), ImGuiInputTextFlags_EnterReturnsTrue)) {
+    // A folder typed in is entered; anything else is the choice.
+    std::error_code ec;
+    const std::filesystem::path p = chosen();
+    if (!p.empty() && std::filesystem::is_directory(p, ec)) {
+      set_field(field_, "");
+      enter(p);
+    } else {
+      chose = !p.empty();
+    }
+  }
+  return chose;
+}
+
+}  // namespace app
