@@ -101,6 +101,9 @@ TEST(MeshImportErrors, GarbageBytes) {
     expect_import_error(write_bytes(dir / name, garbage), "");
   // Plain text that is not any format.
   expect_import_error(write_bytes(dir / "letter.dat", "Dear reader,\nthis is not a mesh.\n"), "not a mesh format");
+  // The formats of design programs that no reader opens say how to get one that does.
+  expect_import_error(write_bytes(dir / "house.skp", garbage), "from SketchUp: File > Export > 3D Model, as COLLADA (.dae)");
+  expect_import_error(write_bytes(dir / "tower.RVT", garbage), "from Revit: export as FBX or IFC");
 }
 
 TEST(MeshImportErrors, TruncatedBinaryFiles) {

@@ -117,6 +117,29 @@ std::string lower_extension(const fs::path& path) {
   return ext;
 }
 
+// For the formats of the programs people design buildings in, which no
+// reader here opens: how to get a file that one does.
+std::string export_hint(const fs::path& path) {
+  struct Hint {
+    const char* extension;
+    const char* advice;
+  };
+  static constexpr Hint kHints[] = {
+      {".skp", "SketchUp: File > Export > 3D Model, as COLLADA (.dae)"},
+      {".rvt", "Revit: export as FBX or IFC"},
+      {".rfa", "Revit: export as FBX or IFC"},
+      {".3dm", "Rhino: File > Export Selected, as OBJ or FBX"},
+      {".max", "3ds Max: File > Export, as FBX"},
+      {".c4d", "Cinema 4D: File > Export, as FBX"},
+      {".dwg", "AutoCAD: export the 3D model as FBX"},
+      {".pln", "Archicad: save as IFC"},
+  };
+  const std::string extension = lower_extension(path);
+  for (const Hint& h : kHints)
+    if (extension == h.extension) return std::string("; from ") + h.advice + ", then open that";
+  return "";
+}
+
 // Only what the format itself defines: a file that states no unit is left to
 // choose_model_units rather than guessed here.
 std::optional<double> stated_unit(const aiScene& scene, const fs::path& path) {
@@ -430,7 +453,8 @@ ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
   if (!scene) {
     const std::string why = importer.GetErrorString();
     if (why.find("No suitable reader") != std::string::npos)
-      throw MeshIoError(path, "not a mesh format Assimp can read (unknown file type or corrupt header)");
+      throw MeshIoError(path, "not a mesh format Assimp can read (unknown file type or corrupt header)" +
+                                  export_hint(path));
     throw MeshIoError(path, "cannot be read as a mesh (Assimp: " + (why.empty() ? std::string("unknown error") : why) + ")");
   }
   if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
