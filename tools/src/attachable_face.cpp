@@ -4,12 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/vector_relational.hpp>
 
 namespace tools {
 
@@ -129,17 +134,11 @@ struct PlacedRegion {
   double radius;  // of the outline about the centroid
 };
 
-std::vector<PlacedRegion> placed_regions(const SnapComponent& self, const Transform& placement) {
-  std::vector<PlacedRegion> out;
-  out.reserve(self.regions.size());
-  for (PolygonMesh::Index r = 0; r < self.regions.size(); ++r) {
-    if (self.region_outlines[r].empty()) continue;
-    const Vec3 c = placement.apply_point(self.regions[r].centroid);
-    double radius = 0.0;
-    for (const Vec3& p : self.region_outlines[r].front()) radius = std::max(radius, glm::length(placement.apply_point(p) - c));
-    out.push_back({r, placement.apply_normal(self.regions[r].normal), c, radius});
-  }
-  return out;
+PlacedRegion place_region(const SnapComponent& self, const Transform& placement, PolygonMesh::Index r) {
+  const Vec3 c = placement.apply_point(self.regions[r].centroid);
+  double radius = 0.0;
+  for (const Vec3& p : self.region_outlines[r].front()) radius = std::max(radius, glm::length(placement.apply_point(p) - c));
+  return {r, placement.apply_normal(self.regions[r].normal), c, radius};
 }
 
 // The outer outline's bounding rectangle in the plane frame (e1, e2).
@@ -155,130 +154,323 @@ void outline_box(const SnapComponent& self, const Transform& placement, PolygonM
   }
 }
 
+// Which of 54 cells of the directions a normal lies in: the cube face its
+// largest coordinate points at, in a 3 x 3 grid.
+std::uint32_t direction_cell(const Vec3& n) {
+  const Vec3 m = glm::abs(n);
+  const int axis = m.x >= m.y && m.x >= m.z ? 0 : (m.y >= m.z ? 1 : 2);
+  const double big = std::max(m[axis], 1e-300);
+  auto third = [&](double v) { return std::min(2u, static_cast<std::uint32_t>((v / big + 1.0) * 1.5)); };
+  const std::uint32_t face = 2 * std::uint32_t(axis) + (n[axis] < 0.0 ? 1u : 0u);
+  return face * 9 + 3 * third(n[(axis + 1) % 3]) + third(n[(axis + 2) % 3]);
+}
+
+// A region while the tree is built.
+struct TreeItem {
+  RegionTree::Entry entry;
+  std::uint32_t cell;
+};
+
+// Builds the tree over items, which it reorders by index (order) rather
+// than moving them about.
+class RegionTreeBuilder {
+ public:
+  explicit RegionTreeBuilder(std::vector<TreeItem> items) : items_(std::move(items)), order_(items_.size()) {
+    for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+    std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return items_[a].cell < items_[b].cell; });
+    // A binary tree over n leaves of one or two items has fewer than 2n nodes.
+    nodes_.resize(std::max<std::size_t>(1, 2 * items_.size()));
+  }
+
+  RegionTree build() {
+    RegionTree tree;
+    if (items_.empty()) return tree;
+    used_ = 1;
+    build_node(0, 0, static_cast<std::uint32_t>(order_.size()));
+    nodes_.resize(used_);
+    tree.nodes = std::move(nodes_);
+    tree.entries.reserve(order_.size());
+    for (std::uint32_t i : order_) tree.entries.push_back(items_[i].entry);
+    return tree;
+  }
+
+ private:
+  static constexpr std::uint32_t kLeafRegions = 2;
+
+  // Splits order_[begin, end), sorted by direction cell: between cells while
+  // it spans several (at the cell boundary nearest its middle), then at the
+  // median centroid along the longest axis of their box, until leaves hold a
+  // region or two.
+  void build_node(std::uint32_t node, std::uint32_t begin, std::uint32_t end) {
+    RegionTree::Node n;
+    n.begin = begin;
+    n.end = end;
+    // Min and max in place (Aabb::extend is a call per point).
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const RegionTree::Entry& e = items_[order_[i]].entry;
+      n.normals.min = glm::min(n.normals.min, e.normal);
+      n.normals.max = glm::max(n.normals.max, e.normal);
+      n.centroids.min = glm::min(n.centroids.min, e.centroid);
+      n.centroids.max = glm::max(n.centroids.max, e.centroid);
+      n.reach.min = glm::min(n.reach.min, e.centroid - e.reach);
+      n.reach.max = glm::max(n.reach.max, e.centroid + e.reach);
+      n.largest_reach = glm::max(n.largest_reach, e.reach);
+      n.largest_radius = std::max(n.largest_radius, e.radius);
+    }
+    const auto first = order_.begin();
+    auto cell = [&](std::uint32_t item) { return items_[item].cell; };
+    std::uint32_t middle = begin + (end - begin) / 2;
+    if (cell(order_[begin]) != cell(order_[end - 1])) {
+      // The cell boundary nearest the middle: where the middle item's cell starts, or ends.
+      const std::uint32_t c = cell(order_[middle]);
+      const auto lo = std::partition_point(first + begin, first + end, [&](std::uint32_t t) { return cell(t) < c; });
+      const auto hi = std::partition_point(first + begin, first + end, [&](std::uint32_t t) { return cell(t) <= c; });
+      const auto at_lo = static_cast<std::uint32_t>(lo - first), at_hi = static_cast<std::uint32_t>(hi - first);
+      middle = at_lo > begin && (at_hi == end || middle - at_lo <= at_hi - middle) ? at_lo : at_hi;
+    } else if (end - begin > kLeafRegions) {
+      const Vec3 size = n.centroids.size();
+      const int axis = size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
+      std::nth_element(first + begin, first + middle, first + end, [&](std::uint32_t a, std::uint32_t b) {
+        return items_[a].entry.centroid[axis] < items_[b].entry.centroid[axis];
+      });
+    } else {
+      nodes_[node] = n;  // a leaf
+      return;
+    }
+    n.first_child = used_;
+    used_ += 2;
+    nodes_[node] = n;
+    build_node(n.first_child, begin, middle);
+    build_node(n.first_child + 1, middle, end);
+  }
+
+  std::vector<TreeItem> items_;
+  std::vector<std::uint32_t> order_;
+  std::vector<RegionTree::Node> nodes_;
+  std::uint32_t used_ = 0;
+};
+
+RegionTree build_region_tree(const SnapComponent& c) {
+  std::vector<TreeItem> items;
+  items.reserve(c.regions.size());
+  for (PolygonMesh::Index r = 0; r < c.regions.size(); ++r) {
+    if (c.region_outlines[r].empty()) continue;
+    const auto region = c.regions[r];
+    double radius = 0.0;
+    for (const Vec3& p : c.region_outlines[r].front()) radius = std::max(radius, glm::length(p - region.centroid));
+    // A hair more against rounding, in the normal and in the products.
+    const double padded = radius * (1.0 + 1e-9);
+    const Vec3 reach = padded * glm::sqrt(glm::max(Vec3(0.0), Vec3(1.0) - region.normal * region.normal)) +
+                       Vec3(1e-9 * padded);
+    items.push_back({{region.centroid, region.normal, reach, radius, r}, direction_cell(region.normal)});
+  }
+  return RegionTreeBuilder(std::move(items)).build();
+}
+
+// A pair of regions in contact and what ranks it.
+struct ContactCandidate {
+  PolygonMesh::Index master, slave;
+  double gap;      // across the master face's plane, unsigned
+  double band;     // gaps closer than this are as near
+  double overlap;  // of the rectangles, intersection over union
+  double offset;   // between the centroids along the plane
+};
+
+// Whether placed regions m (of the master) and s (of the slave) are in
+// contact (see the header), and how closely.
+std::optional<ContactCandidate> contact_between(const SnapComponent& master, const Transform& master_transform,
+                                                const PlacedRegion& m, const SnapComponent& slave,
+                                                const Transform& slave_transform, const PlacedRegion& s) {
+  if (glm::dot(m.normal, s.normal) > -std::cos(kContactMaxAngleRadians)) return std::nullopt;  // not facing each other
+  const double reach = kContactMaxGap * 2.0 * std::min(m.radius, s.radius);
+  const double gap = glm::dot(s.centroid - m.centroid, m.normal);
+  if (gap < -reach || gap > reach) return std::nullopt;
+  // Far apart along the plane: the outlines' circles do not meet.
+  const Vec3 along = (s.centroid - m.centroid) - gap * m.normal;
+  if (glm::length(along) >= m.radius + s.radius) return std::nullopt;
+  // The outlines' rectangles in the master face's plane.
+  // (The rectangles' overlap does not depend on which way the axes run.)
+  const auto [e1, e2] = plane_frame(m.normal);
+  Vec2 mlo, mhi, slo, shi;
+  outline_box(master, master_transform, m.region, e1, e2, mlo, mhi);
+  outline_box(slave, slave_transform, s.region, e1, e2, slo, shi);
+  const Vec2 size = glm::min(mhi, shi) - glm::max(mlo, slo);
+  if (!(size.x > 0.0) || !(size.y > 0.0)) return std::nullopt;
+  // In contact when a good part of the smaller face lies on the larger one
+  // (a canopy's thin back edge against a wall); ranked by intersection over
+  // union, so that faces of one size beat a small face inside a large one
+  // (an island cap inside a ring cap's box).
+  const Vec2 ms = mhi - mlo, ss = shi - slo;
+  const double common = size.x * size.y, either = ms.x * ms.y + ss.x * ss.y - common;
+  const double smaller = std::min(ms.x * ms.y, ss.x * ss.y);
+  if (!(smaller > 0.0) || common / smaller < kContactMinOverlap) return std::nullopt;
+  return ContactCandidate{m.region, s.region, std::abs(gap), 1e-9 * (m.radius + s.radius),
+                          either > 0.0 ? common / either : 0.0, glm::length(along)};
+}
+
+// The nearest across; of those as near, the most overlap; then the nearest
+// along the plane; then the lowest region numbers: whatever order the
+// candidates were found in.
+std::optional<ContactCandidate> best_contact(const std::vector<ContactCandidate>& candidates) {
+  double nearest = std::numeric_limits<double>::infinity(), most = -1.0;
+  for (const ContactCandidate& c : candidates) nearest = std::min(nearest, c.gap);
+  auto as_near = [&](const ContactCandidate& c) { return c.gap - nearest <= c.band; };
+  for (const ContactCandidate& c : candidates)
+    if (as_near(c)) most = std::max(most, c.overlap);
+  std::optional<ContactCandidate> best;
+  for (const ContactCandidate& c : candidates) {
+    if (!as_near(c) || c.overlap < most - 1e-9) continue;
+    if (!best || c.offset < best->offset ||
+        (c.offset == best->offset && std::pair(c.master, c.slave) < std::pair(best->master, best->slave)))
+      best = c;
+  }
+  return best;
+}
+
+bool boxes_overlap(const Aabb& a, const Aabb& b) {
+  return !glm::any(glm::lessThan(a.max, b.min)) && !glm::any(glm::lessThan(b.max, a.min));
+}
+
 // The pair of faces the slave is held against, if any (see the header).
 //
-// Candidates are found without comparing every pair of regions: master
-// regions are bucketed by normal (a grid of 1/8 on each coordinate, so a
-// normal within 5 degrees of another lies in its cell or a neighbouring
-// one), grouped within a bucket by equal normals (walls and floors share a
-// few), and sorted within a group by their plane's offset from a common
-// origin; a slave region then looks only at the groups near its reversed
-// normal, within the offsets its plane could touch.
+// Both components' region trees are walked together in the master's frame,
+// keeping the pairs of nodes whose regions could touch. In that frame (x the
+// master's scale, R its rotation's inverse) a slave centroid in contact lies
+// within, along each axis, the master region's reach (times kappa^2, kappa =
+// largest / smallest master scale: 1 for an even scale) plus 1.5 times the
+// slave region's radius in the world over the smallest master scale (half
+// the radius across the plane and all of it along, at most). Only pairs of
+// regions within that are measured.
 std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> contact_pair(const SnapComponent& master,
                                                                              const Transform& master_transform,
                                                                              const SnapComponent& slave,
                                                                              const Transform& slave_transform) {
-  const double min_cos = std::cos(kContactMaxAngleRadians);
-  // |a - b| for unit normals at most kContactMaxAngleRadians apart.
-  const double normal_slack = 2.0 * std::sin(0.5 * kContactMaxAngleRadians);
-  const auto masters = placed_regions(master, master_transform);
-  const auto slaves = placed_regions(slave, slave_transform);
-  const Vec3 origin = master_transform.apply_point(master.local_centroid);
+  const RegionTree& mt = master.region_tree;
+  const RegionTree& st = slave.region_tree;
+  if (mt.nodes.empty() || st.nodes.empty()) return std::nullopt;
+  auto largest = [](const Vec3& v) { return std::max({v.x, v.y, v.z}); };
+  auto smallest = [](const Vec3& v) { return std::min({v.x, v.y, v.z}); };
+  // The bounds below are in the master's frame and units; the 1e-9s are
+  // rounding room.
+  const double kappa = largest(master_transform.scale) / smallest(master_transform.scale);
+  const double spread = kappa * kappa * (1.0 + 1e-9);
+  const double share = 1.5 * (1.0 + 1e-9) * largest(slave_transform.scale) / smallest(master_transform.scale);
+  // With even scales the slave region's share can be told apart too: its own
+  // reach turned into the master's frame, for the part along the plane, and
+  // half its radius across the plane, along its own normal; each of them
+  // plus what the 5 degrees its normal may differ from the master's add
+  // (0.0873 of the radius, the angle in radians).
+  const double slave_units = (1.0 + 1e-9) * largest(slave_transform.scale) / smallest(master_transform.scale);
+  constexpr double kTilt = 0.0873;
+  auto across = [&](const Vec3& most_normal, double radius) {
+    return slave_units * radius * (Vec3(kTilt) + 0.5 * (most_normal + Vec3(kTilt)));
+  };
+  // Slave frame to master frame: x -> a x + b.
+  const glm::dmat3 to_master_rotation = glm::mat3_cast(glm::conjugate(master_transform.rotation));
+  glm::dmat3 a = to_master_rotation * glm::mat3_cast(slave_transform.rotation);
+  for (int col = 0; col < 3; ++col) a[col] *= slave_transform.scale[col];  // scale first, then rotate
+  for (int col = 0; col < 3; ++col)
+    for (int row = 0; row < 3; ++row) a[col][row] /= master_transform.scale[row];
+  const Vec3 b = (to_master_rotation * (slave_transform.translation - master_transform.translation)) / master_transform.scale;
+  glm::dmat3 abs_a;
+  for (int col = 0; col < 3; ++col) abs_a[col] = glm::abs(a[col]);
+  const double rounding = 1e-9 * (glm::length(b) + 1.0);
 
-  constexpr double kCells = 8.0;
-  auto cell_of = [&](const Vec3& n) {
-    return glm::ivec3(static_cast<int>(std::lround(n.x * kCells)), static_cast<int>(std::lround(n.y * kCells)),
-                      static_cast<int>(std::lround(n.z * kCells)));
+  // Normals turn with the rotations alone only where both scales are even;
+  // otherwise the normals do not prune (every pair of nodes may face).
+  const bool even_scales = kappa == 1.0 && largest(slave_transform.scale) == smallest(slave_transform.scale);
+  const glm::dmat3 turn = to_master_rotation * glm::mat3_cast(slave_transform.rotation);
+  glm::dmat3 abs_turn;
+  for (int col = 0; col < 3; ++col) abs_turn[col] = glm::abs(turn[col]);
+  // Each slave node in the master's frame, once: where its centroids lie
+  // with their share, and the box of its normals.
+  struct SlaveNodeSeen {
+    Aabb box, normals;
   };
-  auto key_of = [](const glm::ivec3& c) {
-    return (std::uint64_t(std::uint32_t(c.x + 64)) << 16) | (std::uint64_t(std::uint32_t(c.y + 64)) << 8) |
-           std::uint64_t(std::uint32_t(c.z + 64));
-  };
-  struct Entry {
-    double offset;        // of the region's plane from `origin`, along its normal
-    std::uint32_t index;  // into masters
-  };
-  // Regions of one normal; past kGroups distinct normals in a bucket (a
-  // curved surface) the last group takes the rest and any normal of the cell.
-  struct Group {
-    Vec3 normal;
-    bool mixed = false;
-    std::vector<Entry> entries;
-  };
-  constexpr std::size_t kGroups = 16;
-  std::unordered_map<std::uint64_t, std::vector<Group>> buckets;
-  for (std::uint32_t i = 0; i < masters.size(); ++i) {
-    const Vec3& n = masters[i].normal;
-    std::vector<Group>& groups = buckets[key_of(cell_of(n))];
-    auto g = std::find_if(groups.begin(), groups.end(),
-                          [&](const Group& x) { return x.mixed || glm::length(x.normal - n) <= 1e-12; });
-    if (g == groups.end()) {
-      groups.push_back({n, groups.size() + 1 == kGroups, {}});
-      g = groups.end() - 1;
-    }
-    g->entries.push_back({glm::dot(n, masters[i].centroid - origin), i});
-  }
-  for (auto& [key, groups] : buckets)
-    for (Group& g : groups)
-      std::sort(g.entries.begin(), g.entries.end(), [](const Entry& a, const Entry& b) { return a.offset < b.offset; });
-
-  std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> best;
-  double best_overlap = 0.0, best_gap = 0.0, best_offset = 0.0;
-  auto consider = [&](const PlacedRegion& m, const PlacedRegion& s) {
-    if (glm::dot(m.normal, s.normal) > -min_cos) return;  // not facing each other
-    const double reach = kContactMaxGap * 2.0 * std::min(m.radius, s.radius);
-    const double gap = glm::dot(s.centroid - m.centroid, m.normal);
-    if (gap < -reach || gap > reach) return;
-    // Far apart along the plane: the outlines' circles do not meet.
-    const Vec3 along = (s.centroid - m.centroid) - gap * m.normal;
-    if (glm::length(along) >= m.radius + s.radius) return;
-    // The outlines' rectangles in the master face's plane.
-    // (The rectangles' overlap does not depend on which way the axes run.)
-    const auto [e1, e2] = plane_frame(m.normal);
-    Vec2 mlo, mhi, slo, shi;
-    outline_box(master, master_transform, m.region, e1, e2, mlo, mhi);
-    outline_box(slave, slave_transform, s.region, e1, e2, slo, shi);
-    const Vec2 size = glm::min(mhi, shi) - glm::max(mlo, slo);
-    if (!(size.x > 0.0) || !(size.y > 0.0)) return;
-    // In contact when a good part of the smaller face lies on the larger one
-    // (a canopy's thin back edge against a wall); ranked by intersection over
-    // union, so that faces of one size beat a small face inside a large one
-    // (an island cap inside a ring cap's box).
-    const Vec2 ms = mhi - mlo, ss = shi - slo;
-    const double common = size.x * size.y, either = ms.x * ms.y + ss.x * ss.y - common;
-    const double smaller = std::min(ms.x * ms.y, ss.x * ss.y);
-    if (!(smaller > 0.0) || common / smaller < kContactMinOverlap) return;
-    const double overlap = either > 0.0 ? common / either : 0.0;
-    const double offset = glm::length(along);
-    // The nearest across; between equally near, the most overlap, then the nearest along the plane.
-    const double band = 1e-9 * (m.radius + s.radius);
-    const bool as_near = std::abs(std::abs(gap) - best_gap) <= band;
-    const bool same_overlap = std::abs(overlap - best_overlap) <= 1e-9;
-    if (!best || (!as_near && std::abs(gap) < best_gap) ||
-        (as_near && (overlap > best_overlap + 1e-9 || (same_overlap && offset < best_offset)))) {
-      best = std::pair{m.region, s.region};
-      best_overlap = overlap;
-      best_gap = std::abs(gap);
-      best_offset = offset;
-    }
-  };
-  // The groups near each reversed normal cell, looked up once per cell.
-  std::unordered_map<std::uint64_t, std::vector<const Group*>> near_groups;
-  for (const PlacedRegion& s : slaves) {
-    const Vec3 facing = -s.normal;
-    const glm::ivec3 cell = cell_of(facing);
-    auto [found, inserted] = near_groups.try_emplace(key_of(cell));
-    if (inserted)
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz)
-            if (const auto b = buckets.find(key_of(cell + glm::ivec3(dx, dy, dz))); b != buckets.end())
-              for (const Group& g : b->second) found->second.push_back(&g);
-    const double at = glm::dot(facing, s.centroid - origin);
-    const double from_origin = glm::length(s.centroid - origin);
-    for (const Group* g : found->second) {
-      // A master plane this region could touch lies within the gap allowed
-      // (at most half the slave face's radius) of its offset, up to the error
-      // of measuring along -s.normal instead of the master's own normal.
-      const double deviation = g->mixed ? normal_slack : glm::length(g->normal - facing);
-      if (deviation > normal_slack) continue;
-      const double window = 0.5 * s.radius + deviation * from_origin;
-      auto it = std::lower_bound(g->entries.begin(), g->entries.end(), at - window,
-                                 [](const Entry& e, double v) { return e.offset < v; });
-      for (; it != g->entries.end() && it->offset <= at + window; ++it) consider(masters[it->index], s);
+  std::vector<SlaveNodeSeen> seen(st.nodes.size());  // by slave node
+  for (std::size_t k = 0; k < st.nodes.size(); ++k) {
+    const RegionTree::Node& n = st.nodes[k];
+    const Vec3 centre = a * n.centroids.center() + b;
+    const Vec3 half = abs_a * (0.5 * n.centroids.size()) + Vec3(share * n.largest_radius + rounding);
+    seen[k].box = {centre - half, centre + half};
+    const Vec3 normal_centre = turn * n.normals.center(), normal_half = abs_turn * (0.5 * n.normals.size());
+    seen[k].normals = {normal_centre - normal_half, normal_centre + normal_half};
+    if (even_scales) {  // the box of its reaches turned, and what is left of the share
+      const Vec3 most_normal = glm::min(Vec3(1.0), glm::max(glm::abs(seen[k].normals.min), glm::abs(seen[k].normals.max)));
+      const Vec3 reach_centre = a * n.reach.center() + b;
+      const Vec3 reach_half = abs_a * (0.5 * n.reach.size()) + across(most_normal, n.largest_radius) + Vec3(rounding);
+      seen[k].box.min = glm::max(seen[k].box.min, reach_centre - reach_half);
+      seen[k].box.max = glm::min(seen[k].box.max, reach_centre + reach_half);
     }
   }
-  return best;
+  // Whether some normal of the master node faces some of the slave node
+  // within the contact angle: the most that -(m . s) can be over the two
+  // boxes, axis by axis.
+  const double min_cos = std::cos(kContactMaxAngleRadians) - 1e-9;
+  auto could_face = [&](const Aabb& m, const Aabb& s) {
+    if (!even_scales) return true;
+    double most = 0.0;
+    for (int k = 0; k < 3; ++k)
+      most += std::max({-m.min[k] * s.min[k], -m.min[k] * s.max[k], -m.max[k] * s.min[k], -m.max[k] * s.max[k]});
+    return most >= min_cos;
+  };
+  auto master_box = [&](const RegionTree::Node& n) {
+    if (kappa == 1.0) return n.reach;
+    const Vec3 more = (spread - 1.0) * n.largest_reach;
+    return Aabb{n.reach.min - more, n.reach.max + more};
+  };
+
+  // Regions are placed (their outlines measured in the world) once, when first met.
+  constexpr std::uint32_t kUnplaced = ~std::uint32_t(0);
+  std::vector<std::uint32_t> master_slot(master.regions.size(), kUnplaced), slave_slot(slave.regions.size(), kUnplaced);
+  std::vector<PlacedRegion> placed_masters, placed_slaves;
+  auto placed = [](const SnapComponent& self, const Transform& t, PolygonMesh::Index r, std::vector<std::uint32_t>& slot,
+                   std::vector<PlacedRegion>& out) -> const PlacedRegion& {
+    if (slot[r] == kUnplaced) {
+      slot[r] = static_cast<std::uint32_t>(out.size());
+      out.push_back(place_region(self, t, r));
+    }
+    return out[slot[r]];
+  };
+
+  std::vector<ContactCandidate> found;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0u, 0u}};
+  while (!stack.empty()) {
+    const auto [mi, si] = stack.back();
+    stack.pop_back();
+    const RegionTree::Node& m = mt.nodes[mi];
+    const RegionTree::Node& s = st.nodes[si];
+    if (!boxes_overlap(master_box(m), seen[si].box) || !could_face(m.normals, seen[si].normals)) continue;
+    // Into the larger of the two first.
+    const bool m_leaf = m.first_child == 0, s_leaf = s.first_child == 0;
+    if (!m_leaf && (s_leaf || largest(m.reach.size()) >= largest(seen[si].box.size()))) {
+      stack.push_back({m.first_child, si});
+      stack.push_back({m.first_child + 1, si});
+      continue;
+    }
+    if (!s_leaf) {
+      stack.push_back({mi, s.first_child});
+      stack.push_back({mi, s.first_child + 1});
+      continue;
+    }
+    for (std::uint32_t j = s.begin; j < s.end; ++j) {
+      const RegionTree::Entry& se = st.entries[j];
+      const Vec3 at = a * se.centroid + b;
+      Vec3 slave_share(share * se.radius + rounding);
+      if (even_scales)
+        slave_share = glm::min(slave_share, abs_a * se.reach + across(glm::abs(turn * se.normal), se.radius) + Vec3(rounding));
+      for (std::uint32_t i = m.begin; i < m.end; ++i) {
+        const RegionTree::Entry& me = mt.entries[i];
+        if (glm::any(glm::greaterThan(glm::abs(at - me.centroid), spread * me.reach + slave_share))) continue;
+        const PlacedRegion& pm = placed(master, master_transform, me.region, master_slot, placed_masters);
+        const PlacedRegion& ps = placed(slave, slave_transform, se.region, slave_slot, placed_slaves);
+        if (const auto c = contact_between(master, master_transform, pm, slave, slave_transform, ps)) found.push_back(*c);
+      }
+    }
+  }
+  const auto best = best_contact(found);
+  if (!best) return std::nullopt;
+  return std::pair{best->master, best->slave};
 }
 
 void check_transform(const Transform& t, const char* which) {
@@ -319,6 +511,7 @@ SnapComponent make_snap_component(const PolygonMesh& mesh, const Transform& tran
       if (!simple.empty()) c.region_outlines[r].push_back(std::move(simple));
     }
   }
+  c.region_tree = build_region_tree(c);
   return c;
 }
 

@@ -36,11 +36,15 @@
 // with the smallest gap wins (the face it is held against, not one behind
 // it), then the one overlapping most by intersection over union (faces of
 // about one size in about one place), then the one whose centroids are
-// nearer along the plane. So a
+// nearer along the plane, then the lowest region numbers. The pairs are
+// found by walking both components' region trees (RegionTree, built once)
+// together, so only regions near each other and facing each other are
+// measured: tens of microseconds for parts of a thousand regions. So a
 // part put back where it was cut from snaps onto the cap it was cut from
 // and stays put, and a part held just over a face snaps onto that face.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -58,6 +62,35 @@ inline constexpr double kContactMaxAngleRadians = 5.0 * 3.14159265358979323846 /
 inline constexpr double kContactMaxGap = 0.25;
 /// ... and their outlines' bounding rectangles in the plane overlapping by this much of the smaller one.
 inline constexpr double kContactMinOverlap = 0.25;
+
+/// A component's planar regions arranged for the search for faces held
+/// against another component's: a binary tree of boxes in the component's
+/// own frame, built once, that splits regions by the direction they face
+/// first (faces in contact face each other) and by where they are below that.
+/// A region's reach is where the centroid of another component's region
+/// could lie and touch it, but for that region's own share: its centroid
+/// plus, along each axis, its radius times the sine of the axis's angle to
+/// its normal (a floor reaches out sideways, not up).
+struct RegionTree {
+  struct Node {
+    Aabb normals;              ///< of its regions' unit normals
+    Aabb centroids;            ///< of its regions' centroids
+    Aabb reach;                ///< the union of its regions' reaches
+    Vec3 largest_reach{0.0};   ///< per axis, the largest reach of one of its regions about its centroid
+    double largest_radius = 0.0;
+    std::uint32_t begin = 0, end = 0;  ///< its regions: entries[begin, end)
+    std::uint32_t first_child = 0;     ///< the two children are first_child and first_child + 1; 0 for a leaf
+  };
+  /// A region with an outline, as the search reads it.
+  struct Entry {
+    Vec3 centroid, normal;
+    Vec3 reach;     ///< per axis, about the centroid
+    double radius;  ///< of its outer outline about its centroid
+    PolygonMesh::Index region;
+  };
+  std::vector<Node> nodes;      ///< the root first; none when no region has an outline
+  std::vector<Entry> entries;   ///< leaf by leaf: node n holds entries[n.begin, n.end)
+};
 
 /// What snapping needs of a component, built once (O(n log n)) and reused for
 /// every snap and every mouse move: the BVH, the edge adjacency, the planar
@@ -77,6 +110,7 @@ struct SnapComponent {
   /// Per region, its boundary loops as positions with collinear vertices
   /// removed (outer first, counter-clockwise seen from the normal; holes clockwise).
   std::vector<std::vector<std::vector<Vec3>>> region_outlines;
+  RegionTree region_tree;
 };
 
 /// \throw std::invalid_argument when the mesh has no faces, has a non-finite
