@@ -228,11 +228,31 @@ class RegionTreeBuilder {
       const auto at_lo = static_cast<std::uint32_t>(lo - first), at_hi = static_cast<std::uint32_t>(hi - first);
       middle = at_lo > begin && (at_hi == end || middle - at_lo <= at_hi - middle) ? at_lo : at_hi;
     } else if (end - begin > kLeafRegions) {
-      const Vec3 size = n.centroids.size();
-      const int axis = size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
-      std::nth_element(first + begin, first + middle, first + end, [&](std::uint32_t a, std::uint32_t b) {
-        return items_[a].entry.centroid[axis] < items_[b].entry.centroid[axis];
-      });
+      // Of the three axes, the one whose halves' reaches are smallest (their
+      // boxes' half areas added), so that fewer pairs of boxes overlap.
+      auto split_at = [&](int axis) {
+        std::nth_element(first + begin, first + middle, first + end, [&](std::uint32_t a, std::uint32_t b) {
+          return items_[a].entry.centroid[axis] < items_[b].entry.centroid[axis];
+        });
+      };
+      auto half_area = [&](std::uint32_t from, std::uint32_t to) {
+        Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+        for (std::uint32_t i = from; i < to; ++i) {
+          const RegionTree::Entry& e = items_[order_[i]].entry;
+          lo = glm::min(lo, e.centroid - e.reach);
+          hi = glm::max(hi, e.centroid + e.reach);
+        }
+        const Vec3 d = hi - lo;
+        return d.x * d.y + d.y * d.z + d.z * d.x;
+      };
+      int best_axis = 0;
+      double best_cost = std::numeric_limits<double>::infinity();
+      for (int axis = 0; axis < 3; ++axis) {
+        split_at(axis);
+        const double cost = half_area(begin, middle) + half_area(middle, end);
+        if (cost < best_cost) best_cost = cost, best_axis = axis;
+      }
+      if (best_axis != 2) split_at(best_axis);
     } else {
       nodes_[node] = n;  // a leaf
       return;
