@@ -21,7 +21,7 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
       {"export", {1, 1}},  {"screenshot", {1, 1}}, {"frame", {0, 1}},  {"wait", {1, 1}},
       {"quit", {0, 0}},    {"touch", {1, 1}},   {"new", {0, 0}},    {"discard", {1, 1}},  {"await", {1, 1}},
       {"preview", {1, 1}}, {"find", {0, 8}},    {"turn", {2, 2}},      {"scale", {2, 2}},
-      {"segment-open", {1, 1}}, {"segment-cut", {2, 6}}, {"segment-add", {1, 1}},
+      {"segment-open", {1, 1}}, {"segment-cut", {2, 8}}, {"segment-add", {1, 1}},
       {"file-panel", {1, 1}}, {"browse", {1, 1}}, {"browse-ok", {0, 0}},
   };
   return all;
@@ -122,12 +122,17 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
       if (axis != "x" && axis != "y" && axis != "z") throw std::runtime_error("segment-cut takes x, y or z first");
       cut.axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
       cut.position = static_cast<float>(number(line, 2));
-      if (w.size() == 7) {
+      std::size_t count = w.size();
+      if (count >= 5 && w[count - 2] == "tilt") {
+        cut.tilt = static_cast<float>(number(line, count - 1));
+        count -= 2;
+      }
+      if (count == 7) {
         cut.bounded = true;
         cut.centre = {static_cast<float>(number(line, 3)), static_cast<float>(number(line, 4))};
         cut.half_extent = {static_cast<float>(number(line, 5)), static_cast<float>(number(line, 6))};
-      } else if (w.size() != 3) {
-        throw std::runtime_error("segment-cut AXIS POSITION [CENTRE_U CENTRE_V HALF_U HALF_V]");
+      } else if (count != 3) {
+        throw std::runtime_error("segment-cut AXIS POSITION [CENTRE_U CENTRE_V HALF_U HALF_V] [tilt DEGREES]");
       }
       composer.segment_panel().add_cut(cut);
     } else if (a == "segment-add") composer.library_changed(composer.segment_panel().add_to_library(w[1]));

@@ -16,10 +16,11 @@
 //   turn ID DEGREES           (about the vertical through its centroid, as the Turn buttons)
 //   scale ID FACTOR           (about the centre of its bottom, as the Size buttons)
 //   segment-open MODEL        (File > Segment a model: opens the window on a model file)
-//   segment-cut x|y|z POSITION [CENTRE_U CENTRE_V HALF_U HALF_V]
+//   segment-cut x|y|z POSITION [CENTRE_U CENTRE_V HALF_U HALF_V] [tilt DEGREES]
 //                             (a cut across that axis at 0..1 of the model's extent;
 //                             bounded with the rectangle's centre and half size as
-//                             fractions of the other two extents, in x, y, z order)
+//                             fractions of the other two extents, in x, y, z order;
+//                             tilted about the first other axis by DEGREES)
 //   segment-add NAME          (segments by the cuts and adds the model to the library)
 //   file-panel open|save|export|segment
 //                             (File > Open, Save as, Export, Segment: the file panel or

@@ -7,9 +7,12 @@
 #include <map>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "cli_args.hpp"
 #include "engine/png.hpp"
+#include "tools/transform.hpp"
 
 namespace app {
 
@@ -46,10 +49,13 @@ tools::CutPlane plane_of(const SegmentCut& cut, const tools::Aabb& box) {
   p.normal = unit(cut.axis);
   p.point = box.center();
   p.point[cut.axis] = box.min[cut.axis] + double(cut.position) * size[cut.axis];
+  // The lean turns the normal, and the rectangle's height direction, about the first other axis.
+  const tools::Quat lean = glm::angleAxis(glm::radians(double(cut.tilt)), unit(uv[0]));
+  p.normal = lean * p.normal;
   if (cut.bounded) {
     for (int k = 0; k < 2; ++k) p.point[uv[k]] = box.min[uv[k]] + double(cut.centre[k]) * size[uv[k]];
     // Height along the second of the other axes (y for an upright cut, z for a horizontal one).
-    p.rectangle = tools::CutRectangle{unit(uv[1]), double(cut.half_extent[0]) * size[uv[0]],
+    p.rectangle = tools::CutRectangle{lean * unit(uv[1]), double(cut.half_extent[0]) * size[uv[0]],
                                       double(cut.half_extent[1]) * size[uv[1]]};
   }
   return p;
@@ -252,6 +258,8 @@ std::optional<std::int64_t> SegmentPanel::build(bool* open) {
         ImGui::SameLine();
         if (ImGui::SmallButton("x")) remove = int(k);
         changed |= ImGui::SliderFloat("position", &c.position, 0.0f, 1.0f, "%.3f");
+        changed |= ImGui::SliderFloat(c.axis == 1 ? "tilt about x" : "tilt about y", &c.tilt, -75.0f, 75.0f,
+                                      "%.0f degrees");
         changed |= ImGui::Checkbox("bounded (a rectangle)", &c.bounded);
         if (c.bounded) {
           changed |= ImGui::SliderFloat2("centre", c.centre.data(), 0.0f, 1.0f, "%.3f");

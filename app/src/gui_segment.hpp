@@ -32,6 +32,10 @@ struct SegmentCut {
   /// cut, x then z).
   std::array<float, 2> centre{0.5f, 0.5f};
   std::array<float, 2> half_extent{0.25f, 0.25f};
+  /// Degrees the plane leans from square across the axis, turned about the
+  /// first of the other two (x for a horizontal cut, y for upright ones):
+  /// a cut along a roof's slope, or a bevelled one.
+  float tilt = 0.0f;
 };
 
 class SegmentPanel {

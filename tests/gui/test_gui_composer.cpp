@@ -24,6 +24,7 @@
 #include "engine/png.hpp"
 #include "paints.hpp"
 #include "tools/mesh_io.hpp"
+#include "tools/mesh_measures.hpp"
 #include "tools/transform.hpp"
 #include "test_support.hpp"
 
@@ -747,6 +748,39 @@ TEST(GuiComposer, SegmentingAModelFileAddsItsPiecesToTheLibrary) {
   EXPECT_GT(pixels_like(image, 0.95, 0.55, 0.15), 100u) << "no top piece in the preview";
   EXPECT_GT(pixels_like(image, 0.35, 0.70, 0.35), 100u) << "no bottom piece in the preview";
   EXPECT_GT(pixels_like(image, 1.0, 0.9, 0.1), 30u) << "no cut plane in the preview";
+}
+
+// A tilted cut (along a roof's slope, say): the plane leans about x, and
+// each piece's cap faces along the leaning normal.
+TEST(GuiComposer, ATiltedCutInTheSegmentWindowLeansThePlane) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_segment_tilt");
+  const auto model = dir / "cube.obj";  // 10 m, an OBJ: metres
+  {
+    std::ofstream f(model);
+    for (int i = 0; i < 8; ++i) f << "v " << 10 * (i & 1) << " " << 10 * ((i >> 1) & 1) << " " << 10 * ((i >> 2) & 1) << "\n";
+    f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  }
+  ASSERT_NO_FATAL_FAILURE(
+      run_gui_script(dir, "tilt", "segment-open " + model.string() + "\nsegment-cut y 0.5 tilt 30\nsegment-add wedge\nquit\n"));
+  app::ComponentLibrary library(dir / "library.sqlite");
+  const double a = 30.0 * std::numbers::pi / 180.0;
+  const tools::Vec3 leaning(0.0, std::cos(a), std::sin(a));  // (0, 1, 0) turned 30 degrees about x
+  int pieces = 0;
+  for (const auto& c : library.list()) {
+    if (c.model_name != "wedge") continue;
+    ++pieces;
+    const tools::PolygonMesh mesh = library.mesh(c.id);
+    // The plane passes through the cube's centre: half the cube each side.
+    EXPECT_NEAR(tools::mesh_volume(mesh), 500.0, 1e-6) << c.name;
+    // The cap: the face along the leaning normal (the top's faces down it), 10 by 10 / cos 30.
+    const tools::Vec3 cap_normal = c.label == "top" ? -leaning : leaning;
+    double cap_area = 0.0;
+    for (tools::PolygonMesh::Index f = 0; f < mesh.face_count(); ++f)
+      if (glm::dot(mesh.face_normal(f), cap_normal) > 1.0 - 1e-9) cap_area += mesh.face_area(f);
+    EXPECT_NEAR(cap_area, 100.0 / std::cos(a), 1e-6) << c.name;
+  }
+  EXPECT_EQ(pieces, 2);
 }
 
 // The file panels as a person uses them, clicking through folders: Save as
