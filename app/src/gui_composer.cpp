@@ -1102,7 +1102,7 @@ void Composer::build_popups() {
                        : path_purpose_ == "export" ? "Export as (.glb or .obj)"
                                                    : "Save composition as (.archcollage)";
     ImGui::TextUnformatted(what);
-    if (file_browser_.build(480.0f, 240.0f) | ImGui::Button("OK")) confirm_path();
+    if (file_browser_.build(480.0f, 240.0f) | ImGui::Button("OK")) confirm_path();  // |: the button is drawn either way
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) close_path_popup_ = true;
     if (status_error_) ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", status_.c_str());

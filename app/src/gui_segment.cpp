@@ -233,7 +233,7 @@ std::optional<std::int64_t> SegmentPanel::build(bool* open) {
   try {
     ImGui::TextWrapped("Cut a model file into components for the palettes.");
     if (choosing_) {
-      if (browser_.build(460.0f, 200.0f) | ImGui::Button("Open")) open_chosen();
+      if (browser_.build(460.0f, 200.0f) | ImGui::Button("Open")) open_chosen();  // |: the button is drawn either way
       if (model_) {
         ImGui::SameLine();
         if (ImGui::Button("Keep the open model")) choosing_ = false;
