@@ -188,6 +188,7 @@ class RegionTreeBuilder {
     used_ = 1;
     build_node(0, 0, static_cast<std::uint32_t>(order_.size()));
     nodes_.resize(used_);
+    nodes_.shrink_to_fit();
     tree.nodes = std::move(nodes_);
     tree.entries.reserve(order_.size());
     for (std::uint32_t i : order_) tree.entries.push_back(items_[i].entry);
