@@ -699,6 +699,13 @@ void Composer::key(int key, int action, int mods) {
       if (path_) save(*path_);
       else ask_for_path("save");
     } else if (key == GLFW_KEY_DELETE && selected_) remove(*selected_);
+    // The selected part's buttons, on keys: R turns it a quarter (Shift: the
+    // other way), + and - size it, S snaps it onto its master, M makes it the master.
+    else if (selected_ && !ctrl && key == GLFW_KEY_R) turn(*selected_, shift ? -90.0 : 90.0);
+    else if (selected_ && !ctrl && (key == GLFW_KEY_EQUAL || key == GLFW_KEY_KP_ADD)) scale(*selected_, 1.1);
+    else if (selected_ && !ctrl && (key == GLFW_KEY_MINUS || key == GLFW_KEY_KP_SUBTRACT)) scale(*selected_, 1.0 / 1.1);
+    else if (selected_ && !ctrl && key == GLFW_KEY_S) snap_to_master(*selected_);
+    else if (selected_ && !ctrl && key == GLFW_KEY_M) make_master(*selected_);
     else if (key == GLFW_KEY_ESCAPE) {
       if (drag_) drag_.reset();
       else if (deform_) end_deform();
@@ -1066,7 +1073,7 @@ void Composer::build_inspector() {
     ImGui::Separator();
     ImGui::TextWrapped(
         "Left-drag moves (Shift: vertically) and snaps to the master; middle-drag orbits, right-drag pans, "
-        "wheel zooms, F frames.");
+        "wheel zooms, F frames. The selected part: R turns, + and - size, S snaps, M makes master, Delete removes.");
     if (!status_.empty()) {
       ImGui::Separator();
       if (status_error_) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.3f, 0.2f, 1));

@@ -1,5 +1,7 @@
 #include "gui_script.hpp"
 
+#include <GLFW/glfw3.h>
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -22,7 +24,7 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
       {"quit", {0, 0}},    {"touch", {1, 1}},   {"new", {0, 0}},    {"discard", {1, 1}},  {"await", {1, 1}},
       {"preview", {1, 1}}, {"find", {0, 8}},    {"turn", {2, 2}},      {"scale", {2, 2}},
       {"segment-open", {1, 1}}, {"segment-cut", {2, 8}}, {"segment-add", {1, 1}},
-      {"file-panel", {1, 1}}, {"browse", {1, 1}}, {"browse-ok", {0, 0}},
+      {"file-panel", {1, 1}}, {"browse", {1, 1}}, {"browse-ok", {0, 0}}, {"key", {1, 2}},
   };
   return all;
 }
@@ -148,6 +150,21 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
       if (a == "browse") browser->pick(w[1]);
       else if (composer.file_browser()) composer.confirm_path();
       else segment->open_chosen();
+    }
+    else if (a == "key") {
+      // A key press as the window reports it (Composer::key), by name.
+      static const std::map<std::string, int> kKeys = {
+          {"r", GLFW_KEY_R}, {"s", GLFW_KEY_S}, {"m", GLFW_KEY_M}, {"z", GLFW_KEY_Z}, {"y", GLFW_KEY_Y},
+          {"plus", GLFW_KEY_EQUAL}, {"minus", GLFW_KEY_MINUS}, {"delete", GLFW_KEY_DELETE}, {"escape", GLFW_KEY_ESCAPE}};
+      const auto k = kKeys.find(w[1]);
+      if (k == kKeys.end()) throw std::runtime_error("no key '" + w[1] + "' (r, s, m, z, y, plus, minus, delete, escape)");
+      int mods = 0;
+      if (w.size() > 2) {
+        if (w[2] != "shift" && w[2] != "ctrl" && w[2] != "ctrl+shift") throw std::runtime_error("modifiers are shift, ctrl or ctrl+shift");
+        if (w[2].find("shift") != std::string::npos) mods |= GLFW_MOD_SHIFT;
+        if (w[2].find("ctrl") != std::string::npos) mods |= GLFW_MOD_CONTROL;
+      }
+      composer.key(k->second, GLFW_PRESS, mods);
     }
     else if (a == "turn") composer.turn(id_at(line, 1, composer), number(line, 2));
     else if (a == "scale") composer.scale(id_at(line, 1, composer), number(line, 2));

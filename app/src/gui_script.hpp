@@ -27,6 +27,8 @@
 //                             the Segment window's model chooser, as the menu shows them)
 //   browse NAME               (a click on an entry of the panel's listing: "..", a folder, a file)
 //   browse-ok                 (the panel's OK, or the chooser's Open)
+//   key r|s|m|z|y|plus|minus|delete|escape [shift|ctrl|ctrl+shift]
+//                             (a key press, as the window passes it on)
 //
 // touch and await let an outside driver take turns with the script (a test
 // moving the real mouse with xdotool): touch creates FILE, await pauses the

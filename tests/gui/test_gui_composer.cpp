@@ -331,6 +331,41 @@ TEST(GuiComposer, TurningAndResizingAPartCarryItsSlaveAndUndo) {
   EXPECT_EQ(app::load_composition(undone).state(), before.state()) << "two undos did not put it back";
 }
 
+// The selected part's buttons on keys: R turns a quarter (Shift+R back), +
+// and - size by 10%, S snaps it onto its master, M makes it the master.
+TEST(GuiComposer, KeysTurnSizeSnapAndMakeMasterTheSelectedPart) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_keys");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const auto placed = dir / "placed.archcollage", turned = dir / "turned.archcollage", smaller = dir / "smaller.archcollage",
+             back = dir / "back.archcollage", moved = dir / "moved.archcollage", snapped = dir / "snapped.archcollage",
+             master = dir / "master.archcollage";
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(
+      dir, "keys",
+      "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) + "\nselect 2\nsave " +
+          placed.string() + "\nkey r\nsave " + turned.string() + "\nkey minus\nsave " + smaller.string() +
+          "\nkey r shift\nkey plus\nsave " + back.string() + "\ndrag 30 0 30\nrelease\nsave " + moved.string() +
+          "\nkey s\nsave " + snapped.string() +
+          "\nselect 1\nkey m\nsave " + master.string() + "\n"));
+  const app::Composition before = app::load_composition(placed);
+  const app::InstanceId base = before.instances()[0].id, part = before.instances()[1].id;
+  const tools::Transform& t0 = before.instance(part).transform;
+  const tools::Quat quarter = glm::angleAxis(std::numbers::pi / 2, tools::Vec3(0, 1, 0));
+  const tools::Transform t1 = app::load_composition(turned).instance(part).transform;
+  EXPECT_NEAR(std::abs(glm::dot(t1.rotation, quarter * t0.rotation)), 1.0, 1e-12) << "R did not turn a quarter";
+  EXPECT_NEAR(app::load_composition(smaller).instance(part).transform.scale.x, t0.scale.x / 1.1, 1e-12);
+  const tools::Transform t3 = app::load_composition(back).instance(part).transform;
+  EXPECT_NEAR(std::abs(glm::dot(t3.rotation, t0.rotation)), 1.0, 1e-12) << "Shift+R did not turn it back";
+  EXPECT_NEAR(t3.scale.x, t0.scale.x, 1e-12) << "+ did not undo -";
+  const app::Composition snapped_doc = app::load_composition(snapped);
+  const double size = parts.bottom_mesh.bounding_box().diagonal();
+  EXPECT_GT(glm::length(app::snap_instances(app::load_composition(moved), base, part).translation), 1e-3 * size)
+      << "the drag away left it snapped";
+  EXPECT_LT(glm::length(app::snap_instances(snapped_doc, base, part).translation), 1e-6 * size) << "S did not snap";
+  EXPECT_EQ(app::load_composition(master).state().active_master, base) << "M did not make it the master";
+}
+
 // Texture mode draws every part in its paint (cement when it has none); the
 // paints are stored in the instances and both parts show in the window.
 TEST(GuiComposer, TextureModePaintsBothParts) {
