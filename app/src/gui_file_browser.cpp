@@ -61,6 +61,7 @@ void FileBrowser::show(const std::filesystem::path& folder, const std::string& n
 }
 
 void FileBrowser::enter(const std::filesystem::path& folder) {
+  marked_folder_.clear();
   std::error_code ec;
   std::filesystem::path absolute = std::filesystem::absolute(folder.empty() ? "." : folder, ec);
   folder_ = (ec ? folder : absolute).lexically_normal();
@@ -100,22 +101,26 @@ bool FileBrowser::build(float width, float listing_height) {
   if (ImGui::BeginChild("##listing", {width, listing_height}, true)) {
     if (!error_.empty()) ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", error_.c_str());
     else if (entries_.empty()) ImGui::TextDisabled("(no matching files here)");
-    // Picking changes entries_ (entering a folder): act after the loop.
-    std::string clicked;
+    // As in any file dialog: a click marks an entry (a file's name goes into
+    // the field), a double click opens it (a folder is entered, a file is the
+    // choice). Entering changes entries_, so it waits for the loop's end.
+    const FolderEntry* clicked = nullptr;
     bool double_clicked = false;
     const std::string in_field = field_.data();
     for (const FolderEntry& e : entries_) {
       const std::string shown = e.is_folder ? e.name + "/" : e.name;
-      if (ImGui::Selectable(shown.c_str(), !e.is_folder && e.name == in_field, ImGuiSelectableFlags_AllowDoubleClick)) {
-        clicked = e.name;
+      const bool marked = e.is_folder ? e.name == marked_folder_ : e.name == in_field;
+      if (ImGui::Selectable(shown.c_str(), marked, ImGuiSelectableFlags_AllowDoubleClick)) {
+        clicked = &e;
         double_clicked = ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left);
       }
     }
-    if (!clicked.empty()) {
-      const bool file = std::any_of(entries_.begin(), entries_.end(),
-                                    [&](const FolderEntry& e) { return e.name == clicked && !e.is_folder; });
-      pick(clicked);
-      chose = file && double_clicked;
+    if (clicked && clicked->is_folder) {
+      if (double_clicked) pick(clicked->name);
+      else marked_folder_ = clicked->name;
+    } else if (clicked) {
+      pick(clicked->name);
+      chose = double_clicked;
     }
   }
   ImGui::EndChild();

@@ -30,8 +30,9 @@ class FileBrowser {
   /// Starts at `folder` (made absolute; its listing read now) with `name` in
   /// the path field. A folder that cannot be listed is said in the panel.
   void show(const std::filesystem::path& folder, const std::string& name, std::vector<std::string> extensions);
-  /// What a click on an entry of the listing does: "..", up a folder; a
-  /// folder, into it; a file, its name into the path field.
+  /// What opening an entry of the listing does (a double click; a single
+  /// click does it for a file): "..", up a folder; a folder, into it; a
+  /// file, its name into the path field.
   void pick(const std::string& name);
   /// The path the field names; a relative one is taken in the folder shown.
   [[nodiscard]] std::filesystem::path chosen() const;
@@ -47,6 +48,7 @@ class FileBrowser {
   std::filesystem::path folder_;
   std::vector<FolderEntry> entries_;
   std::string error_;  // why the folder could not be listed
+  std::string marked_folder_;  // clicked once; a double click enters it
   std::vector<std::string> extensions_;
   std::array<char, 1024> field_{};
 };
