@@ -662,6 +662,63 @@ TEST(GuiComposer, MouseDragSnapsInOneUndoableStep) {
       << "one undo did not undo the whole drag";
 }
 
+// The file panel with the real mouse: a double click on a folder enters it
+// and nothing more (the decoy that then lies under the pointer stays
+// closed); a double click on a file opens it.
+TEST(GuiComposer, FilePanelDoubleClicksEnterAFolderThenOpenAFile) {
+  REQUIRE_DISPLAY();
+  if (std::system("command -v xdotool >/dev/null 2>&1") != 0) GTEST_SKIP() << "xdotool is not installed";
+  const auto dir = testsupport::scratch_dir("gui_file_clicks");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  std::filesystem::create_directories(dir / "models");
+  const auto decoy = dir / "models" / "a_decoy.archcollage", inner = dir / "models" / "inner.archcollage";
+  const std::string bottom = std::to_string(parts.bottom), central = std::to_string(parts.central);
+  // inner: one part; the decoy: two; the document left open: three. Two
+  // rounds, as in the mouse drag test: X events reach a window
+  // asynchronously, and a loaded machine can lose the first clicks.
+  std::string script = "add " + bottom + "\nsave " + inner.string() + "\nadd " + central + "\nsave " + decoy.string() +
+                       "\nadd " + bottom + "\nsave " + (dir / "outer.archcollage").string() + "\n";
+  for (int round = 1; round <= 2; ++round) {
+    const std::string k = std::to_string(round);
+    script += "file-panel open\nwait 3\ntouch " + (dir / ("ready" + k)).string() + "\nawait " +
+              (dir / ("go" + k)).string() + "\nsave " + (dir / ("try" + k + ".archcollage")).string() + "\n";
+  }
+  write(dir / "clicks.txt", script + "quit\n");
+  const std::string launch = "ARCHCOLLAGE_VALIDATION=1 ARCHCOLLAGE_LIBRARY=" + quote(dir / "library.sqlite") + " " +
+                             quote(ARCHCOLLAGE_EXE) + " gui --size 1280x800 --script " + quote(dir / "clicks.txt") +
+                             " >" + quote(dir / "out.txt") + " 2>" + quote(dir / "err.txt") + " </dev/null & echo $! >" +
+                             quote(dir / "pid");
+  ASSERT_EQ(std::system(launch.c_str()), 0);
+  std::string pid;
+  std::size_t opened = 0;
+  for (int round = 1; round <= 2 && opened != 1 && opened != 2; ++round) {
+    const std::string k = std::to_string(round);
+    ASSERT_TRUE(wait_for(dir / ("ready" + k), 60)) << "the composer did not get ready";
+    if (pid.empty()) std::ifstream(dir / "pid") >> pid;
+    // The panel sits in the middle of a 1280 x 800 window: its listing's first
+    // row at y = 301 (the folder, then in it the decoy), the second at 318.
+    const std::string clicks = "w=$(xdotool search --sync --onlyvisible --pid " + pid +
+                               " | head -1) && xdotool mousemove --window $w 640 700 && sleep 1 && "
+                               "xdotool mousemove --window $w 430 301 && sleep 1 && xdotool click --repeat 2 --delay 80 1 "
+                               "&& sleep 1.5 && xdotool mousemove --window $w 430 318 && sleep 1 && "
+                               "xdotool click --repeat 2 --delay 80 1 && sleep 1.5";
+    EXPECT_EQ(std::system(clicks.c_str()), 0);
+    write(dir / ("go" + k), "go\n");
+    const auto tried = dir / ("try" + k + ".archcollage");
+    ASSERT_TRUE(wait_for(tried, 60)) << "the script did not save round " << k;
+    opened = app::load_composition(tried).instances().size();
+    if (opened == 3) std::cerr << "round " << k << ": the clicks opened nothing (events too early)\n";
+  }
+  for (int i = 0; i < 100 && std::system(("kill -0 " + pid + " 2>/dev/null").c_str()) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::ifstream err_file(dir / "err.txt");
+  const std::string err((std::istreambuf_iterator<char>(err_file)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(err.find("validation"), std::string::npos) << err;
+  EXPECT_NE(opened, 2u) << "the double click on the folder also opened the decoy beneath it";
+  EXPECT_EQ(opened, 1u) << "the double-clicked file was not opened";
+}
+
 namespace {
 
 struct Highlight {
