@@ -926,14 +926,16 @@ void Composer::build_palette() {
           }
           ImGui::BeginGroup();
           ImGui::TextWrapped("%s", c.name.c_str());
-          // Its size is what picking a part goes by (the row has room for one
-          // line); the face count is in the tooltip.
-          if (c.size)
+          // Its size in metres is what picking a part goes by (the row has
+          // room for one line); the face count is in the tooltip. A part of
+          // a library from before units were kept shows its face count.
+          if (c.size && c.size_in_metres)
             ImGui::TextDisabled("%s", size_text(c).c_str());
           else
             ImGui::TextDisabled("%lld faces", static_cast<long long>(c.faces));
           if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("%lld faces, from %s", static_cast<long long>(c.faces), c.model_name.c_str());
+            ImGui::SetTooltip("%lld faces, %s, from %s", static_cast<long long>(c.faces),
+                              c.size ? size_text(c).c_str() : "size unknown", c.model_name.c_str());
           if (ImGui::Button("Add")) {
             add_component(c.id);
             preview_source(c.id);
