@@ -403,27 +403,31 @@ std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> contact_pair(co
   const glm::dmat3 turn = to_master_rotation * glm::mat3_cast(slave_transform.rotation);
   glm::dmat3 abs_turn;
   for (int col = 0; col < 3; ++col) abs_turn[col] = glm::abs(turn[col]);
-  // Each slave node in the master's frame, once: where its centroids lie
+  // Each slave node in the master's frame, worked out when the walk first
+  // reaches it (parts far apart stop at the roots): where its centroids lie
   // with their share, and the box of its normals.
   struct SlaveNodeSeen {
     Aabb box, normals;
   };
-  std::vector<SlaveNodeSeen> seen(st.nodes.size());  // by slave node
-  for (std::size_t k = 0; k < st.nodes.size(); ++k) {
+  std::vector<std::optional<SlaveNodeSeen>> seen(st.nodes.size());  // by slave node
+  auto slave_node = [&](std::uint32_t k) -> const SlaveNodeSeen& {
+    if (seen[k]) return *seen[k];
     const RegionTree::Node& n = st.nodes[k];
+    SlaveNodeSeen v;
     const Vec3 centre = a * n.centroids.center() + b;
     const Vec3 half = abs_a * (0.5 * n.centroids.size()) + Vec3(share * n.largest_radius + rounding);
-    seen[k].box = {centre - half, centre + half};
+    v.box = {centre - half, centre + half};
     const Vec3 normal_centre = turn * n.normals.center(), normal_half = abs_turn * (0.5 * n.normals.size());
-    seen[k].normals = {normal_centre - normal_half, normal_centre + normal_half};
+    v.normals = {normal_centre - normal_half, normal_centre + normal_half};
     if (even_scales) {  // the box of its reaches turned, and what is left of the share
-      const Vec3 most_normal = glm::min(Vec3(1.0), glm::max(glm::abs(seen[k].normals.min), glm::abs(seen[k].normals.max)));
+      const Vec3 most_normal = glm::min(Vec3(1.0), glm::max(glm::abs(v.normals.min), glm::abs(v.normals.max)));
       const Vec3 reach_centre = a * n.reach.center() + b;
       const Vec3 reach_half = abs_a * (0.5 * n.reach.size()) + across(most_normal, n.largest_radius) + Vec3(rounding);
-      seen[k].box.min = glm::max(seen[k].box.min, reach_centre - reach_half);
-      seen[k].box.max = glm::min(seen[k].box.max, reach_centre + reach_half);
+      v.box.min = glm::max(v.box.min, reach_centre - reach_half);
+      v.box.max = glm::min(v.box.max, reach_centre + reach_half);
     }
-  }
+    return *(seen[k] = v);
+  };
   // Whether some normal of the master node faces some of the slave node
   // within the contact angle: the most that -(m . s) can be over the two
   // boxes, axis by axis.
@@ -461,10 +465,11 @@ std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> contact_pair(co
     stack.pop_back();
     const RegionTree::Node& m = mt.nodes[mi];
     const RegionTree::Node& s = st.nodes[si];
-    if (!boxes_overlap(master_box(m), seen[si].box) || !could_face(m.normals, seen[si].normals)) continue;
+    const SlaveNodeSeen& sn = slave_node(si);
+    if (!boxes_overlap(master_box(m), sn.box) || !could_face(m.normals, sn.normals)) continue;
     // Into the larger of the two first.
     const bool m_leaf = m.first_child == 0, s_leaf = s.first_child == 0;
-    if (!m_leaf && (s_leaf || largest(m.reach.size()) >= largest(seen[si].box.size()))) {
+    if (!m_leaf && (s_leaf || largest(m.reach.size()) >= largest(sn.box.size()))) {
       stack.push_back({m.first_child, si});
       stack.push_back({m.first_child + 1, si});
       continue;
