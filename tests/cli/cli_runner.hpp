@@ -19,6 +19,10 @@ RunResult run(const std::string& args, const std::filesystem::path& scratch);
 /// Single-quotes a path for the shell.
 std::string quote(const std::filesystem::path& p);
 
+/// Writes `path`: an OBJ (a format without units) of a box sx by sy by sz
+/// from the origin, six quads facing out. Returns the path.
+std::filesystem::path write_box_obj(const std::filesystem::path& path, double sx, double sy, double sz);
+
 /// Writes box.obj in `dir`: a unit box with a material textured from
 /// box.png, one colour throughout (as a model textured from a file is), so
 /// that a view or thumbnail showing that colour shows the texture.

@@ -13,13 +13,9 @@ using clitest::run;
 
 namespace {
 
-// A unit cube of six quads as OBJ.
+// dir/cube.obj: a cube of six quads, `size` a side.
 std::filesystem::path write_cube_obj(const std::filesystem::path& dir, double size = 1.0) {
-  const auto path = dir / "cube.obj";
-  std::ofstream f(path);
-  for (int i = 0; i < 8; ++i) f << "v " << size * (i & 1) << " " << size * ((i >> 1) & 1) << " " << size * ((i >> 2) & 1) << "\n";
-  f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
-  return path;
+  return clitest::write_box_obj(dir / "cube.obj", size, size, size);
 }
 
 }  // namespace

@@ -16,15 +16,9 @@
 
 using clitest::quote;
 using clitest::run;
+using clitest::write_box_obj;
 
 namespace {
-
-std::filesystem::path write_box_obj(const std::filesystem::path& path, double sx, double sy, double sz) {
-  std::ofstream f(path);
-  for (int i = 0; i < 8; ++i) f << "v " << sx * (i & 1) << " " << sy * ((i >> 1) & 1) << " " << sz * ((i >> 2) & 1) << "\n";
-  f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
-  return path;
-}
 
 tools::Vec3 vec(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
 

@@ -20,12 +20,7 @@ namespace fs = std::filesystem;
 
 // A box `width` x `height` x `width` of six quads as OBJ (a format without units).
 fs::path write_box_obj(const fs::path& dir, const std::string& name, double width, double height) {
-  const auto path = dir / (name + ".obj");
-  std::ofstream f(path);
-  for (int i = 0; i < 8; ++i)
-    f << "v " << width * (i & 1) << " " << height * ((i >> 1) & 1) << " " << width * ((i >> 2) & 1) << "\n";
-  f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
-  return path;
+  return clitest::write_box_obj(dir / (name + ".obj"), width, height, width);
 }
 
 nlohmann::json add_json(const std::string& args, const fs::path& dir) {

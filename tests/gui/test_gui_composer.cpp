@@ -847,12 +847,7 @@ TEST(GuiComposer, SegmentingAModelFileAddsItsPiecesToTheLibrary) {
 TEST(GuiComposer, ATiltedCutInTheSegmentWindowLeansThePlane) {
   REQUIRE_DISPLAY();
   const auto dir = testsupport::scratch_dir("gui_segment_tilt");
-  const auto model = dir / "cube.obj";  // 10 m, an OBJ: metres
-  {
-    std::ofstream f(model);
-    for (int i = 0; i < 8; ++i) f << "v " << 10 * (i & 1) << " " << 10 * ((i >> 1) & 1) << " " << 10 * ((i >> 2) & 1) << "\n";
-    f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
-  }
+  const auto model = clitest::write_box_obj(dir / "cube.obj", 10, 10, 10);  // 10 m, an OBJ: metres
   ASSERT_NO_FATAL_FAILURE(
       run_gui_script(dir, "tilt", "segment-open " + model.string() + "\nsegment-cut y 0.5 tilt 30\nsegment-add wedge\nquit\n"));
   app::ComponentLibrary library(dir / "library.sqlite");
@@ -884,11 +879,7 @@ TEST(GuiComposer, FilePanelsSaveOpenAndChooseAModelByClickingThroughFolders) {
   ASSERT_NE(parts.bottom, 0);
   std::filesystem::create_directories(dir / "projects");
   std::filesystem::create_directories(dir / "models" / "kit");
-  {
-    std::ofstream f(dir / "models" / "kit" / "block.obj");  // a 10 m cube
-    for (int i = 0; i < 8; ++i) f << "v " << 10 * (i & 1) << " " << 10 * ((i >> 1) & 1) << " " << 10 * ((i >> 2) & 1) << "\n";
-    f << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
-  }
+  clitest::write_box_obj(dir / "models" / "kit" / "block.obj", 10, 10, 10);  // a 10 m cube
   const auto reopened = dir / "reopened.archcollage";
   // The panels start where the document is (saved once into dir), then where one was last.
   ASSERT_NO_FATAL_FAILURE(run_gui_script(
