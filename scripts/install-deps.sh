@@ -8,6 +8,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglfw3-dev libglm-dev libassimp-dev libcgal-dev libstb-dev libimgui-dev
   libsqlite3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  libeigen3-dev libnanoflann-dev libfaiss-dev
   xvfb xauth x11-utils xdotool
 )
 

@@ -3,10 +3,17 @@
 # CGAL (exact 2D triangulation for cut caps) stays private: its headers appear
 # only in .cpp files, so nothing above tools pays its compile time.
 find_package(CGAL REQUIRED)
+# The collage's oriented bounding box needs CGAL's Eigen support; its k-NN
+# index uses nanoflann (header only) and FAISS (static, with OpenMP and BLAS).
+# All private, like CGAL.
+find_package(Eigen3 3.1.0 REQUIRED)
+include(CGAL_Eigen3_support)
+find_package(OpenMP REQUIRED)
+find_package(faiss REQUIRED)
 file(GLOB TOOLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tools ${TOOLS_SOURCES})
 target_include_directories(tools PUBLIC include)
-target_link_libraries(tools PUBLIC glm::glm PRIVATE assimp::assimp CGAL::CGAL)
+target_link_libraries(tools PUBLIC glm::glm PRIVATE assimp::assimp CGAL::CGAL CGAL::Eigen3_support faiss OpenMP::OpenMP_CXX)
 archcollage_warnings(tools)
 
 if(ARCHCOLLAGE_SANITIZE)
