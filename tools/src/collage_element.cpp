@@ -31,8 +31,9 @@ CollageElement preprocess_element(const PolygonMesh& mesh, const PreprocessOptio
   poll(control, "element", 0.0);
   CollageElement e;
   e.options = options;
+  if (!(sample_surface(mesh, 0, 0).total_area > 0.0))
+    throw CollageError("preprocess_element: the mesh has no surface (no face of positive area)");
   const SurfaceSampling s = sample_surface(mesh, options.samples, options.seed);
-  if (!(s.total_area > 0.0)) throw CollageError("preprocess_element: the mesh has no surface (no face of positive area)");
   e.area = s.total_area;
   std::vector<Vec3> points;
   points.reserve(s.samples.size());

@@ -204,6 +204,23 @@ Transform refine(const CollageElement& e, const Transform& start, const CloudTre
 
 }  // namespace
 
+Candidate score_placement(const CollageTarget& target, const CollageElement& element, const Transform& placement,
+                          double coverage_distance, std::vector<std::uint8_t>* covered) {
+  if (!(coverage_distance > 0.0 && coverage_distance <= 0.5)) throw CollageError("score_placement: coverage_distance must be in (0, 0.5]");
+  if (!(placement.scale.x > 0.0) || !placement.has_uniform_scale() || !std::isfinite(placement.scale.x))
+    throw CollageError("score_placement: the placement needs a positive uniform scale");
+  const Scorer scorer{target, coverage_distance * target.diagonal};
+  Candidate c;
+  c.transform = placement;
+  std::vector<std::uint64_t> bits((target.coverage_samples.size() + 63) / 64, 0);
+  scorer.score(element, c, bits.data());
+  if (covered) {
+    covered->assign(target.coverage_samples.size(), 0);
+    for (std::size_t k = 0; k < covered->size(); ++k) (*covered)[k] = std::uint8_t((bits[k >> 6] >> (k & 63)) & 1);
+  }
+  return c;
+}
+
 CollageMatches match_target(const CollageTarget& target, const CollageLibrary& library, const MatchOptions& options,
                             const CollageControl& control) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -281,6 +281,13 @@ struct CollageMatches {
   }
 };
 
+/// One placement scored as match_target scores its candidates (element and
+/// origin fields left 0), with the coverage bits when `covered` is given
+/// (resized to the target's coverage sample count, 1 = covered).
+/// \throw CollageError on a non-positive or non-uniform scale or a coverage distance out of (0, 0.5].
+[[nodiscard]] Candidate score_placement(const CollageTarget& target, const CollageElement& element, const Transform& placement,
+                                        double coverage_distance = 0.02, std::vector<std::uint8_t>* covered = nullptr);
+
 /// \throw CollageError when target or library is empty, an element index is
 ///        out of range, or the options are; CollageCancelled.
 [[nodiscard]] CollageMatches match_target(const CollageTarget& target, const CollageLibrary& library,
