@@ -58,8 +58,9 @@ CREATE TABLE IF NOT EXISTS textures (
 const char* kSummaryColumns =
     "c.id, c.model_id, m.name, c.name, c.label, c.suggested_label, c.vertex_count, c.face_count, "
     "c.triangle_count, c.normal_count, c.region_count, c.mesh_hash, c.thumbnail IS NOT NULL, "
-    "json_extract(c.placement, '$.bbox.min'), json_extract(c.placement, '$.bbox.max'), "
-    "json_type(c.placement, '$.units') IS NOT NULL";
+    "CASE WHEN json_valid(c.placement) THEN json_extract(c.placement, '$.bbox.min') END, "
+    "CASE WHEN json_valid(c.placement) THEN json_extract(c.placement, '$.bbox.max') END, "
+    "CASE WHEN json_valid(c.placement) THEN json_type(c.placement, '$.units') IS NOT NULL ELSE 0 END";
 
 // A box corner as the placement stores it ("[x,y,z]"), or nothing if it is not one.
 std::optional<tools::Vec3> parse_corner(const std::string& text) {
@@ -98,10 +99,27 @@ ComponentSummary read_summary(const Statement& s) {
   throw std::out_of_range("no component with id " + std::to_string(id) + " in the library");
 }
 
-std::filesystem::path prepare_parent(const std::filesystem::path& path) {
+std::filesystem::path checked_library_path(const std::filesystem::path& path) {
+  // SQLite takes "" for a temporary database that vanishes on close.
+  if (path.empty()) throw DatabaseError("no library file given (the path is empty)");
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   return path;
+}
+
+// "ARCL" in SQLite's application_id header field: what marks a file as ours.
+constexpr std::int64_t kApplicationId = 0x4152434C;
+
+std::int64_t pragma_int(Database& db, const char* name) {
+  auto s = db.prepare(std::string("PRAGMA ") + name);
+  s.step();
+  return s.column_int(0);
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 }  // namespace
@@ -112,17 +130,42 @@ void check_label(const std::string& label) {
     throw std::invalid_argument("'" + label + "' is not a component label (use top, central, bottom or side)");
 }
 
-ComponentLibrary::ComponentLibrary(const std::filesystem::path& path) : db_(prepare_parent(path), true) {
-  auto version = db_.prepare("PRAGMA user_version");
-  version.step();
-  const auto v = version.column_int(0);
-  if (v > kSchemaVersion)
-    throw DatabaseError(path.string() + ": the library was written by a newer archcollage (schema " +
-                        std::to_string(v) + ", this build knows " + std::to_string(kSchemaVersion) + ")");
-  if (v < kSchemaVersion) {
+ComponentLibrary::ComponentLibrary(const std::filesystem::path& path) : db_(checked_library_path(path), true) {
+  // Everything is checked before anything is written: a file that is not
+  // ours is refused untouched.
+  const std::int64_t app_id = pragma_int(db_, "application_id");
+  const std::int64_t v = pragma_int(db_, "user_version");
+  std::vector<std::string> tables, triggers;
+  {
+    auto s = db_.prepare("SELECT type, name FROM sqlite_master WHERE name NOT LIKE 'sqlite_%' ORDER BY name");
+    while (s.step()) {
+      const std::string type = s.column_text(0), name = s.column_text(1);
+      if (type == "table") tables.push_back(name);
+      if (type == "trigger" || type == "view") triggers.push_back(name);
+    }
+  }
+  // A library never holds triggers or views: SQL stored in a file someone
+  // sent could delete or rewrite components on the next add.
+  if (!triggers.empty())
+    throw DatabaseError(path.string() + ": holds SQL triggers or views (" + join(triggers) +
+                        "), which an archcollage library never has; not opened (the file may have been tampered with)");
+  const bool ours = app_id == kApplicationId;
+  const bool empty_file = app_id == 0 && tables.empty() && v == 0;
+  // Libraries written before the application id was set: our tables and nothing else.
+  const bool legacy_ours = app_id == 0 && v == 1 && tables == std::vector<std::string>{"components", "source_models", "textures"};
+  if (!ours && !empty_file && !legacy_ours)
+    throw DatabaseError(path.string() + ": is not an archcollage library (another program's SQLite file: application id " +
+                        std::to_string(app_id) + ", tables " + (tables.empty() ? std::string("none") : join(tables)) +
+                        "); not changed");
+  if (v < 0 || v > kSchemaVersion || (ours && v == 0))
+    throw DatabaseError(path.string() + ": the library has schema version " + std::to_string(v) +
+                        (v > kSchemaVersion ? ", written by a newer archcollage" : ", which no archcollage writes") +
+                        " (this build knows " + std::to_string(kSchemaVersion) + ")");
+  if (v < kSchemaVersion || !ours) {
     Transaction t(db_);
     db_.exec(kSchema);
     db_.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion));
+    db_.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
     t.commit();
   }
 }
@@ -216,11 +259,15 @@ bool ComponentLibrary::same_source_model(std::int64_t a, std::int64_t b) {
 }
 
 tools::PolygonMesh ComponentLibrary::mesh(std::int64_t id) {
-  auto s = db_.prepare("SELECT mesh FROM components WHERE id = ?");
+  auto s = db_.prepare("SELECT mesh, mesh_hash FROM components WHERE id = ?");
   s.bind(1, id);
   if (!s.step()) no_component(id);
+  const std::vector<std::uint8_t> blob = s.column_blob(0);
+  if (tools::content_hash(blob) != s.column_text(1))
+    throw DatabaseError(path().string() + ": component " + std::to_string(id) +
+                        ": its mesh does not match its stored hash (the library is damaged)");
   try {
-    return tools::decode_mesh_blob(s.column_blob(0));
+    return tools::decode_mesh_blob(blob);
   } catch (const tools::MeshBlobError& e) {
     throw DatabaseError(path().string() + ": component " + std::to_string(id) + ": " + e.what());
   }
@@ -230,14 +277,24 @@ nlohmann::json ComponentLibrary::placement(std::int64_t id) {
   auto s = db_.prepare("SELECT placement FROM components WHERE id = ?");
   s.bind(1, id);
   if (!s.step()) no_component(id);
-  return nlohmann::json::parse(s.column_text(0), nullptr, false);
+  auto j = nlohmann::json::parse(s.column_text(0), nullptr, false);
+  if (j.is_discarded())
+    throw DatabaseError(path().string() + ": component " + std::to_string(id) +
+                        ": its placement is not valid JSON (the library is damaged; remove the component with "
+                        "'library remove " + std::to_string(id) + "' or add its model again)");
+  return j;
 }
 
 nlohmann::json ComponentLibrary::metadata(std::int64_t id) {
   auto s = db_.prepare("SELECT metadata FROM components WHERE id = ?");
   s.bind(1, id);
   if (!s.step()) no_component(id);
-  return nlohmann::json::parse(s.column_text(0), nullptr, false);
+  auto j = nlohmann::json::parse(s.column_text(0), nullptr, false);
+  if (j.is_discarded())
+    throw DatabaseError(path().string() + ": component " + std::to_string(id) +
+                        ": its metadata is not valid JSON (the library is damaged; remove the component with "
+                        "'library remove " + std::to_string(id) + "' or add its model again)");
+  return j;
 }
 
 std::vector<std::uint8_t> ComponentLibrary::thumbnail(std::int64_t id) {

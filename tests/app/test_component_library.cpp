@@ -206,3 +206,91 @@ TEST(ComponentLibrary, BadFilesGiveErrorsNamingTheFile) {
   EXPECT_THROW(lib.add(bad), std::invalid_argument);
   EXPECT_TRUE(lib.list().empty());
 }
+
+namespace {
+
+std::string file_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+}  // namespace
+
+TEST(ComponentLibrary, AnotherProgramsDatabaseIsRefusedUntouched) {
+  const auto dir = testsupport::scratch_dir("library_foreign");
+  const auto path = dir / "accounts.sqlite";
+  {
+    app::Database db(path, true);
+    db.exec("CREATE TABLE accounts (id INTEGER PRIMARY KEY, owner TEXT); INSERT INTO accounts VALUES (1, 'me')");
+    db.exec("PRAGMA user_version = 7");
+  }
+  const std::string before = file_bytes(path);
+  try {
+    ComponentLibrary lib(path);
+    FAIL() << "opened another program's database as a library";
+  } catch (const app::DatabaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("not an archcollage library"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("accounts"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(file_bytes(path), before) << "the foreign file was changed";
+}
+
+TEST(ComponentLibrary, StoredTriggersAreRefused) {
+  const auto dir = testsupport::scratch_dir("library_trigger");
+  const auto path = dir / "lib.sqlite";
+  {
+    ComponentLibrary lib(path);
+    lib.add(sample_model("kept"));
+    lib.database().exec(
+        "CREATE TRIGGER wipe AFTER INSERT ON source_models BEGIN DELETE FROM components; END");
+  }
+  try {
+    ComponentLibrary lib(path);
+    FAIL() << "opened a library that carries a trigger";
+  } catch (const app::DatabaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("trigger"), std::string::npos) << e.what();
+  }
+  app::Database raw(path, false);
+  auto s = raw.prepare("SELECT count(*) FROM components");
+  s.step();
+  EXPECT_EQ(s.column_int(0), 2) << "components were lost";
+}
+
+TEST(ComponentLibrary, EmptyPathAndImpossibleVersionsAreRefused) {
+  EXPECT_THROW(ComponentLibrary(std::filesystem::path()), app::DatabaseError);
+  const auto dir = testsupport::scratch_dir("library_versions");
+  for (const char* version : {"-1", "2147483647"}) {
+    const auto path = dir / (std::string("v") + version + ".sqlite");
+    { ComponentLibrary lib(path); }
+    { app::Database(path, false).exec(std::string("PRAGMA user_version = ") + version); }
+    EXPECT_THROW(ComponentLibrary lib(path), app::DatabaseError) << version;
+  }
+}
+
+TEST(ComponentLibrary, DamagedRowsAreNamedAndDoNotBlockTheRest) {
+  const auto dir = testsupport::scratch_dir("library_damaged_row");
+  ComponentLibrary lib(dir / "lib.sqlite");
+  lib.add(sample_model("a"));
+  const auto ids = lib.list();
+  ASSERT_EQ(ids.size(), 2u);
+  const std::int64_t bad = ids[0].id, good = ids[1].id;
+  lib.database().exec("UPDATE components SET placement = '{not json' WHERE id = " + std::to_string(bad));
+  EXPECT_EQ(lib.list().size(), 2u) << "one damaged row blocked the listing";
+  try {
+    (void)lib.placement(bad);
+    FAIL();
+  } catch (const app::DatabaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("component " + std::to_string(bad)), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW((void)lib.placement(good));
+  // A mesh blob swapped for another's no longer matches its hash.
+  lib.database().exec("UPDATE components SET mesh = (SELECT mesh FROM components WHERE id = " + std::to_string(good) +
+                      ") WHERE id = " + std::to_string(bad));
+  try {
+    (void)lib.mesh(bad);
+    FAIL() << "a mesh that does not match its hash was read";
+  } catch (const app::DatabaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("hash"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW((void)lib.mesh(good));
+}
