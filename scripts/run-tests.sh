@@ -16,6 +16,10 @@ for _ in $(seq 100); do
   sleep 0.1
 done
 if [ ! -s "$display_file" ]; then
+  if [ "${CI:-}" = true ]; then
+    echo "run-tests: Xvfb did not start; under CI the window tests must run, so this fails" >&2
+    exit 1
+  fi
   echo "run-tests: Xvfb did not start; window tests will skip" >&2
   unset DISPLAY
 else

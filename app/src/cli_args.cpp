@@ -134,6 +134,10 @@ std::array<int, 2> parse_size(const std::string& what, const std::string& text) 
   return {parse_int(what, text.substr(0, x), 1, 16384), parse_int(what, text.substr(x + 1), 1, 16384)};
 }
 
+void print_refused_files(const std::filesystem::path& model, const std::vector<std::string>& refused) {
+  for (const std::string& r : refused) std::cerr << "note: " << model.string() << ": not read: " << r << "\n";
+}
+
 void print_notes(const std::vector<std::string>& notes) {
   for (std::size_t k = 0; k < notes.size() && k < 5; ++k) std::cerr << "note: " << notes[k] << "\n";
   if (notes.size() > 5) std::cerr << "note: and " << notes.size() - 5 << " more like these\n";

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <filesystem>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -59,6 +60,9 @@ class ParsedArgs {
 /// Prints "note: ..." lines to stderr, at most five and then how many more:
 /// a model with dozens of missing textures should not bury the output.
 void print_notes(const std::vector<std::string>& notes);
+/// The files a model named that the importer did not read (outside its
+/// folder, not regular, too large, no image), as notes naming the model.
+void print_refused_files(const std::filesystem::path& model, const std::vector<std::string>& refused);
 
 /// A length for people: "4017 m", "40.2 m", "0.55 m".
 [[nodiscard]] std::string metres_text(double metres);

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/atomic_file.hpp"
 #include "export_images.hpp"
 #include "commands.hpp"
 #include "component_source.hpp"
@@ -36,6 +37,13 @@ int run_cut(const ParsedArgs& args) {
   if (!plane_text) throw UsageError("--plane is required");
   const auto front_path = args.value("out-front"), back_path = args.value("out-back");
   if (!front_path && !back_path) throw UsageError("give --out-front and/or --out-back");
+  if (front_path && back_path) {
+    try {
+      tools::check_distinct_outputs({*front_path, *back_path});
+    } catch (const tools::FileError& e) {
+      throw UsageError(std::string("--out-front and --out-back: ") + e.what());
+    }
+  }
   if (args.value("up") && !args.value("extent")) throw UsageError("--up only applies to a bounded plane (--extent)");
   const auto plane_numbers = parse_numbers("--plane", *plane_text, 6);
   std::vector<double> extent, up;
@@ -46,6 +54,7 @@ int run_cut(const ParsedArgs& args) {
   check_cut_plane(plane, "--plane");
 
   const auto model = import_model_file(args.positionals()[0]);
+  print_refused_files(args.positionals()[0], model.report.refused_files);
   const tools::CutResult result = tools::cut_by_plane(model.mesh, plane);
   const tools::CutReport& r = result.report;
   auto empty_part = [&](const char* side) {

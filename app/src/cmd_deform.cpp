@@ -90,6 +90,7 @@ int run_deform(const ParsedArgs& args) {
 
   const auto start = std::chrono::steady_clock::now();
   const tools::ImportedModel model = import_model_file(args.positionals()[0]);
+  print_refused_files(args.positionals()[0], model.report.refused_files);
   const tools::PolygonMesh& mesh = model.mesh;
   const FaceAtPoint picked = face_at_point(mesh, {p[0], p[1], p[2]});
   tools::BezierDeformation d = tools::make_bezier_deformation(mesh, picked.face, resolution, resolution);

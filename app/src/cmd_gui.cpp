@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "tools/atomic_file.hpp"
 #include "engine/imgui_overlay.hpp"
 #include "gui_composer.hpp"
 #include "gui_script.hpp"
@@ -86,7 +87,7 @@ int run_gui(const ParsedArgs& args) {
       if (script && script->quit_requested() && script_done) close(w);
       if (screenshot && script_done) {
         if (auto image = w.take_capture()) {
-          engine::write_png(*screenshot, *image);
+          tools::write_file_atomically(*screenshot, std::span<const std::uint8_t>(engine::encode_png(*image)));
           close(w);
         } else if (++settle >= 3 && !capture_requested) {
           w.request_capture();

@@ -132,6 +132,7 @@ int run_info(const ParsedArgs& args) {
                    {"dropped_points", model.report.dropped_points},
                    {"dropped_lines", model.report.dropped_lines},
                    {"missing_textures", model.report.missing_textures},
+                   {"refused_files", model.report.refused_files},
                    {"warnings", model.report.warnings}};
     j["time_ms"] = ms;
     std::cout << j.dump(2) << "\n";
@@ -152,6 +153,7 @@ int run_info(const ParsedArgs& args) {
     std::cout << "  note: " << model.report.dropped_degenerate_faces << " degenerate faces dropped on import\n";
   if (!model.report.missing_textures.empty())
     std::cout << "  note: " << model.report.missing_textures.size() << " texture files are missing\n";
+  for (const std::string& r : model.report.refused_files) std::cout << "  note: not read: " << r << "\n";
   return 0;
 }
 

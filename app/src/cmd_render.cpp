@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "tools/atomic_file.hpp"
 #include "model_source.hpp"
 #include "render_bridge.hpp"
 
@@ -44,7 +45,8 @@ int run_render(const ParsedArgs& args) {
     camera.set_preset(view);
     camera.frame(s.scene.bounds(), float(size[0]) / float(size[1]));
     target.render(s.scene, camera);
-    target.save_png(*out);
+    // Through the atomic writer: a full disk keeps the old image and fails.
+    tools::write_file_atomically(*out, std::span<const std::uint8_t>(engine::encode_png(target.read_pixels())));
   }
   return finish_with_validation(*context, 0);
 }

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "tools/atomic_file.hpp"
 #include "model_source.hpp"
 #include "render_bridge.hpp"
 
@@ -52,7 +53,7 @@ int run_view(const ParsedArgs& args) {
       if (!screenshot) return;
       if (w.frames_presented() >= std::uint64_t(frames) && !captured) {
         if (auto image = w.take_capture()) {
-          engine::write_png(*screenshot, *image);
+          tools::write_file_atomically(*screenshot, std::span<const std::uint8_t>(engine::encode_png(*image)));
           captured = true;
           w.request_close();
         } else if (drawn++ == 0) {

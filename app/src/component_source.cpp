@@ -25,6 +25,7 @@ SourcedComponent load_component(const std::string& reference, const std::optiona
   }
   c.name = std::filesystem::path(reference).stem().string();
   tools::ImportedModel model = import_model_file(reference);
+  print_refused_files(reference, model.report.refused_files);
   c.mesh = std::move(model.mesh);
   c.textures = std::move(model.textures);
   if (file_units == FileUnits::metres) {

@@ -7,6 +7,7 @@
 #include "base64.hpp"
 #include "model_source.hpp"
 #include "tools/atomic_file.hpp"
+#include "tools/image_probe.hpp"
 #include "tools/mesh_blob.hpp"
 
 namespace app {
@@ -51,6 +52,28 @@ tools::Transform carried_pose(const tools::Transform& master_from, const tools::
 
 namespace {
 
+// A document's meshes may name only the images the document carries ("*N"):
+// a file name in a shared document could point anywhere on the reader's
+// machine, and an image over the limits would take gigabytes to draw. Such
+// materials are drawn in their colour.
+void keep_only_embedded_textures(tools::PolygonMesh& mesh, const std::vector<tools::EmbeddedTexture>& textures) {
+  std::vector<bool> usable(textures.size());
+  for (std::size_t t = 0; t < textures.size(); ++t) {
+    try {
+      if (textures[t].compressed())
+        (void)tools::probe_image(textures[t].bytes);
+      usable[t] = textures[t].compressed() || (textures[t].width <= tools::ImageLimits{}.max_side &&
+                                                textures[t].height <= tools::ImageLimits{}.max_side);
+    } catch (const tools::ImageError&) {
+      usable[t] = false;
+    }
+  }
+  for (tools::Material& m : mesh.materials()) {
+    const auto n = tools::embedded_texture_index(m.texture_path);
+    if (!m.texture_path.empty() && (!n || *n >= usable.size() || !usable[*n])) m.texture_path.clear();
+  }
+}
+
 // A component's key: its mesh blob's hash, and where it carries images,
 // theirs too (a kit model in two colourways is one mesh with two textures).
 std::string asset_key(std::span<const std::uint8_t> blob, const std::vector<tools::EmbeddedTexture>& textures) {
@@ -80,15 +103,10 @@ ComponentAsset make_component_asset(std::string name, std::string label, std::op
       it->second = tools::embedded_texture_path(asset.textures.size());
       asset.textures.push_back(encoded_texture(model_textures[*n]));
     } else {
-      // A file (a model opened directly, or a library entry from before the
-      // library kept files): carried too, while it can be read.
-      try {
-        tools::EmbeddedTexture t = tools::read_texture_file(m.texture_path);
-        it->second = tools::embedded_texture_path(asset.textures.size());
-        asset.textures.push_back(std::move(t));
-      } catch (const tools::FileError&) {
-        it->second = m.texture_path;  // gone: drawn in its colour, as the composer reports
-      }
+      // A file name (a library entry from before the library kept images):
+      // never read, since a file a document names could be any file on this
+      // machine; the part is drawn in its colour.
+      it->second.clear();
     }
     m.texture_path = it->second;
   }
@@ -283,7 +301,9 @@ Composition composition_from_json(const nlohmann::json& j) {
     a.label = get<std::string>(c, "label", where);
     if (c.contains("library_id") && !c["library_id"].is_null()) a.library_id = get<std::int64_t>(c, "library_id", where);
     try {
-      a.mesh = std::make_shared<const tools::PolygonMesh>(tools::decode_mesh_blob(blob));
+      tools::PolygonMesh mesh = tools::decode_mesh_blob(blob);
+      keep_only_embedded_textures(mesh, a.textures);
+      a.mesh = std::make_shared<const tools::PolygonMesh>(std::move(mesh));
     } catch (const tools::MeshBlobError& e) {
       throw CompositionError(where + ": " + e.what());
     }

@@ -29,9 +29,12 @@ void ExportImages::take_textures_of(tools::PolygonMesh& mesh, const std::vector<
   for (tools::Material& m : mesh.materials()) {
     if (m.texture_path.empty()) continue;
     try {
+      // Only images the mesh carries ("*N"): a file name is never read (it
+      // could name any file on this machine) and is left out.
       const auto n = tools::embedded_texture_index(m.texture_path);
-      const bool raw = n && !embedded.at(*n).compressed();  // then its name's extension is not what it becomes
-      tools::EmbeddedTexture t = n ? encoded_texture(embedded[*n]) : tools::read_texture_file(m.texture_path);
+      if (!n) throw std::runtime_error("not an embedded texture");
+      const bool raw = !embedded.at(*n).compressed();  // then its name's extension is not what it becomes
+      tools::EmbeddedTexture t = encoded_texture(embedded[*n]);
       std::string ext = t.format_hint.empty() ? std::string("png") : t.format_hint;
       ext.insert(0, 1, '.');  // (not "." + ...: GCC 12 warns falsely on that)
       std::string name;

@@ -1,5 +1,7 @@
 #include "gui_script.hpp"
 
+#include "tools/atomic_file.hpp"
+
 #include <GLFW/glfw3.h>
 
 #include <chrono>
@@ -79,7 +81,7 @@ std::vector<ScriptLine> read_gui_script(const std::filesystem::path& path) {
 bool ScriptRunner::step(Composer& composer, engine::Window& window) {
   if (capture_) {
     if (auto image = window.take_capture()) {
-      engine::write_png(*capture_, *image);
+      tools::write_file_atomically(*capture_, std::span<const std::uint8_t>(engine::encode_png(*image)));
       capture_.reset();
     } else {
       window.request_capture();

@@ -52,8 +52,10 @@ ModelFileForLibrary read_model_file_for_library(const std::filesystem::path& pat
   if (!(tools::mesh_area(out.imported.mesh) > 0.0))
     throw std::runtime_error(path.string() + ": no face has any area (the corners of every face lie on one line or "
                                              "coincide), so there is nothing to cut, snap or show");
-  out.notes = embed_texture_files(out.imported);
-  for (std::string& m : out.notes) m.insert(0, "texture not kept, the parts keep the colour of ");
+  for (const std::string& m : out.imported.report.missing_textures)
+    out.notes.push_back("texture not kept (no such file), the parts keep their colour: " + m);
+  for (const std::string& m : out.imported.report.refused_files)
+    out.notes.push_back("not read, the parts keep their colour: " + m);
   return out;
 }
 

@@ -27,6 +27,10 @@ std::vector<LoadedDrawable> load_drawables(const std::filesystem::path& path, st
     if (out.empty()) throw CompositionError(path.string() + ": the composition has no instances to draw");
   } else {
     tools::ImportedModel model = tools::import_mesh(path);
+    if (notes) {
+      for (const std::string& m : model.report.missing_textures) notes->push_back("texture not shown (file missing, drawn in its colour): " + m);
+      for (const std::string& m : model.report.refused_files) notes->push_back("not read (drawn in its colour): " + m);
+    }
     out.push_back({path.filename().string(), std::move(model.mesh), std::move(model.textures)});
   }
   return out;
@@ -52,37 +56,14 @@ engine::RgbaImage load_material_texture(const std::string& path, const std::vect
     if (*n >= embedded.size()) throw std::runtime_error("texture " + path + " is not among the model's textures");
     return embedded_texture_image(embedded[*n]);
   }
-  return engine::read_image(path);
+  // Only the importer reads image files (confined to the model's folder);
+  // a path here came from a document or an old library, and is not read.
+  throw std::runtime_error("texture " + path + " is a file name, not an image the model or document carries; not read");
 }
 
 std::string texture_key(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded) {
   const auto n = tools::embedded_texture_index(path);
   return n && *n < embedded.size() ? "image " + tools::content_hash(embedded[*n].bytes) : path;
-}
-
-std::vector<std::string> embed_texture_files(tools::ImportedModel& model) {
-  std::vector<std::string> problems;
-  std::map<std::string, std::string> embedded_as;  // file -> "*N", or "" when it could not be read
-  for (tools::Material& m : model.mesh.materials()) {
-    if (m.texture_path.empty() || m.texture_path[0] == '*') continue;
-    auto [it, inserted] = embedded_as.try_emplace(m.texture_path);
-    if (inserted) {
-      try {
-        tools::EmbeddedTexture t = tools::read_texture_file(m.texture_path);
-        try {
-          (void)engine::decode_image(t.bytes);  // a file that is no image is not kept
-        } catch (const std::exception& e) {
-          throw std::runtime_error(m.texture_path + ": " + e.what());
-        }
-        it->second = tools::embedded_texture_path(model.textures.size());
-        model.textures.push_back(std::move(t));
-      } catch (const std::exception& e) {
-        problems.push_back("material '" + m.name + "': " + e.what());  // the error names the file
-      }
-    }
-    m.texture_path = it->second;
-  }
-  return problems;
 }
 
 DrawableScene make_scene(const engine::Context& context, const std::vector<LoadedDrawable>& drawables, bool wireframe) {

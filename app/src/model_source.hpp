@@ -37,19 +37,11 @@ struct LoadedDrawable {
 /// encoded as PNG. \throw std::runtime_error when it cannot be decoded.
 [[nodiscard]] tools::EmbeddedTexture encoded_texture(tools::EmbeddedTexture texture);
 
-/// RGBA8 pixels of a material's texture: an embedded one ("*N", from
-/// `embedded`) or a file.
+/// RGBA8 pixels of a material's texture, an embedded one ("*N", from
+/// `embedded`); a file name is refused (only the importer reads files).
 /// \throw std::runtime_error naming the texture when it cannot be read.
 [[nodiscard]] engine::RgbaImage load_material_texture(const std::string& path,
                                                       const std::vector<tools::EmbeddedTexture>& embedded);
-
-/// Reads the image files the model's materials name into its embedded
-/// textures and points those materials at them ("*N"), so that a library
-/// keeps the images with the model and its parts keep their look after the
-/// files move or go. Several materials naming one file share one texture. A
-/// file that cannot be read or decoded is named in the returned list; its
-/// materials keep their colour and lose the texture.
-[[nodiscard]] std::vector<std::string> embed_texture_files(tools::ImportedModel& model);
 
 /// What a material's texture is cached under, so that one image is uploaded
 /// once however many parts name it: an embedded one ("*N") by its content

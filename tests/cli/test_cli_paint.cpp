@@ -105,8 +105,8 @@ TEST(CliPaint, ExportsCarryThePaintsImageAndCoordinates) {
     ASSERT_TRUE(m.has_uvs());
     bool refers = false;
     for (const tools::Material& mat : m.materials())
-      refers |= std::filesystem::path(mat.texture_path).filename() == "stone.png" &&
-                std::filesystem::equivalent(mat.texture_path, image_path);
+      if (const auto n = tools::embedded_texture_index(mat.texture_path))
+        refers |= std::filesystem::equivalent(model.textures.at(*n).source_path, image_path);
     EXPECT_TRUE(refers) << "no material names house-textures/stone.png";
     // Stone repeats every 2.4 m: each 4 m wide wall spans 4 / 2.4 copies.
     double widest = 0.0;

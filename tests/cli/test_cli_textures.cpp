@@ -79,7 +79,8 @@ TEST(CliTextures, TheLibraryKeepsTheTextureFilesAModelNames) {
   bool names_it = false;
   const tools::ImportedModel back = tools::import_mesh(exported);
   for (const auto& m : back.mesh.materials())
-    names_it |= !m.texture_path.empty() && std::filesystem::equivalent(m.texture_path, dir / "part-textures" / "box.png");
+    if (const auto n = tools::embedded_texture_index(m.texture_path))
+      names_it |= std::filesystem::equivalent(back.textures.at(*n).source_path, dir / "part-textures" / "box.png");
   EXPECT_TRUE(names_it);
 }
 
@@ -169,7 +170,8 @@ TEST(CliTextures, ExportsCarryThePartsTextureImages) {
     const tools::ImportedModel model = tools::import_mesh(moved / (std::string("boxes") + ext));
     std::set<std::string> named;
     for (const tools::Material& m : model.mesh.materials())
-      if (!m.texture_path.empty()) named.insert(tools::read_file(m.texture_path));
+      if (const auto n = tools::embedded_texture_index(m.texture_path))
+        named.insert(std::string(model.textures.at(*n).bytes.begin(), model.textures.at(*n).bytes.end()));
     EXPECT_EQ(named, (std::set<std::string>{kept_png, loose_png}));
   }
 }
@@ -192,11 +194,17 @@ TEST(CliTextures, CutAndDeformedPartsKeepAnEmbeddedTexture) {
     for (const auto& m : model.mesh.materials()) {
       if (m.texture_path.empty()) continue;
       ++textured;
-      const engine::RgbaImage image = engine::read_image(m.texture_path);
+      // Read back from the image file beside the part (the importer carries it in).
+      const auto n = tools::embedded_texture_index(m.texture_path);
+      ASSERT_TRUE(n.has_value()) << m.texture_path;
+      const auto& bytes = model.textures.at(*n).bytes;
+      const engine::RgbaImage image = engine::decode_image(bytes);
       const auto p = image.at(image.width / 2, image.height / 2);
       EXPECT_EQ(p[1], 200);  // the embedded image's colour
-      EXPECT_EQ(std::filesystem::path(m.texture_path).parent_path().filename(),
-                std::filesystem::path(part).stem().string() + "-textures");
+      bool beside = false;
+      for (const auto& e : std::filesystem::directory_iterator(dir / (std::filesystem::path(part).stem().string() + "-textures")))
+        beside |= tools::read_file(e.path()) == std::string(bytes.begin(), bytes.end());
+      EXPECT_TRUE(beside) << "the image is not in the part's -textures folder";
     }
     EXPECT_EQ(textured, 1u);
   }

@@ -33,8 +33,6 @@ using clitest::run;
 
 namespace {
 
-#define REQUIRE_DISPLAY() \
-  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run, as scripts/run-tests.sh does)"
 
 // A bottom and a central component, from the test's private copy of the
 // built-in library: of one building when `same_building` (Add then puts the

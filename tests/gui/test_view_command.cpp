@@ -13,7 +13,7 @@ using clitest::run;
 // `archcollage view` opens a real window (on the Xvfb display the test runner
 // provides), draws frames and, with --screenshot, saves what the window shows.
 TEST(ViewCommand, WindowShowsTheModel) {
-  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run, as scripts/run-tests.sh does)";
+  REQUIRE_DISPLAY();
   const auto dir = testsupport::scratch_dir("gui_view");
   const auto obj = dir / "tower.obj";
   {

@@ -22,8 +22,7 @@ namespace {
 class WindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::getenv("DISPLAY") || !*std::getenv("DISPLAY"))
-      GTEST_SKIP() << "DISPLAY is not set: window tests need an X server (scripts/run-tests.sh starts Xvfb)";
+    REQUIRE_DISPLAY();
     ContextCreateInfo info;
     info.enable_validation = true;
     info.enable_presentation = true;

@@ -1,6 +1,7 @@
 // Shared helpers for the test binaries and the benchmarks.
 #pragma once
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,11 +24,33 @@ std::filesystem::path scratch_dir(const std::string& test_name);
 
 std::filesystem::path source_dir();
 
+/// A valid PNG file (8-bit RGBA, stored deflate blocks) of the given size,
+/// every pixel `rgba`: real image bytes for tests, made without the code under test.
+std::vector<unsigned char> png_bytes(unsigned width, unsigned height, unsigned rgba = 0xff8040ffu);
+
+/// Writes `bytes` to `path` (creating it) and returns the path.
+std::filesystem::path write_bytes(const std::filesystem::path& path, const std::vector<unsigned char>& bytes);
+
+/// True under CI (CI=true): a missing models folder or display is then a failure, not a skip.
+bool under_ci();
+
 }  // namespace testsupport
 
 /// Skips the current test, with the reason printed, when the real models are absent.
+/// Under CI (CI=true) the models must be there: their absence fails the test.
 #define REQUIRE_MODELS()                                                                              \
   do {                                                                                                \
-    if (testsupport::models_dir().empty())                                                            \
+    if (testsupport::models_dir().empty()) {                                                          \
+      if (testsupport::under_ci()) FAIL() << "CI=true but the shared models folder is missing";        \
       GTEST_SKIP() << "shared models folder not found (set ARCHCOLLAGE_MODELS or place ../shared/models)"; \
+    }                                                                                                 \
+  } while (0)
+
+/// Skips the current test when there is no X display; under CI (CI=true) fails it.
+#define REQUIRE_DISPLAY()                                                                             \
+  do {                                                                                                \
+    if (!std::getenv("DISPLAY")) {                                                                    \
+      if (testsupport::under_ci()) FAIL() << "CI=true but there is no X display (did Xvfb start?)";   \
+      GTEST_SKIP() << "no X display (run under xvfb-run, as scripts/run-tests.sh does)";              \
+    }                                                                                                 \
   } while (0)

@@ -182,7 +182,7 @@ TEST(ContactSearch, PicksWhatComparingEveryPairPicksOnGeneratedVillages) {
 }
 
 TEST(ContactSearch, PicksWhatComparingEveryPairPicksOnRealCutPieces) {
-  if (testsupport::models_dir().empty()) GTEST_SKIP() << "shared models folder not found";
+  REQUIRE_MODELS();
   // The town hall cut at two thirds of its height, the top put back and moved about.
   const PolygonMesh mesh = tools::import_mesh(testsupport::model_path("rauma-town-hall/rauma_town_hall.glb")).mesh;
   const tools::Aabb box = mesh.bounding_box();

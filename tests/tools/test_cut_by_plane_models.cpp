@@ -119,4 +119,11 @@ INSTANTIATE_TEST_SUITE_P(SharedModels, CutRealModel, ::testing::ValuesIn(testsup
                          });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CutRealModel);
 
+// The suite above has no instance without the models: this says so (and
+// fails under CI) instead of the suite vanishing silently.
+TEST(CutRealModels, TheSharedModelsAreThere) {
+  REQUIRE_MODELS();
+  EXPECT_GE(testsupport::model_files().size(), 10u) << "fewer models than ../shared/models/README lists";
+}
+
 }  // namespace

@@ -35,7 +35,7 @@ House make_house(const fs::path& dir) {
   for (const Vec3& v : p) m.add_vertex(v);
   fs::create_directories(dir / "tex");
   h.texture = dir / "tex" / "tiles.png";
-  std::ofstream(h.texture) << "texture stand-in";
+  testsupport::write_bytes(h.texture, testsupport::png_bytes(2, 2));
   const auto plaster = m.add_material({"plaster", {0.9f, 0.8f, 0.7f, 1.0f}, ""});
   const auto tiles = m.add_material({"tiles", {0.6f, 0.2f, 0.1f, 1.0f}, h.texture.string()});
   m.add_face({0, 3, 2, 1}, plaster);     // bottom, facing -z
@@ -150,7 +150,10 @@ TEST_P(HouseRoundTrip, GeometryOrientationAndAttributesSurvive) {
       EXPECT_EQ(mat.name, roof ? "tiles" : "plaster") << "face " << f;
       EXPECT_NEAR(mat.base_color.r, roof ? 0.6f : 0.9f, 1e-6);
       if (roof) {
-        EXPECT_EQ(fs::path(mat.texture_path), house.texture);
+        // Read back as the image the importer carries, from the file the export names.
+        const auto n = tools::embedded_texture_index(mat.texture_path);
+        ASSERT_TRUE(n.has_value()) << mat.texture_path;
+        EXPECT_EQ(fs::path(back.textures.at(*n).source_path), house.texture);
       } else {
         EXPECT_TRUE(mat.texture_path.empty());
       }

@@ -272,7 +272,8 @@ TEST(MeshImportWeld, PointsAndLinesAreDroppedAndCounted) {
 TEST(MeshImportMaterials, ObjMaterialsColoursAndTexturePaths) {
   const auto dir = testsupport::scratch_dir("MeshImportMaterials_Obj");
   fs::create_directories(dir / "tex");
-  write_text(dir / "tex" / "brick.png", "not really a png; only its existence matters");
+  const auto brick_png = testsupport::png_bytes(4, 2);
+  testsupport::write_bytes(dir / "tex" / "brick.png", brick_png);
   write_text(dir / "house.mtl",
              "newmtl brick\nKd 0.5 0.25 0.125\nd 0.5\nmap_Kd tex/brick.png\n"
              "newmtl glass\nKd 0 0 1\nmap_Kd missing.png\n");
@@ -290,11 +291,15 @@ TEST(MeshImportMaterials, ObjMaterialsColoursAndTexturePaths) {
   EXPECT_NEAR(brick.base_color.g, 0.25f, 1e-6);
   EXPECT_NEAR(brick.base_color.b, 0.125f, 1e-6);
   EXPECT_NEAR(brick.base_color.a, 0.5f, 1e-6);
-  EXPECT_EQ(fs::path(brick.texture_path), fs::absolute(dir / "tex" / "brick.png").lexically_normal());
-  EXPECT_TRUE(fs::exists(brick.texture_path));
+  // The file is read at import and carried as an embedded texture.
+  ASSERT_EQ(brick.texture_path, "*0");
+  ASSERT_EQ(model.textures.size(), 1u);
+  EXPECT_EQ(model.textures[0].bytes, std::vector<std::uint8_t>(brick_png.begin(), brick_png.end()));
+  EXPECT_EQ(model.textures[0].name, "brick.png");
+  EXPECT_EQ(model.textures[0].format_hint, "png");
   ASSERT_EQ(model.report.missing_textures.size(), 1u);
   EXPECT_EQ(fs::path(model.report.missing_textures[0]).filename(), "missing.png");
-  EXPECT_EQ(fs::path(glass.texture_path).filename(), "missing.png");
+  EXPECT_EQ(glass.texture_path, "") << "a missing texture leaves the material its colour";
 }
 
 TEST(MeshImportMaterials, GlbEmbeddedTexturesAreReachable) {
@@ -324,8 +329,12 @@ TEST(MeshImportMaterials, ExternalGltfTextureResolvedAgainstModelFolder) {
   for (const tools::Material& mat : model.mesh.materials())
     if (!mat.texture_path.empty()) {
       found = true;
-      EXPECT_EQ(fs::path(mat.texture_path), testsupport::model_path("kenney-city-builder/Textures/colormap.png"));
-      EXPECT_TRUE(fs::exists(mat.texture_path));
+      // Textures/colormap.png, below the model's folder: read and carried.
+      const auto n = tools::embedded_texture_index(mat.texture_path);
+      ASSERT_TRUE(n.has_value()) << mat.texture_path;
+      ASSERT_LT(*n, model.textures.size());
+      const std::string file = tools::read_file(testsupport::model_path("kenney-city-builder/Textures/colormap.png"));
+      EXPECT_EQ(model.textures[*n].bytes, std::vector<std::uint8_t>(file.begin(), file.end()));
     }
   EXPECT_TRUE(found);
   EXPECT_TRUE(model.report.missing_textures.empty());
@@ -381,14 +390,6 @@ TEST(MeshImportMaterials, EmbeddedTexturePathsRoundTripAndFilesReadAsTextures) {
   for (const char* not_embedded : {"", "*", "*x", "*1a", "textures/wood.png", "/abs/*3"})
     EXPECT_FALSE(tools::embedded_texture_index(not_embedded).has_value()) << not_embedded;
 
-  const auto dir = testsupport::scratch_dir("MeshImport_TextureFile");
-  std::ofstream(dir / "wood.JPG", std::ios::binary) << "jpeg bytes";
-  const tools::EmbeddedTexture t = tools::read_texture_file(dir / "wood.JPG");
-  EXPECT_EQ(t.name, "wood.JPG");
-  EXPECT_EQ(t.format_hint, "JPG");
-  EXPECT_EQ(std::string(t.bytes.begin(), t.bytes.end()), "jpeg bytes");
-  EXPECT_TRUE(t.compressed());
-  EXPECT_THROW((void)tools::read_texture_file(dir / "missing.png"), tools::FileError);
 }
 
 TEST(MeshImport, ExtensionsAreListedSortedAndLowerCase) {

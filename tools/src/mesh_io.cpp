@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -26,7 +27,9 @@
 #include <assimp/scene.h>
 #include <glm/mat4x4.hpp>
 
+#include "assimp_io.hpp"
 #include "tools/atomic_file.hpp"
+#include "tools/image_probe.hpp"
 #include "tools/triangulate.hpp"
 
 #include <unistd.h>
@@ -176,8 +179,7 @@ std::string format_vec(const aiVector3D& v) {
 
 // --- materials ----------------------------------------------------------------
 
-std::string texture_reference(const aiScene& scene, const aiMaterial& mat, const fs::path& model_dir,
-                              ImportReport& report) {
+std::string texture_reference(const aiScene& scene, const aiMaterial& mat, const fs::path& model_dir) {
   aiString file;
   if (mat.GetTexture(aiTextureType_BASE_COLOR, 0, &file) != AI_SUCCESS &&
       mat.GetTexture(aiTextureType_DIFFUSE, 0, &file) != AI_SUCCESS)
@@ -191,14 +193,64 @@ std::string texture_reference(const aiScene& scene, const aiMaterial& mat, const
   std::replace(path.begin(), path.end(), '\\', '/');  // Windows-authored files
   fs::path resolved(path);
   if (resolved.is_relative()) resolved = model_dir / resolved;
-  resolved = resolved.lexically_normal();
-  std::error_code ec;
-  if (!fs::exists(resolved, ec)) report.missing_textures.push_back(resolved.string());
-  return resolved.string();
+  return resolved.lexically_normal().string();
 }
 
-Material convert_material(const aiScene& scene, const aiMaterial& mat, unsigned index, const fs::path& model_dir,
-                          ImportReport& report) {
+// Texture files become embedded textures here, the one place a model's
+// texture files are read: only from inside the model's folder, only regular
+// files within the size limit, only images. Nothing downstream reads a
+// texture path as a file again.
+void embed_texture_files(std::vector<Material>& materials, std::vector<EmbeddedTexture>& textures,
+                         const fs::path& model_dir, ImportReport& report) {
+  const ImageLimits limits;
+  std::vector<bool> refused(textures.size(), false);
+  for (std::size_t t = 0; t < textures.size(); ++t) {
+    const EmbeddedTexture& tex = textures[t];
+    try {
+      if (tex.compressed()) {
+        (void)probe_image(tex.bytes, limits);
+      } else if (tex.width > limits.max_side || tex.height > limits.max_side ||
+                 std::uint64_t(tex.width) * tex.height > limits.max_pixels) {
+        throw ImageError("is " + std::to_string(tex.width) + " x " + std::to_string(tex.height) +
+                         " pixels, more than a texture may have");
+      }
+    } catch (const ImageError& e) {
+      refused[t] = true;
+      report.refused_files.push_back("embedded texture " + std::to_string(t) +
+                                     (tex.name.empty() ? "" : " '" + tex.name + "'") + ": " + e.what());
+    }
+  }
+  std::map<std::string, std::string> embedded_as;  // file -> "*N", or "" when refused
+  for (Material& m : materials) {
+    if (m.texture_path.empty()) continue;
+    if (const auto n = embedded_texture_index(m.texture_path)) {
+      if (*n >= refused.size() || refused[*n]) m.texture_path.clear();
+      continue;
+    }
+    auto [it, inserted] = embedded_as.try_emplace(m.texture_path);
+    if (inserted) {
+      try {
+        EmbeddedTexture t;
+        t.bytes = read_file_beneath(model_dir, m.texture_path, limits.max_file_bytes);
+        t.format_hint = probe_image(t.bytes, limits).format;
+        t.name = fs::path(m.texture_path).filename().string();
+        t.source_path = m.texture_path;
+        it->second = embedded_texture_path(textures.size());
+        textures.push_back(std::move(t));
+      } catch (const FileError& e) {
+        if (std::string(e.what()).ends_with("no such file"))
+          report.missing_textures.push_back(m.texture_path);
+        else
+          report.refused_files.push_back("material '" + m.name + "': " + e.what());
+      } catch (const ImageError& e) {
+        report.refused_files.push_back("material '" + m.name + "': " + m.texture_path + ": " + e.what());
+      }
+    }
+    m.texture_path = it->second;
+  }
+}
+
+Material convert_material(const aiScene& scene, const aiMaterial& mat, unsigned index, const fs::path& model_dir) {
   Material out;
   aiString name;
   out.name = mat.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0 ? std::string(name.C_Str())
@@ -211,7 +263,7 @@ Material convert_material(const aiScene& scene, const aiMaterial& mat, unsigned 
     mat.Get(AI_MATKEY_OPACITY, opacity);
     out.base_color = {color.r, color.g, color.b, opacity};
   }
-  out.texture_path = texture_reference(scene, mat, model_dir, report);
+  out.texture_path = texture_reference(scene, mat, model_dir);
   return out;
 }
 
@@ -437,7 +489,13 @@ ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
 
   ImportedModel model;
   ImportReport& report = model.report;
+  std::error_code ec;
+  const fs::path absolute_path = fs::absolute(path, ec).lexically_normal();
+  const fs::path model_dir = absolute_path.parent_path();
   Assimp::Importer importer;
+  // The importer owns the IO system; every file Assimp opens goes through it.
+  auto* reader_io = new ConfinedReadIo(model_dir, kMaxModelFileBytes);
+  importer.SetIOHandler(reader_io);
   const aiScene* scene = nullptr;
   {
     LogCapture capture(report.warnings);
@@ -445,13 +503,14 @@ ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
       // No triangulation and no vertex joining: n-gons stay, and our own
       // welding is exact and faster. Validation catches out-of-range indices
       // and similar corruption before we read the data.
-      scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
+      scene = importer.ReadFile(absolute_path.string(), aiProcess_ValidateDataStructure);
     } catch (const std::exception& e) {
       throw MeshIoError(path, std::string("Assimp failed: ") + e.what());
     }
   }
   if (!scene) {
-    const std::string why = importer.GetErrorString();
+    std::string why = importer.GetErrorString();
+    if (!reader_io->refused().empty()) why = reader_io->refused() + (why.empty() ? "" : "; " + why);
     if (why.find("No suitable reader") != std::string::npos)
       throw MeshIoError(path, "not a mesh format Assimp can read (unknown file type or corrupt header)" +
                                   export_hint(path));
@@ -460,15 +519,15 @@ ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
   if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
     report.warnings.push_back("warn: Assimp marked the scene incomplete (no usable geometry)");
 
-  std::error_code ec;
-  const fs::path model_dir = fs::absolute(path, ec).parent_path();
+  if (!reader_io->refused().empty()) report.refused_files.push_back(reader_io->refused());
   report.stated_metres_per_unit = stated_unit(*scene, path);
   for (unsigned t = 0; t < scene->mNumTextures; ++t) model.textures.push_back(convert_texture(*scene->mTextures[t]));
 
   PolygonMesh& mesh = model.mesh;
   std::vector<Material> materials;
   for (unsigned m = 0; m < scene->mNumMaterials; ++m)
-    materials.push_back(convert_material(*scene, *scene->mMaterials[m], m, model_dir, report));
+    materials.push_back(convert_material(*scene, *scene->mMaterials[m], m, model_dir));
+  embed_texture_files(materials, model.textures, model_dir, report);
 
   Soup soup;
   report.meshes = scene->mNumMeshes;
@@ -757,42 +816,28 @@ void export_mesh(const PolygonMesh& mesh, const fs::path& path) {
     throw MeshIoError(path, "out of memory while preparing the export");
   }
 
-  // Write into a private folder beside the target (same file system, so the
-  // renames below are atomic), under the final file name so that companion
-  // files (.mtl, .bin) get the names the main file refers to.
-  static std::atomic<unsigned> counter{0};
-  const fs::path staging =
-      dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  fs::remove_all(staging, ec);
-  if (!fs::create_directory(staging, ec))
-    throw MeshIoError(path, "cannot create a temporary folder in " + dir.string() + ": " + ec.message());
-  struct Cleanup {
-    fs::path dir;
-    ~Cleanup() {
-      std::error_code ignore;
-      fs::remove_all(dir, ignore);
-    }
-  } cleanup{staging};
-
-  {
-    std::vector<std::string> log;
-    LogCapture capture(log);
-    Assimp::Exporter exporter;
-    if (exporter.Export(scene.get(), format->assimp_id, (staging / path.filename()).string()) != AI_SUCCESS) {
-      std::string why = exporter.GetErrorString();
-      for (const std::string& line : log) why += "; " + line;
-      throw MeshIoError(path, "Assimp could not write it: " + why);
-    }
-  }
-
-  // Companions first, the main file last: once the main file appears, what it refers to is there.
-  std::vector<fs::path> written;
-  for (const auto& entry : fs::directory_iterator(staging, ec)) written.push_back(entry.path());
-  if (ec) throw MeshIoError(path, "cannot list the temporary folder: " + ec.message());
-  std::stable_partition(written.begin(), written.end(), [&](const fs::path& p) { return p.filename() != path.filename(); });
-  for (const fs::path& file : written) {
-    fs::rename(file, dir / file.filename(), ec);
-    if (ec) throw MeshIoError(path, "cannot move " + file.filename().string() + " into place: " + ec.message());
+  // A private folder beside the target, under the final file name so that
+  // companion files (.mtl, .bin) get the names the main file refers to; every
+  // write is checked (Assimp's exporters ignore failed writes).
+  try {
+    replace_file_atomically(path, [&](const fs::path& staging_file) {
+      std::vector<std::string> log;
+      LogCapture capture(log);
+      Assimp::Exporter exporter;
+      auto* io = new CheckedWriteIo(staging_file.parent_path());  // the exporter owns it
+      exporter.SetIOHandler(io);
+      const aiReturn rc = exporter.Export(scene.get(), format->assimp_id, staging_file.string());
+      if (!io->failure().empty()) throw MeshIoError(path, io->failure() + " (nothing was replaced)");
+      if (rc != AI_SUCCESS) {
+        std::string why = exporter.GetErrorString();
+        for (const std::string& line : log) why += "; " + line;
+        throw MeshIoError(path, "Assimp could not write it: " + why);
+      }
+    });
+  } catch (const FileError& e) {
+    std::string why = e.what();
+    if (why.starts_with(path.string() + ": ")) why.erase(0, path.string().size() + 2);
+    throw MeshIoError(path, why);
   }
 }
 
@@ -808,16 +853,6 @@ std::optional<std::size_t> embedded_texture_index(const std::string& texture_pat
   const auto [end, ec] = std::from_chars(texture_path.data() + 1, texture_path.data() + texture_path.size(), n);
   if (ec != std::errc() || end != texture_path.data() + texture_path.size()) return std::nullopt;
   return n;
-}
-
-EmbeddedTexture read_texture_file(const std::filesystem::path& path) {
-  const std::string bytes = read_file(path);
-  EmbeddedTexture t;
-  t.name = path.filename().string();
-  t.bytes.assign(bytes.begin(), bytes.end());
-  t.format_hint = path.extension().string();
-  if (!t.format_hint.empty()) t.format_hint.erase(0, 1);
-  return t;
 }
 
 }  // namespace tools

@@ -48,6 +48,9 @@ struct ImportOptions {
   double weld_tolerance = 0.0;
 };
 
+/// The largest model file (or companion: .mtl, .bin) the importer reads: 2 GiB.
+inline constexpr std::uint64_t kMaxModelFileBytes = 2ull << 30;
+
 /// A texture stored inside the model file (GLB, FBX). Materials refer to it
 /// as "*N" with N its index in ImportedModel::textures.
 struct EmbeddedTexture {
@@ -60,6 +63,10 @@ struct EmbeddedTexture {
   std::string format_hint;
   std::uint32_t width = 0;
   std::uint32_t height = 0;
+  /// The file it was read from, when a material named a texture file (the
+  /// importer reads those into embedded textures); empty for images inside
+  /// the model file or a document.
+  std::string source_path;
   [[nodiscard]] bool compressed() const { return height == 0; }
 };
 
@@ -67,9 +74,6 @@ struct EmbeddedTexture {
 [[nodiscard]] std::string embedded_texture_path(std::size_t n);
 /// N for a texture path "*N"; nullopt for a file path (or a malformed "*").
 [[nodiscard]] std::optional<std::size_t> embedded_texture_index(const std::string& texture_path);
-/// An image file as a compressed texture: its bytes, its file name, and its
-/// extension as the format hint. \throw FileError when it cannot be read.
-[[nodiscard]] EmbeddedTexture read_texture_file(const std::filesystem::path& path);
 
 /// What the importer found and what it changed.
 struct ImportReport {
@@ -95,8 +99,13 @@ struct ImportReport {
   /// tools/model_units.hpp.
   std::optional<double> stated_metres_per_unit;
   /// Texture files the materials name that do not exist on disk (the
-  /// material keeps the path).
+  /// material is drawn in its colour).
   std::vector<std::string> missing_textures;
+  /// Files the model names that were not read, each with the reason: outside
+  /// the model's folder, not a regular file, over the size limit, or (for
+  /// textures, also embedded ones) no image or too many pixels
+  /// (tools::ImageLimits). Materials that used them are drawn in their colour.
+  std::vector<std::string> refused_files;
   /// Assimp's warnings and non-fatal errors, as it printed them ("warn: ..." / "error: ...").
   std::vector<std::string> warnings;
 };
@@ -118,9 +127,16 @@ struct ImportedModel {
 ///   ImportReport::stated_metres_per_unit and left unapplied, so an FBX whose
 ///   unit is the centimetre comes out in centimetres.
 /// - Materials keep name, base colour (glTF base colour, else diffuse; alpha
-///   from opacity) and the first base-colour/diffuse texture. Texture paths
-///   are made absolute against the model file's folder; embedded ones are
-///   "*N" (see ImportedModel::textures).
+///   from opacity) and the first base-colour/diffuse texture, always as an
+///   embedded texture "*N" (see ImportedModel::textures): texture files are
+///   read here, resolved against the model file's folder, and become
+///   embedded textures, so nothing downstream reads a file a model names.
+/// - Every file read (the model, its .mtl, .bin, textures) must be a regular
+///   file inside the model's folder (links followed): anything else is not
+///   read and is listed in ImportReport::refused_files. The model and its
+///   companions may hold up to kMaxModelFileBytes, textures
+///   ImageLimits::max_file_bytes, and textures must be images within
+///   ImageLimits.
 /// - Per-corner UVs from channel 0 when any mesh has them (corners of meshes
 ///   without UVs get (0,0)).
 /// - Vertices are welded (see ImportOptions::weld_tolerance); faces that
