@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglfw3-dev libglm-dev libassimp-dev libcgal-dev libstb-dev libimgui-dev
-  libsqlite3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  libsqlite3-dev libssl-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
   xvfb xauth x11-utils xdotool
 )
 

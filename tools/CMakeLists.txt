@@ -3,10 +3,11 @@
 # CGAL (exact 2D triangulation for cut caps) stays private: its headers appear
 # only in .cpp files, so nothing above tools pays its compile time.
 find_package(CGAL REQUIRED)
+find_package(OpenSSL REQUIRED)  # SHA-256 content hashes (libcrypto only)
 file(GLOB TOOLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tools ${TOOLS_SOURCES})
 target_include_directories(tools PUBLIC include)
-target_link_libraries(tools PUBLIC glm::glm PRIVATE assimp::assimp CGAL::CGAL)
+target_link_libraries(tools PUBLIC glm::glm PRIVATE assimp::assimp CGAL::CGAL OpenSSL::Crypto)
 archcollage_warnings(tools)
 
 if(ARCHCOLLAGE_SANITIZE)

@@ -263,7 +263,7 @@ tools::PolygonMesh ComponentLibrary::mesh(std::int64_t id) {
   s.bind(1, id);
   if (!s.step()) no_component(id);
   const std::vector<std::uint8_t> blob = s.column_blob(0);
-  if (tools::content_hash(blob) != s.column_text(1))
+  if (!tools::matches_content_hash(blob, s.column_text(1)))
     throw DatabaseError(path().string() + ": component " + std::to_string(id) +
                         ": its mesh does not match its stored hash (the library is damaged)");
   try {

@@ -76,14 +76,16 @@ void keep_only_embedded_textures(tools::PolygonMesh& mesh, const std::vector<too
 
 // A component's key: its mesh blob's hash, and where it carries images,
 // theirs too (a kit model in two colourways is one mesh with two textures).
-std::string asset_key(std::span<const std::uint8_t> blob, const std::vector<tools::EmbeddedTexture>& textures) {
-  if (textures.empty()) return tools::content_hash(blob);
+// `hash` is tools::content_hash, or tools::legacy_content_hash to check files from before SHA-256.
+std::string asset_key(std::span<const std::uint8_t> blob, const std::vector<tools::EmbeddedTexture>& textures,
+                      std::string (*hash)(std::span<const std::uint8_t>) = tools::content_hash) {
+  if (textures.empty()) return hash(blob);
   std::vector<std::uint8_t> keyed(blob.begin(), blob.end());
   for (const tools::EmbeddedTexture& t : textures) {
-    const std::string h = tools::content_hash(t.bytes);
+    const std::string h = hash(t.bytes);
     keyed.insert(keyed.end(), h.begin(), h.end());
   }
-  return tools::content_hash(keyed);
+  return hash(keyed);
 }
 
 }  // namespace
@@ -277,10 +279,11 @@ Composition composition_from_json(const nlohmann::json& j) {
     } catch (const std::invalid_argument& e) {
       throw CompositionError(at + ": data is not valid base64 (" + e.what() + ")");
     }
-    if (tools::content_hash(out.bytes) != key)
+    if (!tools::matches_content_hash(out.bytes, key))
       throw CompositionError(at + ": data does not match its hash (the file is damaged)");
     return out;
   };
+  std::map<std::string, std::string> rekeyed;  // the file's component keys -> SHA-256 keys
   for (const auto& [hash, c] : components.items()) {
     const std::string where = "component " + hash;
     std::vector<std::uint8_t> blob;
@@ -294,9 +297,13 @@ Composition composition_from_json(const nlohmann::json& j) {
       for (const std::string& key : get<std::vector<std::string>>(c, "textures", where)) a.textures.push_back(texture(key, where));
     // Files saved before the key covered the images keyed textured parts by
     // their mesh alone; the images are checked against their own hashes.
-    if (asset_key(blob, a.textures) != hash && tools::content_hash(blob) != hash)
+    const auto hash_of = hash.size() == 16 ? tools::legacy_content_hash : tools::content_hash;
+    if (asset_key(blob, a.textures, hash_of) != hash && hash_of(blob) != hash)
       throw CompositionError(where + ": mesh does not match its hash (the file is damaged)");
-    a.hash = hash;
+    // A file from before SHA-256 is keyed anew, so it is saved back with
+    // cryptographic keys; its instances follow.
+    a.hash = hash.size() == 16 ? asset_key(blob, a.textures) : hash;
+    rekeyed[hash] = a.hash;
     a.name = get<std::string>(c, "name", where);
     a.label = get<std::string>(c, "label", where);
     if (c.contains("library_id") && !c["library_id"].is_null()) a.library_id = get<std::int64_t>(c, "library_id", where);
@@ -316,6 +323,7 @@ Composition composition_from_json(const nlohmann::json& j) {
     i.id = get<InstanceId>(ji, "id", "instance");
     const std::string where = "instance " + std::to_string(i.id);
     i.component = get<std::string>(ji, "component", where);
+    if (const auto it = rekeyed.find(i.component); it != rekeyed.end()) i.component = it->second;
     i.name = get<std::string>(ji, "name", where);
     i.transform.translation = get_vec3(ji, "translation", where);
     const auto q = get<std::vector<double>>(ji, "rotation", where);

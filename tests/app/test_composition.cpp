@@ -178,7 +178,11 @@ TEST(Composition, PartsCarryTheTexturesTheirMaterialsName) {
   mesh.set_face_material(0, mesh.add_material(roof));
   std::vector<tools::EmbeddedTexture> model_textures;
   for (int k = 0; k < 3; ++k)
-    model_textures.push_back({"t" + std::to_string(k) + ".png", std::vector<std::uint8_t>(40, std::uint8_t(k + 1)), "png", 0, 0});
+  {
+    // Real images (a document keeps only what decodes as one), each its own colour.
+    const auto png = testsupport::png_bytes(2, 2, 0x10203000u + unsigned(k));
+    model_textures.push_back({"t" + std::to_string(k) + ".png", std::vector<std::uint8_t>(png.begin(), png.end()), "png", 0, 0});
+  }
 
   Composition doc;
   UndoStack undo(doc);
@@ -314,4 +318,38 @@ TEST(Composition, CarriedPoseFollowsNonUniformlyScaledMasters) {
   const tools::Transform carried2 = carried_pose(from, stretched, slave);
   EXPECT_LT(glm::length(carried2.translation - tools::Vec3(1, 2 + 3 * 3, 3)), 1e-12);
   EXPECT_EQ(carried2.scale, slave.scale);
+}
+
+// Keys are SHA-256 (the standard test vectors), and a file from before,
+// keyed by 64-bit FNV-1a, still loads and is keyed anew.
+TEST(Composition, KeysAreSha256AndOldFnvFilesStillLoad) {
+  const std::string abc = "abc";
+  EXPECT_EQ(tools::content_hash(std::span(reinterpret_cast<const std::uint8_t*>(abc.data()), abc.size())),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(tools::content_hash({}), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+
+  Composition doc;
+  UndoStack undo(doc);
+  undo.apply(add_instance(add_building(doc, "pagoda"), "p", {}));
+  nlohmann::json j = composition_to_json(doc);
+  ASSERT_EQ(j["components"].size(), 1u);
+  const std::string sha_key = j["components"].begin().key();
+  EXPECT_EQ(sha_key.size(), 64u);
+  // The same document as an older build wrote it: the key is FNV-1a of the mesh blob.
+  const std::string blob_b64 = j["components"][sha_key]["mesh"];
+  const std::vector<std::uint8_t> blob = base64_decode(blob_b64);
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (std::uint8_t b : blob) h = (h ^ b) * 0x100000001b3ull;
+  char fnv[17];
+  std::snprintf(fnv, sizeof fnv, "%016llx", static_cast<unsigned long long>(h));
+  nlohmann::json old = j;
+  old["components"] = nlohmann::json::object({{fnv, j["components"][sha_key]}});
+  for (auto& i : old["instances"]) i["component"] = fnv;
+  const Composition loaded = composition_from_json(old);
+  ASSERT_EQ(loaded.instances().size(), 1u);
+  EXPECT_EQ(loaded.instances()[0].component, sha_key) << "not keyed anew with SHA-256";
+  // A wrong FNV key is still caught.
+  old["components"] = nlohmann::json::object({{"0123456789abcdef", j["components"][sha_key]}});
+  for (auto& i : old["instances"]) i["component"] = "0123456789abcdef";
+  EXPECT_THROW((void)composition_from_json(old), CompositionError);
 }

@@ -85,5 +85,5 @@ TEST(MeshBlob, ContentHashTellsMeshesApart) {
   const auto b = tools::encode_mesh_blob(other);
   EXPECT_EQ(tools::content_hash(a), tools::content_hash(a));
   EXPECT_NE(tools::content_hash(a), tools::content_hash(b));
-  EXPECT_EQ(tools::content_hash(a).size(), 16u);
+  EXPECT_EQ(tools::content_hash(a).size(), 64u);  // SHA-256
 }

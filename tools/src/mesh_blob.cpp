@@ -1,5 +1,7 @@
 #include "tools/mesh_blob.hpp"
 
+#include <openssl/evp.h>
+
 #include <cmath>
 #include <cstring>
 
@@ -152,6 +154,20 @@ PolygonMesh decode_mesh_blob(std::span<const std::uint8_t> bytes) {
 }
 
 std::string content_hash(std::span<const std::uint8_t> bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr) != 1 || length != 32)
+    throw std::runtime_error("SHA-256 failed (OpenSSL)");
+  static const char* digits = "0123456789abcdef";
+  std::string out(64, '0');
+  for (unsigned i = 0; i < 32; ++i) {
+    out[2 * i] = digits[digest[i] >> 4];
+    out[2 * i + 1] = digits[digest[i] & 15];
+  }
+  return out;
+}
+
+std::string legacy_content_hash(std::span<const std::uint8_t> bytes) {
   std::uint64_t h = 0xcbf29ce484222325ull;
   for (std::uint8_t b : bytes) {
     h ^= b;
@@ -161,6 +177,12 @@ std::string content_hash(std::span<const std::uint8_t> bytes) {
   std::string out(16, '0');
   for (int i = 15; i >= 0; --i, h >>= 4) out[i] = digits[h & 15];
   return out;
+}
+
+bool matches_content_hash(std::span<const std::uint8_t> bytes, const std::string& hash) {
+  if (hash.size() == 64) return content_hash(bytes) == hash;
+  if (hash.size() == 16) return legacy_content_hash(bytes) == hash;
+  return false;
 }
 
 }  // namespace tools

@@ -26,9 +26,18 @@ struct MeshBlobError : std::runtime_error {
 /// \throw MeshBlobError naming what is wrong (truncated, bad magic, newer version, index out of range, NaN).
 [[nodiscard]] PolygonMesh decode_mesh_blob(std::span<const std::uint8_t> bytes);
 
-/// 64-bit FNV-1a of the bytes, as 16 hex digits: the content hash by which
-/// compositions reference library components. Not cryptographic: it names
-/// content, it does not authenticate it.
+/// SHA-256 of the bytes, as 64 lower-case hex digits: the content hash by
+/// which compositions key their components and images and libraries check
+/// their meshes. Cryptographic, so that no crafted mesh or image can pose as
+/// another (a 64-bit hash could be collided on purpose).
 [[nodiscard]] std::string content_hash(std::span<const std::uint8_t> bytes);
+
+/// The hash files from before SHA-256 carry: 64-bit FNV-1a as 16 hex digits.
+/// Only for checking those files; never written.
+[[nodiscard]] std::string legacy_content_hash(std::span<const std::uint8_t> bytes);
+
+/// True when `hash` is the bytes' content_hash, or (16 hex digits) their
+/// legacy_content_hash.
+[[nodiscard]] bool matches_content_hash(std::span<const std::uint8_t> bytes, const std::string& hash);
 
 }  // namespace tools
