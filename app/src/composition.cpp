@@ -7,6 +7,7 @@
 #include "base64.hpp"
 #include "model_source.hpp"
 #include "tools/atomic_file.hpp"
+#include "tools/image_probe.hpp"
 #include "tools/mesh_blob.hpp"
 
 namespace app {
@@ -51,16 +52,40 @@ tools::Transform carried_pose(const tools::Transform& master_from, const tools::
 
 namespace {
 
+// A document's meshes may name only the images the document carries ("*N"):
+// a file name in a shared document could point anywhere on the reader's
+// machine, and an image over the limits would take gigabytes to draw. Such
+// materials are drawn in their colour.
+void keep_only_embedded_textures(tools::PolygonMesh& mesh, const std::vector<tools::EmbeddedTexture>& textures) {
+  std::vector<bool> usable(textures.size());
+  for (std::size_t t = 0; t < textures.size(); ++t) {
+    try {
+      if (textures[t].compressed())
+        (void)tools::probe_image(textures[t].bytes);
+      usable[t] = textures[t].compressed() || (textures[t].width <= tools::ImageLimits{}.max_side &&
+                                                textures[t].height <= tools::ImageLimits{}.max_side);
+    } catch (const tools::ImageError&) {
+      usable[t] = false;
+    }
+  }
+  for (tools::Material& m : mesh.materials()) {
+    const auto n = tools::embedded_texture_index(m.texture_path);
+    if (!m.texture_path.empty() && (!n || *n >= usable.size() || !usable[*n])) m.texture_path.clear();
+  }
+}
+
 // A component's key: its mesh blob's hash, and where it carries images,
 // theirs too (a kit model in two colourways is one mesh with two textures).
-std::string asset_key(std::span<const std::uint8_t> blob, const std::vector<tools::EmbeddedTexture>& textures) {
-  if (textures.empty()) return tools::content_hash(blob);
+// `hash` is tools::content_hash, or tools::legacy_content_hash to check files from before SHA-256.
+std::string asset_key(std::span<const std::uint8_t> blob, const std::vector<tools::EmbeddedTexture>& textures,
+                      std::string (*hash)(std::span<const std::uint8_t>) = tools::content_hash) {
+  if (textures.empty()) return hash(blob);
   std::vector<std::uint8_t> keyed(blob.begin(), blob.end());
   for (const tools::EmbeddedTexture& t : textures) {
-    const std::string h = tools::content_hash(t.bytes);
+    const std::string h = hash(t.bytes);
     keyed.insert(keyed.end(), h.begin(), h.end());
   }
-  return tools::content_hash(keyed);
+  return hash(keyed);
 }
 
 }  // namespace
@@ -80,15 +105,10 @@ ComponentAsset make_component_asset(std::string name, std::string label, std::op
       it->second = tools::embedded_texture_path(asset.textures.size());
       asset.textures.push_back(encoded_texture(model_textures[*n]));
     } else {
-      // A file (a model opened directly, or a library entry from before the
-      // library kept files): carried too, while it can be read.
-      try {
-        tools::EmbeddedTexture t = tools::read_texture_file(m.texture_path);
-        it->second = tools::embedded_texture_path(asset.textures.size());
-        asset.textures.push_back(std::move(t));
-      } catch (const tools::FileError&) {
-        it->second = m.texture_path;  // gone: drawn in its colour, as the composer reports
-      }
+      // A file name (a library entry from before the library kept images):
+      // never read, since a file a document names could be any file on this
+      // machine; the part is drawn in its colour.
+      it->second.clear();
     }
     m.texture_path = it->second;
   }
@@ -259,10 +279,11 @@ Composition composition_from_json(const nlohmann::json& j) {
     } catch (const std::invalid_argument& e) {
       throw CompositionError(at + ": data is not valid base64 (" + e.what() + ")");
     }
-    if (tools::content_hash(out.bytes) != key)
+    if (!tools::matches_content_hash(out.bytes, key))
       throw CompositionError(at + ": data does not match its hash (the file is damaged)");
     return out;
   };
+  std::map<std::string, std::string> rekeyed;  // the file's component keys -> SHA-256 keys
   for (const auto& [hash, c] : components.items()) {
     const std::string where = "component " + hash;
     std::vector<std::uint8_t> blob;
@@ -276,14 +297,20 @@ Composition composition_from_json(const nlohmann::json& j) {
       for (const std::string& key : get<std::vector<std::string>>(c, "textures", where)) a.textures.push_back(texture(key, where));
     // Files saved before the key covered the images keyed textured parts by
     // their mesh alone; the images are checked against their own hashes.
-    if (asset_key(blob, a.textures) != hash && tools::content_hash(blob) != hash)
+    const auto hash_of = hash.size() == 16 ? tools::legacy_content_hash : tools::content_hash;
+    if (asset_key(blob, a.textures, hash_of) != hash && hash_of(blob) != hash)
       throw CompositionError(where + ": mesh does not match its hash (the file is damaged)");
-    a.hash = hash;
+    // A file from before SHA-256 is keyed anew, so it is saved back with
+    // cryptographic keys; its instances follow.
+    a.hash = hash.size() == 16 ? asset_key(blob, a.textures) : hash;
+    rekeyed[hash] = a.hash;
     a.name = get<std::string>(c, "name", where);
     a.label = get<std::string>(c, "label", where);
     if (c.contains("library_id") && !c["library_id"].is_null()) a.library_id = get<std::int64_t>(c, "library_id", where);
     try {
-      a.mesh = std::make_shared<const tools::PolygonMesh>(tools::decode_mesh_blob(blob));
+      tools::PolygonMesh mesh = tools::decode_mesh_blob(blob);
+      keep_only_embedded_textures(mesh, a.textures);
+      a.mesh = std::make_shared<const tools::PolygonMesh>(std::move(mesh));
     } catch (const tools::MeshBlobError& e) {
       throw CompositionError(where + ": " + e.what());
     }
@@ -296,6 +323,7 @@ Composition composition_from_json(const nlohmann::json& j) {
     i.id = get<InstanceId>(ji, "id", "instance");
     const std::string where = "instance " + std::to_string(i.id);
     i.component = get<std::string>(ji, "component", where);
+    if (const auto it = rekeyed.find(i.component); it != rekeyed.end()) i.component = it->second;
     i.name = get<std::string>(ji, "name", where);
     i.transform.translation = get_vec3(ji, "translation", where);
     const auto q = get<std::vector<double>>(ji, "rotation", where);
