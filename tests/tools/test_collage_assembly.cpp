@@ -404,6 +404,7 @@ TEST_F(CollageKnown, ArchitecturalFinishSnapsOntoTheGround) {
 TEST(CollageElementBytes, RoundTripAndBadBytes) {
   const tools::CollageElement e = tools::preprocess_element(l_block(6, 5, 3));
   const auto bytes = tools::encode_collage_element(e);
+  std::printf("encoded element: %zu bytes (%zu + %zu patches)\n", bytes.size(), e.patches.upright.size(), e.patches.free.size());
   const tools::CollageElement back = tools::decode_collage_element(bytes);
   EXPECT_EQ(tools::encode_collage_element(back), bytes);
   EXPECT_EQ(back.patches.upright.size(), e.patches.upright.size());
