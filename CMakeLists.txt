@@ -40,6 +40,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(ARCHCOLLAGE_MODELS_DIR "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH "Folder of real test models")
 
 add_subdirectory(shaders)
+add_subdirectory(imaging)
 add_subdirectory(tools)
 add_subdirectory(engine)
 add_subdirectory(content)

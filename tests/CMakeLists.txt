@@ -41,8 +41,10 @@ archcollage_test_binary(content_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/content/*
 set(ARCHCOLLAGE_TEST_LIBS engine)
 archcollage_test_binary(engine_tests render ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
 
-set(ARCHCOLLAGE_TEST_LIBS app_core content)
+# The document and library rooms need no Vulkan device: their tests link neither engine nor gui.
+set(ARCHCOLLAGE_TEST_LIBS app_library content imaging)
 archcollage_test_binary(app_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+set(ARCHCOLLAGE_TEST_LIBS app_cli content)
 archcollage_test_binary(cli_tests render ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 if(TARGET cli_tests)
   target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
@@ -53,7 +55,7 @@ if(TARGET cli_tests)
 endif()
 
 # The composer tests read back what the GUI saved, so they need the app's document code.
-set(ARCHCOLLAGE_TEST_LIBS app_core)
+set(ARCHCOLLAGE_TEST_LIBS app_cli)
 archcollage_test_binary(gui_tests gui ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
 if(TARGET gui_tests)
   target_sources(gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_runner.cpp)
@@ -75,7 +77,7 @@ if(ARCHCOLLAGE_BENCHMARKS)
       ARCHCOLLAGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
     target_compile_definitions(archcollage_bench PRIVATE ARCHCOLLAGE_EXE="$<TARGET_FILE:archcollage>")
     add_dependencies(archcollage_bench archcollage)
-    target_link_libraries(archcollage_bench PRIVATE app_core benchmark::benchmark GTest::gtest)
+    target_link_libraries(archcollage_bench PRIVATE app_cli benchmark::benchmark GTest::gtest)
     # CGAL's clip is the baseline bench_cut.cpp compares the plane cut with.
     find_package(CGAL REQUIRED)
     target_link_libraries(archcollage_bench PRIVATE CGAL::CGAL)

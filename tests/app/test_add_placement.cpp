@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "composition.hpp"
+#include "add_placement.hpp"
 #include "composition_geometry.hpp"
 #include "undo_stack.hpp"
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 
 #include "composition.hpp"
 #include "tools/mesh_blob.hpp"
@@ -352,4 +353,40 @@ TEST(Composition, KeysAreSha256AndOldFnvFilesStillLoad) {
   old["components"] = nlohmann::json::object({{"0123456789abcdef", j["components"][sha_key]}});
   for (auto& i : old["instances"]) i["component"] = "0123456789abcdef";
   EXPECT_THROW((void)composition_from_json(old), CompositionError);
+}
+
+// Damaged or hand-edited documents: each field is checked, with the instance named.
+TEST(Composition, EveryTransformFieldAndMasterChainIsChecked) {
+  Composition doc;
+  UndoStack undo(doc);
+  const std::string hash = add_building(doc, "pagoda");
+  undo.apply(add_instance(hash, "a", {}));
+  undo.apply(add_instance(hash, "b", at(0, 5, 0)));
+  undo.apply(add_instance(hash, "c", at(0, 10, 0)));
+  const nlohmann::json good = composition_to_json(doc);
+  ASSERT_NO_THROW((void)composition_from_json(good));
+  auto expect_error = [&](nlohmann::json j, const std::string& needle) {
+    try {
+      (void)composition_from_json(j);
+      ADD_FAILURE() << "loaded: " << needle;
+    } catch (const CompositionError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  // The first instance's master chain runs into one whose master is missing
+  // (checked only later in a one-pass walk: undefined behaviour before).
+  nlohmann::json chain = good;
+  chain["instances"][0]["master"] = chain["instances"][1]["id"];
+  chain["instances"][1]["master"] = 99;
+  chain["instances"][2]["master"] = nullptr;
+  expect_error(chain, "master 99 that does not exist");
+  nlohmann::json scaled = good;
+  scaled["instances"][1]["rotation"] = {2, 0, 0, 0};
+  expect_error(scaled, "not a unit quaternion");
+  nlohmann::json vanished = good;
+  vanished["instances"][1]["rotation"] = {0, 0, 0, 0};
+  expect_error(vanished, "not a unit quaternion");
+  nlohmann::json far = good;
+  far["instances"][2]["translation"] = {0, std::numeric_limits<double>::infinity(), 0};
+  expect_error(far, "instance");
 }

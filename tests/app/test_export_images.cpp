@@ -2,7 +2,7 @@
 // which names, and what the exported materials then name.
 #include <gtest/gtest.h>
 
-#include "engine/png.hpp"
+#include "imaging/image.hpp"
 #include "export_images.hpp"
 #include "test_support.hpp"
 #include "tools/atomic_file.hpp"
@@ -26,7 +26,7 @@ tools::PolygonMesh triangles(const std::vector<std::pair<std::string, std::strin
 }
 
 std::vector<std::uint8_t> png_of(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-  return engine::encode_png({2, 2, std::vector<std::uint8_t>{r, g, b, 255, r, g, b, 255, r, g, b, 255, r, g, b, 255}});
+  return imaging::encode_png({2, 2, std::vector<std::uint8_t>{r, g, b, 255, r, g, b, 255, r, g, b, 255, r, g, b, 255}});
 }
 
 }  // namespace
@@ -65,7 +65,7 @@ TEST(ExportImages, FilesAreNamedAfterTheirImagesAndStoredOnce) {
   images.export_with(mesh);
   EXPECT_EQ(tools::read_file(folder / "a.png"), std::string(red.begin(), red.end()));
   EXPECT_EQ(tools::read_file(folder / "a-2.png"), std::string(blue.begin(), blue.end()));
-  const engine::RgbaImage wood = engine::read_image(folder / "wood.png");
+  const imaging::RgbaImage wood = imaging::read_image(folder / "wood.png");
   EXPECT_EQ(wood.at(0, 0)[0], 30);  // BGRA texels reordered
   EXPECT_EQ(wood.at(0, 0)[2], 10);
   std::size_t files = 0;

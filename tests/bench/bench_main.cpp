@@ -1,5 +1,5 @@
 // The benchmarks run under the same memory policy as the program they
-// measure (see app/src/memory_policy.hpp), baselines included.
+// measure (see app/base/memory_policy.hpp), baselines included.
 #include <benchmark/benchmark.h>
 
 #include "memory_policy.hpp"

@@ -28,7 +28,8 @@ std::filesystem::path write_box_obj(const std::filesystem::path& path, double sx
 
 RunResult run(const std::string& args, const std::filesystem::path& scratch) {
   const auto out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string cmd = "ARCHCOLLAGE_VALIDATION=1 ARCHCOLLAGE_LIBRARY=" + quote(scratch / "library.sqlite") + " " +
+  const std::string cmd = "ARCHCOLLAGE_VALIDATION=1 ARCHCOLLAGE_LIBRARY=" + quote(scratch / "library.sqlite") +
+                          " ARCHCOLLAGE_AUTOSAVE_DIR=" + quote(scratch / "autosave") + " " +
                           quote(ARCHCOLLAGE_EXE) + " " + args + " >" + quote(out) + " 2>" + quote(err) + " </dev/null";
   const int status = std::system(cmd.c_str());
   RunResult r;

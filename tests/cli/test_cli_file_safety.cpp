@@ -132,3 +132,32 @@ TEST(CliFileSafety, OutputsOntoDevicesLinksOrEachOtherAreRefused) {
   EXPECT_EQ(tools::read_file(dir / "victim.png"), "someone else's");
   EXPECT_NE(r.err.find("symbolic link"), std::string::npos) << r.err;
 }
+
+// A file that crashes Assimp's COLLADA reader (an empty position array read
+// as three vertices) is an error naming it, from every command that reads
+// models, and the program exits normally.
+TEST(CliFileSafety, AModelThatCrashesTheReaderIsAnErrorNotACrash) {
+  const auto dir = testsupport::scratch_dir("cli_safety_reader_crash");
+  std::ofstream(dir / "houses.dae") << R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+ <library_geometries><geometry id="g"><mesh>
+  <source id="p"><float_array id="pa" count="0"></float_array>
+   <technique_common><accessor source="#pa" count="3" stride="3">
+    <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+  <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+  <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+ </mesh></geometry></library_geometries>
+ <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
+ <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>)";
+  const auto dae = dir / "houses.dae";
+  for (const std::string& command :
+       {"info " + quote(dae), "render " + quote(dae) + " --out " + quote(dir / "x.png") + " --size 64x64",
+        "cut " + quote(dae) + " --plane 0,0,0,0,1,0 --out-front " + quote(dir / "f.obj"),
+        "library add " + quote(dae) + " --no-thumbnails"}) {
+    SCOPED_TRACE(command);
+    const auto r = run(command, dir);
+    EXPECT_EQ(r.exit_code, 1) << "not a clean error exit: " << r.err;
+    EXPECT_NE(r.err.find("houses.dae"), std::string::npos) << r.err;
+  }
+}

@@ -3,7 +3,10 @@
 // the tests check what the GUI saved and what the window showed.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <chrono>
 #include <fstream>
@@ -11,6 +14,7 @@
 #include <iterator>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <array>
@@ -23,6 +27,7 @@
 #include "composition_geometry.hpp"
 #include "engine/png.hpp"
 #include "paints.hpp"
+#include "tools/atomic_file.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/mesh_measures.hpp"
 #include "tools/transform.hpp"
@@ -906,4 +911,115 @@ TEST(GuiComposer, FilePanelsSaveOpenAndChooseAModelByClickingThroughFolders) {
   const auto r = run(gui(dir / "bad.txt", dir / "bad.png"), dir);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("(browse): no 'nothing.archcollage' in /"), std::string::npos) << r.err;
+}
+
+// Work survives a crash: the composer autosaves, is killed with SIGKILL, and
+// the next start recovers every edit up to the last autosave.
+TEST(GuiComposer, WorkSurvivesAKillAndIsRecoveredOnTheNextStart) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_autosave_kill");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const auto autosave_dir = dir / "autosave";
+  // Three edits, saved after each (ARCHCOLLAGE_AUTOSAVE_EDITS=1); then the
+  // script waits, and the test kills the composer.
+  write(dir / "work.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                              "\nturn 2 90\nwait 100000\n");
+  const std::string env = "ARCHCOLLAGE_VALIDATION=1 ARCHCOLLAGE_LIBRARY=" + quote(dir / "library.sqlite") +
+                          " ARCHCOLLAGE_AUTOSAVE_DIR=" + quote(autosave_dir) + " ARCHCOLLAGE_AUTOSAVE_EDITS=1 ";
+  const std::string start = env + quote(ARCHCOLLAGE_EXE) + " gui --size 900x600 --script " + quote(dir / "work.txt") +
+                            " >" + quote(dir / "first.out") + " 2>&1 & echo $! >" + quote(dir / "pid");
+  ASSERT_EQ(std::system(start.c_str()), 0);
+  std::ifstream pid_file(dir / "pid");
+  pid_t pid = 0;
+  pid_file >> pid;
+  ASSERT_GT(pid, 0);
+  // Waits for the event (the third edit in the recovery file), not for time.
+  const auto recovery = autosave_dir / ("session-" + std::to_string(pid) + ".archcollage");
+  bool turned = false;
+  for (int k = 0; k < 1200 && !turned; ++k) {
+    try {
+      const app::Composition saved = app::load_composition(recovery);
+      turned = saved.instances().size() == 2 && saved.instances()[1].transform.rotation.y > 0.5;
+    } catch (const std::exception&) {
+    }
+    if (!turned) std::this_thread::sleep_for(std::chrono::milliseconds(50));  // polling a file, not timing the GUI
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  ASSERT_TRUE(turned) << "no autosave with the three edits appeared; the composer said: "
+                      << tools::read_file(dir / "first.out");
+  ASSERT_TRUE(std::filesystem::exists(recovery)) << "the killed session's file is gone";
+
+  // The next start offers it; recovering and saving gives every edit back.
+  write(dir / "recover.txt", "recover\nsave " + (dir / "recovered.archcollage").string() + "\nquit\n");
+  const auto r = run("gui --size 900x600 --script " + quote(dir / "recover.txt"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const app::Composition recovered = app::load_composition(dir / "recovered.archcollage");
+  ASSERT_EQ(recovered.instances().size(), 2u);
+  EXPECT_EQ(*recovered.asset(recovered.instances()[0].component).library_id, parts.bottom);
+  EXPECT_EQ(*recovered.asset(recovered.instances()[1].component).library_id, parts.central);
+  // Turned 90 degrees about the vertical: the quaternion (cos 45, 0, sin 45, 0).
+  const tools::Quat q = recovered.instances()[1].transform.rotation;
+  EXPECT_NEAR(std::abs(q.w), std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(std::abs(q.y), std::sqrt(0.5), 1e-9);
+  EXPECT_FALSE(std::filesystem::exists(recovery)) << "the recovered file is still offered";
+}
+
+// The Collage window through the script: a run from a massing puts its parts
+// in the document as library components in one undo step, a candidate swap
+// is one more, and a cancelled run leaves the document as it was.
+TEST(GuiComposer, CollageFromAMassingSwapAndCancel) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_collage");
+  const auto listed = run("library list", dir);  // the private copy of the built-in library
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  app::ComponentLibrary library(dir / "library.sqlite");
+  std::set<std::int64_t> centrals;
+  for (const auto& c : library.list("central")) centrals.insert(c.id);
+  ASSERT_FALSE(centrals.empty());
+  const auto out = dir / "collage.archcollage", swapped = dir / "swapped.archcollage", undone = dir / "undone.archcollage";
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(dir, "collage",
+                                         "collage-target massing 30x12x18; 6x6x30 at 24,6\n"
+                                         "collage-elements central\n"
+                                         "collage-param max-elements 6\n"
+                                         "collage-run\ncollage-wait\n"
+                                         "save " + out.string() + "\n"
+                                         "select 1\ncollage-swap 1\n"
+                                         "save " + swapped.string() + "\n"
+                                         "undo\nundo\n"
+                                         "save " + undone.string() + "\n"
+                                         // A new target: field and matching again, seconds of work to cancel.
+                                         "collage-target massing 20x20x20\n"
+                                         "collage-run\ncollage-cancel\ncollage-wait\n"
+                                         "save " + (dir / "cancelled.archcollage").string() + "\nquit\n"));
+  const app::Composition doc = app::load_composition(out);
+  ASSERT_FALSE(doc.instances().empty()) << "the collage placed nothing";
+  ASSERT_LE(doc.instances().size(), 6u);
+  // Every part is a library central, standing within the massing (30 x 12 m
+  // block and a 6 m tower, 30 m high, at x 0..30, z 0..12), give or take a fifth.
+  for (const app::Instance& i : doc.instances()) {
+    const auto& asset = doc.asset(i.component);
+    ASSERT_TRUE(asset.library_id.has_value());
+    EXPECT_TRUE(centrals.count(*asset.library_id)) << "not one of the chosen elements: " << *asset.library_id;
+    const tools::Vec3 c = app::instance_world_mesh(doc, i.id).bounding_box().center();
+    EXPECT_GT(c.x, -6.0);
+    EXPECT_LT(c.x, 36.0);
+    EXPECT_GT(c.y, -6.0);
+    EXPECT_LT(c.y, 36.0);
+    EXPECT_GT(c.z, -6.0);
+    EXPECT_LT(c.z, 18.0);
+  }
+  // The swap changed part 1 (its component or its pose), nothing else.
+  const app::Composition after_swap = app::load_composition(swapped);
+  ASSERT_EQ(after_swap.instances().size(), doc.instances().size());
+  const app::Instance& before = doc.instances()[0];
+  const app::Instance& after = after_swap.instances()[0];
+  EXPECT_TRUE(before.component != after.component || !(before.transform == after.transform)) << "the swap changed nothing";
+  for (std::size_t k = 1; k < doc.instances().size(); ++k)
+    EXPECT_EQ(doc.instances()[k].transform, after_swap.instances()[k].transform);
+  // Two undos: the swap, then the whole collage.
+  EXPECT_TRUE(app::load_composition(undone).instances().empty());
+  // The cancelled run added nothing.
+  EXPECT_TRUE(app::load_composition(dir / "cancelled.archcollage").instances().empty());
 }

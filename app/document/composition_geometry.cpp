@@ -1,0 +1,145 @@
+#include "composition_geometry.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <map>
+#include <set>
+
+#include "imaging/image.hpp"
+#include "export_images.hpp"
+#include "paints.hpp"
+#include "tools/atomic_file.hpp"
+#include "tools/edge_topology.hpp"
+#include "tools/mesh_io.hpp"
+#include "tools/planar_regions.hpp"
+#include "tools/polygon2d.hpp"
+#include "tools/triangulate.hpp"
+
+namespace app {
+
+namespace {
+
+nlohmann::json vec(const tools::Vec3& v) { return {v.x, v.y, v.z}; }
+
+template <typename T>
+T field(const nlohmann::json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key)) throw CompositionError(std::string("deformation: missing \"") + key + "\"");
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw CompositionError(std::string("deformation: \"") + key + "\" has the wrong type");
+  }
+}
+
+}  // namespace
+
+nlohmann::json deformation_to_json(const tools::BezierDeformation& d) {
+  nlohmann::json offsets = nlohmann::json::array();
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) offsets.push_back(vec(d.offsets[i][j]));
+  return {{"type", "bezier"},
+          {"seed_face", d.seed_face},
+          {"region_faces", d.region_faces},
+          {"corners", d.corners},
+          {"offsets", offsets},
+          {"resolution", {d.resolution_u, d.resolution_v}}};
+}
+
+tools::BezierDeformation deformation_from_json(const nlohmann::json& j) {
+  if (field<std::string>(j, "type") != "bezier")
+    throw CompositionError("deformation: unknown type '" + j.value("type", "") + "' (this build knows \"bezier\")");
+  tools::BezierDeformation d;
+  d.seed_face = field<tools::PolygonMesh::Index>(j, "seed_face");
+  d.region_faces = field<std::vector<tools::PolygonMesh::Index>>(j, "region_faces");
+  d.corners = field<std::array<tools::PolygonMesh::Index, 4>>(j, "corners");
+  const auto offsets = field<std::vector<std::array<double, 3>>>(j, "offsets");
+  if (offsets.size() != 16) throw CompositionError("deformation: \"offsets\" must hold the 16 control-point offsets");
+  for (int k = 0; k < 16; ++k) d.offsets[k / 4][k % 4] = {offsets[k][0], offsets[k][1], offsets[k][2]};
+  const auto resolution = field<std::array<int, 2>>(j, "resolution");
+  d.resolution_u = resolution[0];
+  d.resolution_v = resolution[1];
+  return d;
+}
+
+tools::PolygonMesh instance_local_mesh(const Composition& doc, InstanceId id) {
+  const Instance& instance = doc.instance(id);
+  tools::PolygonMesh mesh = *doc.asset(instance.component).mesh;
+  for (const nlohmann::json& j : instance.deformations)
+    mesh = tools::apply_bezier_deformation(mesh, deformation_from_json(j)).mesh;
+  return mesh;
+}
+
+tools::PolygonMesh instance_world_mesh(const Composition& doc, InstanceId id) {
+  return transformed(instance_local_mesh(doc, id), doc.instance(id).transform);
+}
+
+tools::PolygonMesh instance_painted_world_mesh(const Composition& doc, InstanceId id, const Paint& paint,
+                                               const std::string& texture_path) {
+  return transformed(painted_mesh(instance_local_mesh(doc, id), paint, texture_path), doc.instance(id).transform);
+}
+
+std::vector<std::string> unknown_paint_notes(const Composition& doc) {
+  std::vector<std::string> notes;
+  for (const Instance& i : doc.instances())
+    if (!i.texture.empty() && !find_paint(i.texture))
+      notes.push_back("instance " + std::to_string(i.id) + " (" + i.name + "): paint '" + i.texture +
+                      "' is not one of this version's paints; it is drawn in its source colours");
+  return notes;
+}
+
+void export_composition(const Composition& doc, const std::filesystem::path& path) {
+  ExportImages images(path);
+  tools::PolygonMesh mesh;
+  std::map<const Paint*, std::string> paint_files;
+  for (const Instance& i : doc.instances()) {
+    if (const Paint* paint = find_paint(i.texture)) {
+      std::string& file = paint_files[paint];
+      if (file.empty()) {
+        const content::PaintImage& image = paint_image(*paint);
+        file = images.add(paint->name + ".png", imaging::encode_png({image.width, image.height, image.rgba}));
+      }
+      mesh.append(instance_painted_world_mesh(doc, i.id, *paint, file));
+      continue;
+    }
+    tools::PolygonMesh part = instance_world_mesh(doc, i.id);
+    images.take_textures_of(part, doc.asset(i.component).textures);
+    mesh.append(part);
+  }
+  images.export_with(mesh);
+}
+
+tools::Transform turned_in_place(const Composition& doc, InstanceId id, const tools::Vec3& axis, double degrees) {
+  const double length = glm::length(axis);
+  if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(degrees))
+    throw CompositionError("a turn needs a non-zero axis and a finite angle");
+  const tools::Quat q = glm::angleAxis(degrees * std::numbers::pi / 180.0, axis / length);
+  tools::Transform t = doc.instance(id).transform;
+  const tools::Vec3 c = doc.world_centroid(id);
+  t.rotation = glm::normalize(q * t.rotation);
+  t.translation = c + q * (t.translation - c);
+  return t;
+}
+
+tools::Transform scaled_in_place(const Composition& doc, InstanceId id, double factor) {
+  if (!(factor > 0.0) || !std::isfinite(factor)) throw CompositionError("the scale must be a positive number");
+  const tools::Aabb box = instance_world_mesh(doc, id).bounding_box();
+  const tools::Vec3 anchor(box.center().x, box.min.y, box.center().z);
+  tools::Transform t = doc.instance(id).transform;
+  t.scale *= factor;
+  t.translation = anchor + factor * (t.translation - anchor);
+  return t;
+}
+
+tools::SnapResult snap_instances(const Composition& doc, InstanceId master, InstanceId slave,
+                                 const tools::SnapOptions& options) {
+  const tools::PolygonMesh master_mesh = instance_local_mesh(doc, master);
+  const tools::PolygonMesh slave_mesh = instance_local_mesh(doc, slave);
+  const tools::SnapComponent m = tools::make_snap_component(master_mesh, doc.instance(master).transform);
+  const tools::SnapComponent s = tools::make_snap_component(slave_mesh, doc.instance(slave).transform);
+  return tools::snap_faces(m, s, options);
+}
+
+}  // namespace app

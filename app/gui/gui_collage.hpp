@@ -1,0 +1,114 @@
+// The composer's Collage window (3D Collage, Gal et al., sections 4 and 6):
+// choose a target (the composition on screen, a library component, or a
+// massing typed in metres) and the elements (by label), set the
+// parameters, and Run: the collage is computed on a worker thread, with a
+// progress bar and Cancel, while the window keeps drawing; the result comes
+// back as instances of library components, in one undo step, replacing the
+// previous run's parts that were not kept. A placed part's other candidates
+// can be swapped in.
+//
+// The panel owns the run (its thread and its CollageSession); the composer
+// owns the document and applies what the panel hands back.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "collage_session.hpp"
+#include "component_library.hpp"
+#include "massing.hpp"
+
+namespace app {
+
+enum class CollageTargetKind { composition, component, massing };
+
+class CollagePanel {
+ public:
+  explicit CollagePanel(std::filesystem::path library_path);
+  /// Cancels a run in progress and waits for its thread.
+  ~CollagePanel();
+  CollagePanel(const CollagePanel&) = delete;
+  CollagePanel& operator=(const CollagePanel&) = delete;
+
+  // --- settings (the window's controls, and the script's) ------------------
+  void set_target(CollageTargetKind kind) { target_kind_ = kind; }
+  [[nodiscard]] CollageTargetKind target_kind() const { return target_kind_; }
+  void set_target_component(std::int64_t id) { target_component_ = id; }
+  /// \throw std::invalid_argument as parse_massing.
+  void set_massing(const std::string& text);
+  /// Which labels' components are the elements.
+  void set_label(const std::string& label, bool on);
+  /// Sets a parameter by name: alpha, min-size, visibility, overlap, coverage, max-elements, upright (0/1), finish (0/1).
+  /// \throw std::invalid_argument for an unknown name or a value out of range.
+  void set_parameter(const std::string& name, double value);
+  [[nodiscard]] const CollageRequest& request() const { return request_; }
+
+  // --- running ----------------------------------------------------------------
+  /// Starts a run on the worker thread. `composition_mesh` is the document's
+  /// parts in place (for the composition target), `elements` the library
+  /// components by label. \throw std::runtime_error when a run is going or
+  /// the target is empty.
+  void run(tools::PolygonMesh composition_mesh, ComponentLibrary& library);
+  void cancel();
+  [[nodiscard]] bool running() const { return worker_.joinable() && !finished_; }
+  /// The stage and its done fraction, while running.
+  [[nodiscard]] std::pair<std::string, double> progress() const;
+  /// Once, when a run has ended: its outcome, or the error that ended it (a
+  /// cancelled run gives "cancelled").
+  struct Finished {
+    std::optional<CollageOutcome> outcome;
+    std::string error;
+  };
+  [[nodiscard]] std::optional<Finished> take_finished();
+  /// The outcome with part `part` replaced by its alternative `alternative`
+  /// (fast: no matching). \throw std::out_of_range, std::logic_error.
+  [[nodiscard]] CollageOutcome swap(std::size_t part, std::size_t alternative);
+  [[nodiscard]] const std::optional<CollageOutcome>& last_outcome() const { return last_; }
+  /// The last run's target, while the window shows it as a ghost (its "show target" box).
+  [[nodiscard]] const tools::PolygonMesh* ghost() const { return show_ghost_ && ghost_ ? &*ghost_ : nullptr; }
+  void show_ghost(bool on) { show_ghost_ = on; }
+
+  /// The ImGui window. `selected_part` is the index in the last outcome of
+  /// the part selected in the view, if it is one; returns what the user asked for.
+  struct Asked {
+    bool run = false;
+    std::optional<std::size_t> swap_alternative;  ///< for the selected part
+  };
+  Asked build(bool* open, std::optional<std::size_t> selected_part, ComponentLibrary& library);
+
+ private:
+  void join();
+
+  std::filesystem::path library_path_;
+  CollageTargetKind target_kind_ = CollageTargetKind::massing;
+  std::int64_t target_component_ = 0;
+  std::vector<MassingBox> massing_;
+  std::array<char, 256> massing_text_{};
+  std::map<std::string, bool> labels_{{"top", true}, {"central", true}, {"bottom", true}, {"side", true}};
+  CollageRequest request_;
+
+  std::unique_ptr<CollageSession> session_;
+  std::thread worker_;
+  std::atomic<bool> cancel_{false};
+  std::atomic<bool> finished_{false};
+  mutable std::mutex mutex_;  // guards stage_, fraction_, result_
+  std::string stage_;
+  double fraction_ = 0.0;
+  std::optional<Finished> result_;
+  std::optional<CollageOutcome> last_;
+  std::optional<tools::PolygonMesh> ghost_;
+  bool show_ghost_ = true;
+  std::string message_;
+};
+
+}  // namespace app

@@ -1,0 +1,84 @@
+// The automatic collage (tools/collage.hpp) as the composer runs it: library
+// components as the elements, any mesh as the target, each stage's result
+// kept so that a change of the assembly's parameters re-assembles in
+// milliseconds instead of matching again, and the outcome as instances of
+// library components.
+//
+// A CollageSession is used from one thread at a time (the composer runs it
+// on a worker thread and reads it only when the run is over); its element
+// cache lives as long as the session, so a second run never pre-processes
+// a component again.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tools/collage.hpp"
+#include "tools/collage_finish.hpp"
+#include "tools/polygon_mesh.hpp"
+
+namespace app {
+
+/// What a run asks for. Everything is in metres (library components are).
+struct CollageRequest {
+  tools::PolygonMesh target;
+  std::vector<std::int64_t> components;  ///< library ids of the elements
+  tools::MatchOptions match;
+  tools::AssemblyParams assembly;
+  bool finish = true;                    ///< the architectural finish: snap nearly touching parts
+};
+
+/// Another candidate the collage considered at a placed part's spot.
+struct CollageAlternative {
+  std::uint32_t candidate = 0;
+  std::int64_t component = 0;
+  tools::Transform transform;
+  double score = 0.0;
+};
+
+struct CollagePart {
+  std::int64_t component = 0;
+  tools::Transform transform;
+  double score = 0.0;
+  double share = 0.0;                     ///< of the target it covers
+  std::optional<std::size_t> onto;        ///< the part it was snapped onto (index into parts), if any
+  std::vector<CollageAlternative> alternatives;  ///< best first, this part's own first
+};
+
+struct CollageOutcome {
+  std::vector<CollagePart> parts;
+  double coverage = 0.0;
+  double protrusion = 0.0;
+  std::size_t snapped = 0;
+  tools::CollageTimes times;
+  bool reassembled_only = false;  ///< the matches of the previous run were reused
+};
+
+class CollageSession {
+ public:
+  /// Opens its own connection to the library at `library_path` (runs happen on another thread).
+  explicit CollageSession(std::filesystem::path library_path);
+  ~CollageSession();
+
+  /// Runs the collage. Reuses the previous run's target field and matches
+  /// when only the assembly parameters or the finish changed.
+  /// \throw tools::CollageError (an empty target, no elements, ...), tools::CollageCancelled,
+  ///        DatabaseError for a damaged library row.
+  CollageOutcome run(const CollageRequest& request, const tools::CollageControl& control = {});
+
+  /// The previous outcome with part `part` replaced by its alternative `alternative`.
+  /// \throw std::out_of_range for indices out of range, std::logic_error before a run.
+  CollageOutcome swap(std::size_t part, std::size_t alternative);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace app
