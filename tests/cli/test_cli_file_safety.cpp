@@ -138,18 +138,7 @@ TEST(CliFileSafety, OutputsOntoDevicesLinksOrEachOtherAreRefused) {
 // models, and the program exits normally.
 TEST(CliFileSafety, AModelThatCrashesTheReaderIsAnErrorNotACrash) {
   const auto dir = testsupport::scratch_dir("cli_safety_reader_crash");
-  std::ofstream(dir / "houses.dae") << R"(<?xml version="1.0" encoding="utf-8"?>
-<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
- <library_geometries><geometry id="g"><mesh>
-  <source id="p"><float_array id="pa" count="0"></float_array>
-   <technique_common><accessor source="#pa" count="3" stride="3">
-    <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
-  <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
-  <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
- </mesh></geometry></library_geometries>
- <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
- <scene><instance_visual_scene url="#s"/></scene>
-</COLLADA>)";
+  std::ofstream(dir / "houses.dae") << testsupport::kCrashingCollada;
   const auto dae = dir / "houses.dae";
   for (const std::string& command :
        {"info " + quote(dae), "render " + quote(dae) + " --out " + quote(dir / "x.png") + " --size 64x64",

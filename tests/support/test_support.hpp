@@ -31,6 +31,10 @@ std::vector<unsigned char> png_bytes(unsigned width, unsigned height, unsigned r
 /// Writes `bytes` to `path` (creating it) and returns the path.
 std::filesystem::path write_bytes(const std::filesystem::path& path, const std::vector<unsigned char>& bytes);
 
+/// A COLLADA file whose position array is declared empty while its accessor
+/// reads three vertices: Assimp 5.2's reader dereferences past the array.
+extern const char* const kCrashingCollada;
+
 /// True under CI (CI=true): a missing models folder or display is then a failure, not a skip.
 bool under_ci();
 

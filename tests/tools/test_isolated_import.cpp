@@ -18,26 +18,11 @@ fs::path write_text(const fs::path& p, const std::string& text) {
   return p;
 }
 
-// A COLLADA file whose position array is declared empty while the accessor
-// reads three vertices: Assimp 5.2's reader dereferences past the array.
-const char* kEmptyArrayDae = R"(<?xml version="1.0" encoding="utf-8"?>
-<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
- <library_geometries><geometry id="g"><mesh>
-  <source id="p"><float_array id="pa" count="0"></float_array>
-   <technique_common><accessor source="#pa" count="3" stride="3">
-    <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
-  <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
-  <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
- </mesh></geometry></library_geometries>
- <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
- <scene><instance_visual_scene url="#s"/></scene>
-</COLLADA>)";
-
 }  // namespace
 
 TEST(IsolatedImport, AReaderThatCrashesGivesAnErrorNamingTheFile) {
   const auto dir = testsupport::scratch_dir("isolated_crash");
-  const auto dae = write_text(dir / "houses.dae", kEmptyArrayDae);
+  const auto dae = write_text(dir / "houses.dae", testsupport::kCrashingCollada);
   try {
     (void)tools::import_mesh_isolated(dae);
     FAIL() << "imported a file the reader cannot read";
