@@ -14,6 +14,7 @@ const std::vector<Subcommand>& subcommands() {
       {snap_spec, run_snap},
       {compose_spec, run_compose},
       {deform_spec, run_deform},
+      {collage_spec, run_collage},
       {library_add_spec, run_library_add},
       {library_list_spec, run_library_list},
       {library_show_spec, run_library_show},

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "collage_cache.hpp"
 #include "commands.hpp"
 #include "component_source.hpp"
 #include "component_library.hpp"
@@ -138,6 +139,13 @@ int run_library_add(const ParsedArgs& args) {
   ComponentLibrary library = library_from(args);
   const std::int64_t model_id = library.add(model);
   const auto all = library.list();
+  {
+    // Now, while the user waits for the add anyway, so the first collage need not.
+    std::vector<std::int64_t> added;
+    for (const auto& c : all)
+      if (c.model_id == model_id) added.push_back(c.id);
+    precompute_collage_elements(library, added);
+  }
   const double across = tools::largest_extent(box) * input.units.metres_per_unit;
   if (args.flag("json")) {
     nlohmann::json comps = nlohmann::json::array();

@@ -53,5 +53,7 @@ const CommandSpec& deform_spec();
 int run_deform(const ParsedArgs& args);
 const CommandSpec& cut_spec();
 int run_cut(const ParsedArgs& args);
+const CommandSpec& collage_spec();
+int run_collage(const ParsedArgs& args);
 
 }  // namespace app

@@ -17,7 +17,8 @@ namespace app {
 
 namespace {
 
-constexpr int kSchemaVersion = 1;
+// 2 added collage_elements (issue 16's cache of collage pre-processing).
+constexpr int kSchemaVersion = 2;
 
 const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS source_models (
@@ -52,6 +53,18 @@ CREATE TABLE IF NOT EXISTS textures (
   model_id INTEGER NOT NULL REFERENCES source_models(id) ON DELETE CASCADE,
   name     TEXT NOT NULL,
   data     BLOB NOT NULL
+);
+)sql";
+
+// Version 2: the collage pre-processing of each component, keyed by its mesh
+// hash (not its id, so a component added twice shares one row), with the
+// encoding version and the options it was computed with.
+const char* kSchemaV2 = R"sql(
+CREATE TABLE IF NOT EXISTS collage_elements (
+  mesh_hash TEXT PRIMARY KEY,
+  version   INTEGER NOT NULL,
+  options   TEXT NOT NULL,
+  data      BLOB NOT NULL
 );
 )sql";
 
@@ -164,6 +177,7 @@ ComponentLibrary::ComponentLibrary(const std::filesystem::path& path) : db_(chec
   if (v < kSchemaVersion || !ours) {
     Transaction t(db_);
     db_.exec(kSchema);
+    db_.exec(kSchemaV2);
     db_.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion));
     db_.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
     t.commit();
@@ -327,6 +341,52 @@ std::vector<tools::EmbeddedTexture> ComponentLibrary::textures(std::int64_t mode
     if (!t.format_hint.empty()) t.format_hint.erase(0, 1);
   }
   return out;
+}
+
+std::optional<tools::CollageElement> ComponentLibrary::cached_collage_element(const std::string& mesh_hash,
+                                                                             const tools::PreprocessOptions& options,
+                                                                             std::string* damage) {
+  auto s = db_.prepare(
+      "SELECT data FROM collage_elements WHERE mesh_hash = ? AND version = ? AND options = ? "
+      "AND EXISTS (SELECT 1 FROM components WHERE mesh_hash = collage_elements.mesh_hash)");
+  s.bind(1, mesh_hash).bind(2, std::int64_t(tools::kCollageElementVersion)).bind(3, collage_options_text(options));
+  if (!s.step()) return std::nullopt;
+  try {
+    tools::CollageElement e = tools::decode_collage_element(s.column_blob(0));
+    // The options column is what was asked for; the bytes must agree with it.
+    if (collage_options_text(e.options) != collage_options_text(options))
+      throw tools::CollageError("its bytes were computed with other options than its row states");
+    return e;
+  } catch (const tools::CollageError& e) {
+    if (damage) *damage = e.what();
+    return std::nullopt;
+  }
+}
+
+void ComponentLibrary::store_collage_element(const std::string& mesh_hash, const tools::CollageElement& element) {
+  Transaction t(db_);
+  db_.prepare("INSERT OR REPLACE INTO collage_elements(mesh_hash, version, options, data) VALUES (?, ?, ?, ?)")
+      .bind(1, mesh_hash)
+      .bind(2, std::int64_t(tools::kCollageElementVersion))
+      .bind(3, collage_options_text(element.options))
+      .bind(4, tools::encode_collage_element(element))
+      .run();
+  db_.exec("DELETE FROM collage_elements WHERE mesh_hash NOT IN (SELECT mesh_hash FROM components)");
+  t.commit();
+}
+
+std::string collage_options_text(const tools::PreprocessOptions& o) {
+  // nlohmann writes doubles so that they read back exactly, and keeps keys sorted.
+  return nlohmann::json{{"samples", o.samples},
+                        {"patch_centres", o.patch_centres},
+                        {"patch_radii", o.patch_radii},
+                        {"min_patch_points", o.min_patch_points},
+                        {"score_samples", o.score_samples},
+                        {"grid_resolution", o.grid_resolution},
+                        {"seed", o.seed},
+                        {"min_skewness", o.tolerances.min_skewness},
+                        {"min_anisotropy", o.tolerances.min_anisotropy}}
+      .dump();
 }
 
 void ComponentLibrary::set_label(std::int64_t id, const std::string& label) {

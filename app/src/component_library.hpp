@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sqlite_db.hpp"
+#include "tools/collage.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/polygon_mesh.hpp"
 
@@ -102,6 +103,17 @@ class ComponentLibrary {
   /// as encoded image files (format_hint from the stored name's extension).
   [[nodiscard]] std::vector<tools::EmbeddedTexture> textures(std::int64_t model_id);
 
+  /// The collage pre-processing stored for the mesh with this hash, when
+  /// there is a row for it computed with `options` by this encoding version
+  /// and a component still has that mesh; nothing otherwise. A row whose
+  /// bytes do not decode is treated as absent, its problem put in `damage`.
+  [[nodiscard]] std::optional<tools::CollageElement> cached_collage_element(const std::string& mesh_hash,
+                                                                            const tools::PreprocessOptions& options,
+                                                                            std::string* damage = nullptr);
+  /// Stores (replacing) the pre-processing of the mesh with this hash; rows
+  /// no component's mesh has any more are dropped in the same transaction.
+  void store_collage_element(const std::string& mesh_hash, const tools::CollageElement& element);
+
   void set_label(std::int64_t id, const std::string& label);
   void remove_component(std::int64_t id);
   void remove_model(std::int64_t model_id);
@@ -112,6 +124,10 @@ class ComponentLibrary {
  private:
   Database db_;
 };
+
+/// PreprocessOptions as the cache stores them (canonical JSON text: equal
+/// options give equal text).
+[[nodiscard]] std::string collage_options_text(const tools::PreprocessOptions& options);
 
 /// Where the per-user library lives: $ARCHCOLLAGE_LIBRARY, else
 /// $XDG_DATA_HOME/archcollage/library.sqlite, else ~/.local/share/archcollage/library.sqlite.
