@@ -4,6 +4,8 @@
 // cache of pre-processing, and the bad inputs.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <map>
 
@@ -87,7 +89,8 @@ std::string file_bytes(const std::filesystem::path& p) {
 class CliCollage : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const auto dir = testsupport::scratch_dir("cli_collage_library");
+    // By process: ctest runs each test in a process of its own, side by side.
+    const auto dir = testsupport::scratch_dir("cli_collage_library_" + std::to_string(::getpid()));
     for (const Part& p : parts()) {
       const auto obj = dir / (std::string(p.name) + ".obj");
       write_obj(obj, p.mesh);
@@ -106,7 +109,11 @@ class CliCollage : public ::testing::Test {
     ASSERT_EQ(ids_.size(), parts().size()) << "one component per part expected";
     library_ = new std::filesystem::path(dir / "parts.sqlite");
   }
-  static void TearDownTestSuite() { delete library_; }
+  static void TearDownTestSuite() {
+    if (library_) std::filesystem::remove_all(library_->parent_path());
+    delete library_;
+    library_ = nullptr;
+  }
 
   // A fresh folder holding a copy of the library.
   static std::filesystem::path folder(const std::string& name) {
