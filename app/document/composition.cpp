@@ -360,7 +360,21 @@ void save_composition(const Composition& doc, const std::filesystem::path& path)
 Composition load_composition(const std::filesystem::path& path) {
   const std::string text = tools::read_file(path);
   if (text.empty()) throw CompositionError(path.string() + ": the file is empty");
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  // A composition nests a few levels; values nested deeper than this are
+  // never built (a million nested arrays would overflow the stack when
+  // copied), and the file is refused.
+  constexpr int kMaxDepth = 64;
+  bool too_deep = false;
+  const nlohmann::json j = nlohmann::json::parse(
+      text,
+      [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+        if (depth > kMaxDepth) too_deep = true;
+        return depth <= kMaxDepth;
+      },
+      false);
+  if (too_deep)
+    throw CompositionError(path.string() + ": values nest deeper than " + std::to_string(kMaxDepth) +
+                           " levels, which no composition does (the file is damaged or not a composition)");
   if (j.is_discarded()) throw CompositionError(path.string() + ": not valid JSON (truncated or damaged?)");
   try {
     return composition_from_json(j);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "collage_cache.hpp"
 #include "component_library.hpp"
 
 namespace app {
@@ -95,9 +96,11 @@ CollageOutcome CollageSession::run(const CollageRequest& request, const tools::C
       }
       auto it = s.elements.find(s.hash_of[id]);
       if (it == s.elements.end()) {
+        // From the library's cache (computed and stored when missing), as `collage` does.
         tools::CollageControl inner;
         inner.cancel = control.cancel;
-        it = s.elements.emplace(s.hash_of[id], tools::preprocess_element(s.meshes[id], {}, inner)).first;
+        it = s.elements.emplace(s.hash_of[id], collage_element_for(*s.library, id, library_preprocess_options(), inner))
+                 .first;
       }
       elements.push_back(it->second);
       if (control.progress && !control.progress("pre-processing the elements", double(k + 1) / request.components.size()))
