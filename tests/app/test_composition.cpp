@@ -390,3 +390,24 @@ TEST(Composition, EveryTransformFieldAndMasterChainIsChecked) {
   far["instances"][2]["translation"] = {0, std::numeric_limits<double>::infinity(), 0};
   expect_error(far, "instance");
 }
+
+// Deformations nested a million deep (built from a valid file) are refused
+// with a message, not a stack overflow.
+TEST(Composition, DeeplyNestedValuesAreRefused) {
+  const auto dir = testsupport::scratch_dir("composition_deep");
+  Composition doc;
+  UndoStack undo(doc);
+  undo.apply(add_instance(add_building(doc, "pagoda"), "p", {}));
+  std::string text = composition_to_json(doc).dump();
+  const std::string key = "\"deformations\":[]";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, key.size(), "\"deformations\":" + std::string(1000000, '[') + std::string(1000000, ']'));
+  std::ofstream(dir / "deep.archcollage") << text;
+  try {
+    (void)load_composition(dir / "deep.archcollage");
+    FAIL() << "loaded";
+  } catch (const CompositionError& e) {
+    EXPECT_NE(std::string(e.what()).find("deeper"), std::string::npos) << e.what();
+  }
+}
