@@ -143,6 +143,16 @@ std::optional<CollagePanel::Finished> CollagePanel::take_finished() {
   return f;
 }
 
+CollageOutcome CollagePanel::adjust_region(const std::vector<std::size_t>& region, const std::vector<std::size_t>& keep,
+                                           const std::vector<std::size_t>& disregard, ComponentLibrary& library) {
+  if (running()) throw std::logic_error("a collage is being computed");
+  std::vector<std::int64_t> elements;
+  for (const ComponentSummary& c : library.list())
+    if (labels_[c.label]) elements.push_back(c.id);
+  last_ = session_->adjust_region(region, keep, disregard, request_.assembly, elements);
+  return *last_;
+}
+
 CollageOutcome CollagePanel::swap(std::size_t part, std::size_t alternative) {
   if (running()) throw std::logic_error("a collage is being computed");
   last_ = session_->swap(part, alternative);
@@ -223,7 +233,18 @@ CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> s
   if (last_ && selected_part && *selected_part < last_->parts.size()) {
     ImGui::Separator();
     const CollagePart& part = last_->parts[*selected_part];
-    ImGui::Text("Selected part: other candidates here");
+    ImGui::Text("Selected part:");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Keep")) asked.keep = true;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("kept as it is by the next run and region edits");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Disregard")) asked.disregard = true;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("removed, and not placed again there");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Adjust here")) asked.adjust = true;
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("assemble the part of the target it covers again, with the parameters and labels above");
+    ImGui::Text("Other candidates at its spot:");
     for (std::size_t k = 0; k < part.alternatives.size(); ++k) {
       const CollageAlternative& alt = part.alternatives[k];
       std::string name = "component " + std::to_string(alt.component);

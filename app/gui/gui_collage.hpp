@@ -73,6 +73,11 @@ class CollagePanel {
   /// The outcome with part `part` replaced by its alternative `alternative`
   /// (fast: no matching). \throw std::out_of_range, std::logic_error.
   [[nodiscard]] CollageOutcome swap(std::size_t part, std::size_t alternative);
+  /// The region around parts `region` assembled again with the window's
+  /// parameters and elements (see CollageSession::adjust_region); fast (no
+  /// matching), so it runs on the calling thread.
+  [[nodiscard]] CollageOutcome adjust_region(const std::vector<std::size_t>& region, const std::vector<std::size_t>& keep,
+                                             const std::vector<std::size_t>& disregard, ComponentLibrary& library);
   [[nodiscard]] const std::optional<CollageOutcome>& last_outcome() const { return last_; }
   /// The last run's target, while the window shows it as a ghost (its "show target" box).
   [[nodiscard]] const tools::PolygonMesh* ghost() const { return show_ghost_ && ghost_ ? &*ghost_ : nullptr; }
@@ -83,6 +88,7 @@ class CollagePanel {
   struct Asked {
     bool run = false;
     std::optional<std::size_t> swap_alternative;  ///< for the selected part
+    bool keep = false, disregard = false, adjust = false;  ///< for the selected part
   };
   Asked build(bool* open, std::optional<std::size_t> selected_part, ComponentLibrary& library);
 

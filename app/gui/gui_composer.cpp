@@ -843,6 +843,8 @@ void Composer::build_ui() {
       const CollagePanel::Asked asked = collage_->build(&collage_open_, part, library_);
       if (asked.run) run_collage();
       if (asked.swap_alternative && selected_) swap_collage_part(*selected_, *asked.swap_alternative);
+      if (asked.keep && selected_) keep_collage_part(*selected_);
+      if ((asked.adjust || asked.disregard) && selected_) adjust_collage_region(*selected_, asked.disregard);
     } catch (const std::exception& e) {
       report(e.what(), true);
     }
@@ -1215,7 +1217,8 @@ void Composer::run_collage() {
   CollagePanel& panel = collage_panel();
   // The composition as the target is what is on screen, less the last run's parts.
   tools::PolygonMesh mesh;
-  const std::set<InstanceId> previous(collage_parts_.begin(), collage_parts_.end());
+  const std::vector<InstanceId> parts = collage_parts();
+  const std::set<InstanceId> previous(parts.begin(), parts.end());
   for (const Instance& i : doc_->instances())
     if (!previous.count(i.id) || collage_kept_.count(i.id)) mesh.append(instance_world_mesh(*doc_, i.id));
   panel.run(std::move(mesh), library_);
@@ -1240,11 +1243,13 @@ bool Composer::collect_collage() {
 
 std::vector<InstanceId> Composer::collage_parts() const {
   std::vector<InstanceId> out;
-  for (InstanceId id : collage_parts_)
-    if (doc_->find(id)) out.push_back(id);
+  for (const auto* list : {&collage_parts_, &collage_earlier_})
+    for (InstanceId id : *list)
+      if (doc_->find(id)) out.push_back(id);
   return out;
 }
 
+// Its index in the collage session's result (a part kept from an earlier run has none).
 std::optional<std::size_t> Composer::collage_part_index(InstanceId id) const {
   for (std::size_t k = 0; k < collage_parts_.size(); ++k)
     if (collage_parts_[k] == id && doc_->find(id)) return k;
@@ -1252,11 +1257,24 @@ std::optional<std::size_t> Composer::collage_part_index(InstanceId id) const {
 }
 
 void Composer::keep_collage_part(InstanceId id) {
-  if (!collage_part_index(id)) throw std::runtime_error("instance " + std::to_string(id) + " is not a part of the last collage");
+  const auto& parts = collage_parts();
+  if (std::find(parts.begin(), parts.end(), id) == parts.end())
+    throw std::runtime_error("instance " + std::to_string(id) + " is not a part of the collage");
   collage_kept_.insert(id);
 }
 
-void Composer::apply_collage(const CollageOutcome& outcome) {
+void Composer::adjust_collage_region(InstanceId id, bool disregard) {
+  const auto index = collage_part_index(id);
+  if (!index || !collage_) throw std::runtime_error("instance " + std::to_string(id) + " is not a part of the last collage");
+  std::vector<std::size_t> keep, dropped;
+  for (InstanceId k : collage_kept_)
+    if (const auto i = collage_part_index(k)) keep.push_back(*i);
+  if (disregard) dropped.push_back(*index);
+  const CollageOutcome outcome = collage_->adjust_region({*index}, keep, dropped, library_);
+  apply_collage(outcome, true, disregard ? "Disregard collage part" : "Adjust collage region");
+}
+
+void Composer::apply_collage(const CollageOutcome& outcome, bool whole, const std::string& name) {
   // Register each component once (assets live outside the undo state).
   std::map<std::int64_t, std::pair<std::string, std::string>> asset_of;  // component -> (hash, name)
   for (const CollagePart& p : outcome.parts) {
@@ -1266,12 +1284,18 @@ void Composer::apply_collage(const CollageOutcome& outcome) {
                                                 library_.textures(summary.model_id));
     asset_of[p.component] = {doc_->add_asset(std::move(asset)), summary.name};
   }
+  // A run replaces every part not kept; a region edit the session's result,
+  // which it holds whole (its kept parts included, marked).
   std::set<InstanceId> replaced;
-  for (InstanceId id : collage_parts())
-    if (!collage_kept_.count(id)) replaced.insert(id);
+  if (whole) {
+    for (InstanceId id : collage_parts_) replaced.insert(id);
+  } else {
+    for (InstanceId id : collage_parts())
+      if (!collage_kept_.count(id)) replaced.insert(id);
+  }
   const InstanceId first = doc_->state().next_id;
   Command command;
-  command.name = "Automatic collage (" + std::to_string(outcome.parts.size()) + " parts)";
+  command.name = name.empty() ? "Automatic collage (" + std::to_string(outcome.parts.size()) + " parts)" : name;
   command.edit = [outcome, asset_of, replaced, first](CompositionState& state) {
     std::erase_if(state.instances, [&](const Instance& i) { return replaced.count(i.id) > 0; });
     for (Instance& i : state.instances)
@@ -1290,9 +1314,19 @@ void Composer::apply_collage(const CollageOutcome& outcome) {
     state.next_id = first + InstanceId(outcome.parts.size());
   };
   apply(command);
+  if (whole) {
+    for (InstanceId id : collage_parts_) collage_kept_.erase(id);
+  } else {
+    // What a run kept stays where it was, outside its result.
+    collage_earlier_.clear();
+    for (InstanceId id : collage_kept_)
+      if (doc_->find(id)) collage_earlier_.push_back(id);
+  }
   collage_parts_.clear();
-  for (std::size_t k = 0; k < outcome.parts.size(); ++k) collage_parts_.push_back(first + InstanceId(k));
-  for (InstanceId id : collage_kept_) collage_parts_.push_back(id);
+  for (std::size_t k = 0; k < outcome.parts.size(); ++k) {
+    collage_parts_.push_back(first + InstanceId(k));
+    if (outcome.parts[k].kept) collage_kept_.insert(first + InstanceId(k));
+  }
   framed_once_ = false;
   report(command.name + ": " + std::to_string(int(std::round(outcome.coverage * 100))) + "% of the target covered" +
          (outcome.snapped ? ", " + std::to_string(outcome.snapped) + " snapped" : std::string()) +

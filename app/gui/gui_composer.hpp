@@ -87,6 +87,11 @@ class Composer {
   [[nodiscard]] std::vector<InstanceId> collage_parts() const;
   /// Keeps `id` (a part of the last run) when the collage is run again.
   void keep_collage_part(InstanceId id);
+  /// The paper's region control on collage part `id`: "adjust" assembles
+  /// the target it covers again (the window's parameters and labels),
+  /// "disregard" removes it and assembles its region without it; kept parts
+  /// stay. One undo step.
+  void adjust_collage_region(InstanceId id, bool disregard);
   /// Replaces the collage part `id` by alternative `alternative` of its spot (one undo step).
   void swap_collage_part(InstanceId id, std::size_t alternative);
   /// The Segment window (gui_segment.hpp), opened: cut a model file into library components.
@@ -270,9 +275,12 @@ class Composer {
   bool segment_open_ = false;
   std::unique_ptr<CollagePanel> collage_;
   bool collage_open_ = false;
-  std::vector<InstanceId> collage_parts_;  // the last run's instances, in its order
+  std::vector<InstanceId> collage_parts_;  // the parts of the collage session's result, in its order
+  std::vector<InstanceId> collage_earlier_;  // parts kept from runs before it (not in that result)
   std::set<InstanceId> collage_kept_;
-  void apply_collage(const CollageOutcome& outcome);
+  /// Puts an outcome's parts in the document: a run's replace the last
+  /// run's parts not kept; a region edit's (`whole`) replace all of them.
+  void apply_collage(const CollageOutcome& outcome, bool whole = false, const std::string& name = {});
   [[nodiscard]] std::optional<std::size_t> collage_part_index(InstanceId id) const;
 
   // file dialogs and messages

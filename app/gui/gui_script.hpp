@@ -35,6 +35,7 @@
 //   collage-param NAME VALUE   (alpha, min-size, visibility, overlap, coverage, max-elements, upright, finish)
 //   collage-run / collage-cancel / collage-wait (until the run's parts are in the document)
 //   collage-keep [ID]          collage-swap ALTERNATIVE [ID]  (a part of the last run)
+//   collage-adjust [ID]        collage-disregard [ID]  (its region assembled again; without it)
 //
 // touch and await let an outside driver take turns with the script (a test
 // moving the real mouse with xdotool): touch creates FILE, await pauses the

@@ -60,7 +60,7 @@ CollageOutcome outcome_of(const tools::CollageResult& result, const tools::Colla
   out.protrusion = result.protrusion;
   out.times = result.times;
   for (const tools::PlacedElement& p : result.placed) {
-    CollagePart part{ids.at(p.element), p.transform, p.score, p.share, std::nullopt, {}};
+    CollagePart part{ids.at(p.element), p.transform, p.score, p.share, std::nullopt, {}, p.kept};
     for (std::uint32_t c : p.alternatives) {
       const tools::Candidate& cand = matches.candidates.at(c);
       part.alternatives.push_back({c, ids.at(cand.element), cand.transform, cand.score(result.params.alpha)});
@@ -137,6 +137,40 @@ CollageOutcome CollageSession::run(const CollageRequest& request, const tools::C
   out = outcome_of(*s.result, *s.matches, s.library_ids, finish ? &*finish : nullptr);
   out.reassembled_only = reused;
   return out;
+}
+
+CollageOutcome CollageSession::adjust_region(const std::vector<std::size_t>& region, const std::vector<std::size_t>& keep,
+                                             const std::vector<std::size_t>& disregard,
+                                             const tools::AssemblyParams& params,
+                                             const std::vector<std::int64_t>& elements,
+                                             const tools::CollageControl& control) {
+  State& s = *state_;
+  if (!s.result || !s.matches) throw std::logic_error("collage: run it once before adjusting a region");
+  tools::RegionEdit edit;
+  edit.params = params;
+  // The region: the target samples the chosen parts cover.
+  std::vector<std::uint8_t> in_region(s.target->coverage_samples.size(), 0);
+  for (std::size_t k : region) {
+    const auto bits = s.matches->covered_bits(s.result->placed.at(k).candidate);
+    for (std::size_t i = 0; i < in_region.size(); ++i)
+      if (bits[i / 64] >> (i % 64) & 1u) in_region[i] = 1;
+  }
+  for (std::size_t i = 0; i < in_region.size(); ++i)
+    if (in_region[i]) edit.region.push_back(std::uint32_t(i));
+  if (edit.region.empty()) throw tools::CollageError("collage: the chosen parts cover no part of the target");
+  for (std::int64_t id : elements)
+    for (std::size_t k = 0; k < s.library_ids.size(); ++k)
+      if (s.library_ids[k] == id) edit.elements.push_back(std::uint32_t(k));
+  for (std::size_t k : keep) edit.keep.push_back(std::uint32_t(k));
+  for (std::size_t k : disregard) edit.disregard.push_back(std::uint32_t(k));
+  s.result = tools::recompute_region(*s.matches, *s.result, edit, control);
+  std::optional<tools::FinishReport> finish;
+  if (s.finish) {
+    std::vector<tools::PolygonMesh> meshes;
+    for (std::int64_t id : s.library_ids) meshes.push_back(s.meshes.at(id));
+    finish = tools::finish_architectural(*s.result, *s.matches, meshes);
+  }
+  return outcome_of(*s.result, *s.matches, s.library_ids, finish ? &*finish : nullptr);
 }
 
 CollageOutcome CollageSession::swap(std::size_t part, std::size_t alternative) {

@@ -49,6 +49,7 @@ struct CollagePart {
   double share = 0.0;                     ///< of the target it covers
   std::optional<std::size_t> onto;        ///< the part it was snapped onto (index into parts), if any
   std::vector<CollageAlternative> alternatives;  ///< best first, this part's own first
+  bool kept = false;                      ///< kept as it was by a region edit
 };
 
 struct CollageOutcome {
@@ -71,6 +72,16 @@ class CollageSession {
   /// \throw tools::CollageError (an empty target, no elements, ...), tools::CollageCancelled,
   ///        DatabaseError for a damaged library row.
   CollageOutcome run(const CollageRequest& request, const tools::CollageControl& control = {});
+
+  /// The paper's region control: the target around parts `region` (what
+  /// they cover) assembled again with `params`, from the elements `elements`
+  /// (library ids; empty: the run's), parts `keep` kept as they are and
+  /// parts `disregard` removed and not placed again; the parts elsewhere
+  /// stay. Indices are into the previous outcome's parts.
+  /// \throw std::out_of_range, std::logic_error before a run, tools::CollageError.
+  CollageOutcome adjust_region(const std::vector<std::size_t>& region, const std::vector<std::size_t>& keep,
+                               const std::vector<std::size_t>& disregard, const tools::AssemblyParams& params,
+                               const std::vector<std::int64_t>& elements, const tools::CollageControl& control = {});
 
   /// The previous outcome with part `part` replaced by its alternative `alternative`.
   /// \throw std::out_of_range for indices out of range, std::logic_error before a run.

@@ -14,6 +14,7 @@
 #include <assimp/scene.h>
 
 #include "test_support.hpp"
+#include "tools/isolated_import.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/triangulate.hpp"
 
@@ -115,13 +116,29 @@ void BM_ImportModel(benchmark::State& state, const fs::path& path) {
   state.counters["faces"] = static_cast<double>(faces);
 }
 
-// One benchmark per shared model, when the folder is there.
+// The same import in a worker process (what the program does with every
+// model): the in-process import above is its floor, the difference what the
+// isolation costs (the fork, the pipe, encoding and decoding the result).
+void BM_ImportModelIsolated(benchmark::State& state, const fs::path& path) {
+  std::size_t faces = 0;
+  for (auto _ : state) {
+    const tools::ImportedModel model = tools::import_mesh_isolated(path);
+    faces = model.mesh.face_count();
+    benchmark::DoNotOptimize(model.mesh.positions().data());
+  }
+  state.counters["faces"] = static_cast<double>(faces);
+}
+BENCHMARK_CAPTURE(BM_ImportModelIsolated, Obj100k, generated_obj())->Unit(benchmark::kMillisecond);
+
+// One benchmark per shared model, when the folder is there, in process and isolated.
 const bool models_registered = [] {
   if (testsupport::models_dir().empty()) return false;
   for (const char* rel : kModels) {
     const fs::path path = testsupport::model_path(rel);
     if (!fs::exists(path)) continue;
     benchmark::RegisterBenchmark(("BM_ImportModel/" + std::string(rel)).c_str(), BM_ImportModel, path)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_ImportModelIsolated/" + std::string(rel)).c_str(), BM_ImportModelIsolated, path)
         ->Unit(benchmark::kMillisecond);
   }
   return true;

@@ -218,7 +218,9 @@ TEST_F(CliCollage, SameSeedGivesTheSameFileAndTheFinishSnaps) {
   write_obj(dir / "target.obj", target);
   std::string files[2];
   for (int k = 0; k < 2; ++k) {
-    const auto out = dir / ("c" + std::to_string(k) + ".archcollage");
+    std::string name = std::to_string(k);
+    name.insert(0, 1, 'c');  // (not "c" + ...: GCC 12 warns falsely on that)
+    const auto out = dir / (name + ".archcollage");
     const auto r = run("collage " + quote(dir / "target.obj") + " --seed 3 --finish snap --out " + quote(out) + " --json", dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     files[k] = file_bytes(out);

@@ -1023,3 +1023,35 @@ TEST(GuiComposer, CollageFromAMassingSwapAndCancel) {
   // The cancelled run added nothing.
   EXPECT_TRUE(app::load_composition(dir / "cancelled.archcollage").instances().empty());
 }
+
+// The paper's region controls: a kept part survives a region edit as it was,
+// a disregarded one is gone from its spot, and the edit is one undo step.
+TEST(GuiComposer, CollageKeepAndDisregardAPart) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_collage_regions");
+  ASSERT_EQ(run("library list", dir).exit_code, 0);
+  const auto first = dir / "first.archcollage", edited = dir / "edited.archcollage", undone = dir / "undone.archcollage";
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(dir, "regions",
+                                         "collage-target massing 30x12x18; 6x6x30 at 24,6\n"
+                                         "collage-elements central\n"
+                                         "collage-param max-elements 6\n"
+                                         "collage-run\ncollage-wait\n"
+                                         "save " + first.string() + "\n"
+                                         "collage-keep 2\ncollage-disregard 1\n"
+                                         "save " + edited.string() + "\n"
+                                         "undo\n"
+                                         "save " + undone.string() + "\nquit\n"));
+  const app::Composition before = app::load_composition(first);
+  ASSERT_GE(before.instances().size(), 2u) << "too few parts to edit";
+  const app::Composition after = app::load_composition(edited);
+  auto has = [](const app::Composition& doc, const app::Instance& part) {
+    for (const app::Instance& i : doc.instances())
+      if (i.component == part.component && i.transform == part.transform) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(after, before.instances()[1])) << "the kept part moved or went";
+  EXPECT_FALSE(has(after, before.instances()[0])) << "the disregarded part is still there";
+  const app::Composition back = app::load_composition(undone);
+  ASSERT_EQ(back.instances().size(), before.instances().size());
+  for (const app::Instance& i : before.instances()) EXPECT_TRUE(has(back, i)) << "undo did not bring back " << i.name;
+}
