@@ -11,6 +11,9 @@ layout(location = 3) in vec2 in_uv;
 layout(location = 0) out vec3 v_colour;  // lit colour
 layout(location = 1) out vec2 v_uv;
 
+// depth_only.vert must cover the same samples (the back-to-front depth reset): see there.
+precise gl_Position;
+
 // Lighting is per vertex: exact for flat faces (most of architecture), close for smooth
 // ones with diffuse-only light, and it keeps varyings to a minimum, which is what
 // triangle set-up on CPU rasterisers pays for.

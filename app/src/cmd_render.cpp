@@ -14,10 +14,15 @@ const CommandSpec& render_spec() {
       "MODEL --out FILE.png [--size WxH] [--view iso|front|back|left|right|top|bottom] [options]",
       "render a model or a composition to a PNG, headless",
       "Renders MODEL (a model file, or a .archcollage composition) offscreen and writes\n"
-      "a PNG. Needs no display. The view frames the whole model.",
+      "a PNG. Needs no display. The view frames the whole model.\n"
+      "Collage styles (3D Collage, section 6): back-to-front draws each element (a\n"
+      "composition's instance; a model file is one) whole, farthest first, so parts that\n"
+      "intersect look stacked; depth-darkening darkens what lies just behind a nearer\n"
+      "edge, so intersections read as cut out.",
       {{"out", "FILE.png", "the image to write (required)"},
        {"size", "WxH", "image size in pixels (default 1280x720)"},
        {"view", "VIEW", "iso (default), front, back, left, right, top or bottom"},
+       {"style", "STYLE", "standard (default), back-to-front or depth-darkening"},
        {"wireframe", "", "draw polygon outlines over the shading"},
        {"no-grid", "", "leave out the ground grid"},
        {"device", "NAME", "use the Vulkan device whose name contains NAME"}},
@@ -31,6 +36,12 @@ int run_render(const ParsedArgs& args) {
   if (!out) throw UsageError("--out FILE.png is required");
   const auto size = args.value("size") ? parse_size("--size", *args.value("size")) : std::array<int, 2>{1280, 720};
   const auto view = args.value("view") ? parse_view("view", *args.value("view")) : engine::ViewPreset::Iso;
+  engine::RenderOptions style;
+  if (const auto name = args.value("style")) {
+    const auto parsed = engine::parse_render_style(*name);
+    if (!parsed) throw UsageError("--style: '" + *name + "' is not a style (standard, back-to-front, depth-darkening)");
+    style.style = *parsed;
+  }
 
   std::vector<std::string> notes;
   const auto drawables = load_drawables(args.positionals()[0], &notes);
@@ -44,7 +55,7 @@ int run_render(const ParsedArgs& args) {
     engine::Camera camera;
     camera.set_preset(view);
     camera.frame(s.scene.bounds(), float(size[0]) / float(size[1]));
-    target.render(s.scene, camera);
+    target.render(s.scene, camera, style);
     // Through the atomic writer: a full disk keeps the old image and fails.
     tools::write_file_atomically(*out, std::span<const std::uint8_t>(engine::encode_png(target.read_pixels())));
   }

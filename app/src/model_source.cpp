@@ -72,6 +72,7 @@ DrawableScene make_scene(const engine::Context& context, const std::vector<Loade
   std::map<const content::PaintTexture*, const engine::Texture*> paint_textures;  // one upload per paint
   std::map<std::string, const engine::Texture*> loaded;  // one upload per image (texture_key)
   for (const LoadedDrawable& d : drawables) {
+    const auto element = std::uint32_t(&d - drawables.data());  // one element per instance (collage styles)
     box.extend(d.mesh.bounding_box());
     const engine::Texture* paint_texture = nullptr;
     if (d.paint) {
@@ -109,6 +110,7 @@ DrawableScene make_scene(const engine::Context& context, const std::vector<Loade
       item.mesh = s.meshes.back().get();
       item.colour = glm::vec4(1.0f);
       item.wireframe = wireframe;
+      item.element = element;
       s.scene.items.push_back(item);
     }
   }

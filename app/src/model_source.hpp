@@ -49,7 +49,8 @@ struct LoadedDrawable {
 [[nodiscard]] std::string texture_key(const std::string& path, const std::vector<tools::EmbeddedTexture>& embedded);
 
 /// GPU meshes for the drawables plus the scene that draws them, with a ground
-/// grid sized to the model. The meshes must outlive the scene.
+/// grid sized to the model. The meshes must outlive the scene. Each drawable's
+/// items share its index as DrawItem::element (one element per instance).
 struct DrawableScene {
   std::vector<std::unique_ptr<engine::GpuMesh>> meshes;
   std::vector<std::unique_ptr<engine::Texture>> textures;

@@ -204,12 +204,17 @@ PassAttachments make_pass_attachments(const Context& context, VkExtent2D extent,
                                        .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
                                        .samples = samples,
                                        .transient = true});
+  // Single-sample depth is what the depth-darkening style reads (multisampled depth is
+  // resolved into the renderer's own image instead), so it cannot be transient.
+  VkFormatProperties props{};
+  vkGetPhysicalDeviceFormatProperties(context.physical_device(), context.depth_format(), &props);
+  const bool single = samples == VK_SAMPLE_COUNT_1_BIT && (props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);
   a.depth = GpuImage(context, {.extent = extent,
                                .format = context.depth_format(),
-                               .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                               .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | (single ? VK_IMAGE_USAGE_SAMPLED_BIT : 0u),
                                .samples = samples,
                                .aspect = VK_IMAGE_ASPECT_DEPTH_BIT,
-                               .transient = true});
+                               .transient = !single});
   return a;
 }
 

@@ -95,6 +95,8 @@ GpuMesh::GpuMesh(const Context& context, const MeshData& data) {
                                   " has a non-finite position");
     bounds_.extend(v.position);
   }
+  positions_.reserve(n);
+  for (const Vertex& v : data.vertices) positions_.push_back(v.position);
   for (const auto* list : {&data.indices, &data.edge_indices})
     for (uint32_t i : *list)
       if (i >= n)

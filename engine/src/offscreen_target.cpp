@@ -57,7 +57,7 @@ OffscreenTarget::~OffscreenTarget() {
   vkDestroyCommandPool(context_.device(), pool_, nullptr);
 }
 
-bool OffscreenTarget::render(const Scene& scene, const Camera& camera) {
+bool OffscreenTarget::render(const Scene& scene, const Camera& camera, const RenderOptions& options) {
   VK_CHECK(vkResetCommandBuffer(cmd_, 0));
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -93,7 +93,13 @@ bool OffscreenTarget::render(const Scene& scene, const Camera& camera) {
   attachments.colour = attachments_.multisample ? attachments_.multisample.view() : colour_.view();
   attachments.resolve = attachments_.multisample ? colour_.view() : VK_NULL_HANDLE;
   attachments.depth = attachments_.depth.view();
-  renderer_.record(cmd_, 0, attachments, scene, camera);
+  attachments.depth_image = attachments_.depth.handle();
+  try {
+    renderer_.record(cmd_, 0, attachments, scene, camera, options);
+  } catch (...) {
+    vkEndCommandBuffer(cmd_);  // not left recording: the next render() resets it
+    throw;
+  }
 
   transition_images(cmd_, {{.image = colour_.handle(),
                             .old_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,

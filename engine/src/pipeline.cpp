@@ -74,7 +74,17 @@ Pipeline::Pipeline(const Context& context, const PipelineCreateInfo& info, VkPip
     ds.depthCompareOp = info.depth_compare;
 
     VkPipelineColorBlendAttachmentState blend{};
-    blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    if (info.colour_write)
+      blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    if (info.multiply_blend) {
+      blend.blendEnable = VK_TRUE;
+      blend.srcColorBlendFactor = VK_BLEND_FACTOR_ZERO;
+      blend.dstColorBlendFactor = VK_BLEND_FACTOR_SRC_COLOR;
+      blend.colorBlendOp = VK_BLEND_OP_ADD;
+      blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+      blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+      blend.alphaBlendOp = VK_BLEND_OP_ADD;
+    }
     if (info.alpha_blend) {
       blend.blendEnable = VK_TRUE;
       blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;

@@ -1,9 +1,12 @@
 #include "engine/renderer.hpp"
 
+#include "depth_darkening.hpp"
 #include "engine/grid.hpp"
 #include "engine/mesh.hpp"
 #include "vk_check.hpp"
 
+#include <shaders/depth_only_frag.h>
+#include <shaders/depth_only_vert.h>
 #include <shaders/flat_frag.h>
 #include <shaders/line_vert.h>
 #include <shaders/mesh_frag.h>
@@ -43,7 +46,7 @@ static_assert(sizeof(ObjectConstants) == 128);
 // Fraction of the eye distance that edges and lines are pulled forward (see pull_towards_eye).
 constexpr float line_pull = 0.002f;
 
-enum Kind { MeshFill, MeshTextured, WireEdges, WireTriangles, Lines, LinesOnTop, Points, PointsOnTop };
+enum Kind { MeshFill, MeshTextured, WireEdges, WireTriangles, Lines, LinesOnTop, Points, PointsOnTop, DepthReset };
 
 template <std::size_t N>
 std::span<const uint32_t> spirv(const uint32_t (&code)[N]) {
@@ -80,6 +83,7 @@ Renderer::Renderer(const Context& context, const RendererCreateInfo& info) : con
 }
 
 Renderer::~Renderer() {
+  darkening_.reset();
   vkDestroyPipelineCache(context_.device(), cache_, nullptr);
   vkDestroyDescriptorSetLayout(context_.device(), set_layout_, nullptr);
 }
@@ -124,6 +128,16 @@ const Pipeline& Renderer::pipeline(std::optional<Pipeline>& slot, int kind) {
       if (kind == WireEdges) pi.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
       else pi.polygon_mode = VK_POLYGON_MODE_LINE;
       break;
+    case DepthReset:
+      // Writes the far plane (the viewport's depth range is [1, 1] while it draws) under
+      // every sample the element covers, whatever was there: see the back-to-front pass.
+      pi.vertex_spirv = spirv(spirv_depth_only_vert);
+      pi.fragment_spirv = spirv(spirv_depth_only_frag);
+      pi.vertex_bindings = mesh_binding;
+      pi.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)}};
+      pi.depth_compare = VK_COMPARE_OP_ALWAYS;
+      pi.colour_write = false;
+      break;
     case Lines:
     case LinesOnTop:
     case Points:
@@ -145,8 +159,14 @@ const Pipeline& Renderer::pipeline(std::optional<Pipeline>& slot, int kind) {
 }
 
 void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAttachments& target, const Scene& scene,
-                      const Camera& camera) {
+                      const Camera& camera, const RenderOptions& options) {
   if (frame_index >= frames_.size()) throw std::out_of_range("engine::Renderer::record: frame slot out of range");
+  const bool darken = options.style == RenderStyle::depth_darkening;
+  const bool back_to_front = options.style == RenderStyle::back_to_front;
+  const bool multisampled = info_.samples != VK_SAMPLE_COUNT_1_BIT;
+  if (darken && !multisampled && !target.depth_image)
+    throw std::invalid_argument("engine::Renderer::record: depth-darkening without MSAA needs FrameAttachments::depth_image");
+  if (darken) check_depth_darkening_settings(options.depth_darkening);  // before anything is recorded
   FrameData& frame = frames_[frame_index];
   const float aspect = float(target.extent.width) / float(std::max(target.extent.height, 1u));
   const DeviceInfo& device = context_.device_info();
@@ -198,6 +218,19 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth.clearValue.depthStencil = {1.0f, 0};
+  if (darken) {
+    if (!darkening_)
+      darkening_ = std::make_unique<DepthDarkeningPass>(context_, info_.colour_format, uint32_t(frames_.size()), cache_);
+    // MSAA: sample 0 of each pixel, resolved in the pass (every device has that mode), is
+    // as good as any for an effect that is blurred over many pixels anyway.
+    if (const VkImageView resolve = darkening_->begin_frame(cmd, frame_index, target.extent, multisampled)) {
+      depth.resolveMode = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
+      depth.resolveImageView = resolve;
+      depth.resolveImageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    } else {
+      depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    }
+  }
 
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, target.extent};
@@ -246,81 +279,128 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
     return oc;
   };
 
-  // A singular or non-finite model matrix (scale 0, NaN from upstream) has no inverse for
-  // the lighting terms: such items are skipped rather than drawn with garbage.
-  auto drawable = [](const DrawItem& item) {
-    if (!item.visible || !item.mesh) return false;
-    const float det = glm::determinant(glm::mat3(item.model));
-    return std::isfinite(det) && std::abs(det) > 1e-30f;
-  };
-
   const float line_width = device.wide_lines ? std::clamp(scene.line_width, 1.0f, device.max_line_width) : 1.0f;
+  const VkDeviceSize zero_offset = 0;
 
-  // Opaque meshes.
-  bool any_wire = false;
-  for (const DrawItem& item : scene.items) {
-    if (!drawable(item)) continue;
+  auto draw_fill = [&](const DrawItem& item) {
     const Pipeline& p = item.texture ? pipeline(mesh_textured_, MeshTextured) : pipeline(mesh_, MeshFill);
     bind(p);
     const Texture* wanted = item.texture ? item.texture : white_.get();
     if (wanted != bound_texture) push_descriptors(p.layout(), item.texture);
     const ObjectConstants oc = object_constants(item, item.colour);
     vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(oc), &oc);
-    const VkDeviceSize offset = 0;
     const VkBuffer vb = item.mesh->vertex_buffer();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero_offset);
     vkCmdBindIndexBuffer(cmd, item.mesh->index_buffer(), 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, item.mesh->index_count(), 1, 0, 0, 0);
-    any_wire = any_wire || item.wireframe;
-  }
-
+  };
   // Wireframe overlay: the mesh's own edge list where it has one (no triangulation
   // diagonals), else its triangles in line polygon mode.
-  if (any_wire) {
-    for (const DrawItem& item : scene.items) {
-      if (!item.wireframe || !drawable(item)) continue;
-      const bool edges = item.mesh->edge_index_count() > 0;
-      if (!edges && !device.fill_mode_non_solid) continue;
-      const Pipeline& p = edges ? pipeline(wire_edges_, WireEdges) : pipeline(wire_triangles_, WireTriangles);
-      bind(p);
-      if (device.wide_lines) vkCmdSetLineWidth(cmd, std::min(line_width, 1.5f));
-      const ObjectConstants oc = object_constants(item, item.wireframe_colour);
-      vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(oc), &oc);
-      const VkDeviceSize offset = 0;
-      const VkBuffer vb = item.mesh->vertex_buffer();
-      vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-      if (edges) {
-        vkCmdBindIndexBuffer(cmd, item.mesh->edge_buffer(), 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cmd, item.mesh->edge_index_count(), 1, 0, 0, 0);
-      } else {
-        vkCmdBindIndexBuffer(cmd, item.mesh->index_buffer(), 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cmd, item.mesh->index_count(), 1, 0, 0, 0);
-      }
+  auto draw_wire = [&](const DrawItem& item) {
+    const bool edges = item.mesh->edge_index_count() > 0;
+    if (!edges && !device.fill_mode_non_solid) return;
+    const Pipeline& p = edges ? pipeline(wire_edges_, WireEdges) : pipeline(wire_triangles_, WireTriangles);
+    bind(p);
+    if (device.wide_lines) vkCmdSetLineWidth(cmd, std::min(line_width, 1.5f));
+    const ObjectConstants oc = object_constants(item, item.wireframe_colour);
+    vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(oc), &oc);
+    const VkBuffer vb = item.mesh->vertex_buffer();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero_offset);
+    if (edges) {
+      vkCmdBindIndexBuffer(cmd, item.mesh->edge_buffer(), 0, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(cmd, item.mesh->edge_index_count(), 1, 0, 0, 0);
+    } else {
+      vkCmdBindIndexBuffer(cmd, item.mesh->index_buffer(), 0, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(cmd, item.mesh->index_count(), 1, 0, 0, 0);
     }
-  }
+  };
+  auto draw_depth_reset = [&](const DrawItem& item) {
+    const Pipeline& p = pipeline(depth_reset_, DepthReset);
+    bind(p);
+    const ObjectConstants oc = object_constants(item, item.colour);
+    vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(oc), &oc);
+    const VkBuffer vb = item.mesh->vertex_buffer();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero_offset);
+    vkCmdBindIndexBuffer(cmd, item.mesh->index_buffer(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, item.mesh->index_count(), 1, 0, 0, 0);
+  };
 
-  if (vertex_count > 0) {
-    const VkDeviceSize offset = 0;
+  const uint32_t grid_count = uint32_t(grid.size());
+  auto bind_line_vertices = [&] {
     const VkBuffer vb = frame.lines.handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-    // Ground grid after the opaque geometry: blended, hidden behind objects.
-    if (!grid.empty()) {
-      bind(pipeline(lines_, Lines));
-      if (device.wide_lines) vkCmdSetLineWidth(cmd, 1.0f);
-      vkCmdDraw(cmd, uint32_t(grid.size()), 1, 0, 0);
-    }
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero_offset);
+  };
+  auto draw_grid = [&] {
+    if (grid.empty()) return;
+    bind_line_vertices();
+    bind(pipeline(lines_, Lines));
+    if (device.wide_lines) vkCmdSetLineWidth(cmd, 1.0f);
+    vkCmdDraw(cmd, grid_count, 1, 0, 0);
+  };
+  auto draw_lines_and_points = [&](bool on_top) {
+    if (line_count == 0 && scene.points.empty()) return;
+    bind_line_vertices();
     if (line_count > 0) {
-      bind(scene.lines_on_top ? pipeline(lines_on_top_, LinesOnTop) : pipeline(lines_, Lines));
+      bind(on_top ? pipeline(lines_on_top_, LinesOnTop) : pipeline(lines_, Lines));
       if (device.wide_lines) vkCmdSetLineWidth(cmd, line_width);
-      vkCmdDraw(cmd, uint32_t(line_count), 1, uint32_t(grid.size()), 0);
+      vkCmdDraw(cmd, uint32_t(line_count), 1, grid_count, 0);
     }
     if (!scene.points.empty()) {
-      bind(scene.lines_on_top ? pipeline(points_on_top_, PointsOnTop) : pipeline(points_, Points));
-      vkCmdDraw(cmd, uint32_t(scene.points.size()), 1, uint32_t(grid.size() + line_count), 0);
+      bind(on_top ? pipeline(points_on_top_, PointsOnTop) : pipeline(points_, Points));
+      vkCmdDraw(cmd, uint32_t(scene.points.size()), 1, uint32_t(grid_count + line_count), 0);
     }
+  };
+
+  if (back_to_front) {
+    // Painter's order over whole elements. Before an element is drawn, the depth under it is
+    // reset to the far plane by drawing the element itself at depth 1 (viewport depth range
+    // [1, 1], compare ALWAYS, no colour): its own triangles then depth-test only against each
+    // other, and win over everything drawn before. Chosen over
+    //  - clearing depth between elements: a full clear per element costs a whole-frame
+    //    memory pass each on a CPU device, and a rectangle clear needs a conservative
+    //    screen box (unbounded for parts crossing the eye plane) and clears more than needed;
+    //  - a depth-range slice per element: free, but divides depth precision by the element
+    //    count, which brings back z-fighting inside detailed parts.
+    // It costs one depth-only draw per element (no shading, no colour traffic), touches only
+    // the samples the element covers (the same as its fill, bit-identical positions: depth_only.vert), and keeps
+    // full precision. The ground is the farthest layer: grid first, under everything.
+    draw_grid();
+    const VkViewport far_plane_viewport{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 1.0f, 1.0f};
+    bool first = true;
+    for (const ElementDepth& element : elements_back_to_front(scene, camera)) {
+      if (!first) {
+        vkCmdSetViewport(cmd, 0, 1, &far_plane_viewport);
+        for (std::size_t i : element.items) draw_depth_reset(scene.items[i]);
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+      }
+      first = false;
+      for (std::size_t i : element.items) draw_fill(scene.items[i]);
+      for (std::size_t i : element.items)
+        if (scene.items[i].wireframe) draw_wire(scene.items[i]);
+    }
+    // No depth relates elements any more, so overlays go over all of them.
+    draw_lines_and_points(true);
+  } else {
+    bool any_wire = false;
+    for (const DrawItem& item : scene.items) {
+      if (!drawable(item)) continue;
+      draw_fill(item);
+      any_wire = any_wire || item.wireframe;
+    }
+    if (any_wire)
+      for (const DrawItem& item : scene.items)
+        if (item.wireframe && drawable(item)) draw_wire(item);
+    // Ground grid after the opaque geometry: blended, hidden behind objects.
+    draw_grid();
+    draw_lines_and_points(scene.lines_on_top);
   }
 
   vkCmdEndRendering(cmd);
+
+  if (darken)
+    darkening_->record(cmd, frame_index, multisampled ? VK_NULL_HANDLE : target.depth_image,
+                       multisampled ? VK_NULL_HANDLE : target.depth, target.resolve ? target.resolve : target.colour,
+                       camera, scene.bounds(), options.depth_darkening);
 }
 
 }  // namespace engine

@@ -2,7 +2,15 @@
 
 #include "engine/mesh.hpp"
 
+#include <cmath>
+
 namespace engine {
+
+bool drawable(const DrawItem& item) {
+  if (!item.visible || !item.mesh) return false;
+  const float det = glm::determinant(glm::mat3(item.model));
+  return std::isfinite(det) && std::abs(det) > 1e-30f;
+}
 
 Bounds Scene::bounds() const {
   Bounds b;

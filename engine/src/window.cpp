@@ -192,6 +192,7 @@ bool Window::render(const Scene& scene, const Camera& camera) {
   attachments.colour = attachments_.multisample ? attachments_.multisample.view() : swapchain_->views()[image_index];
   attachments.resolve = attachments_.multisample ? swapchain_->views()[image_index] : VK_NULL_HANDLE;
   attachments.depth = attachments_.depth.view();
+  attachments.depth_image = attachments_.depth.handle();
   renderer_->record(cmd, frame_index_, attachments, scene, camera);
 
   if (overlay) {

@@ -10,6 +10,7 @@
 #include "engine/offscreen_target.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/png.hpp"
+#include "engine/render_style.hpp"
 #include "engine/render_target.hpp"
 #include "engine/renderer.hpp"
 #include "engine/scene.hpp"

@@ -103,6 +103,7 @@ class Texture {
 /// What a scene pass draws into besides its final colour image: a transient
 /// multisampled colour image (empty without MSAA, resolved into the final one)
 /// and the depth buffer, both at `samples`. Offscreen and window targets share it.
+/// Single-sample depth can also be sampled (where the format allows), for depth-darkening.
 struct PassAttachments {
   GpuImage multisample;
   GpuImage depth;

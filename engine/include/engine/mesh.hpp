@@ -54,6 +54,9 @@ class GpuMesh {
   uint32_t triangle_count() const { return index_count_ / 3; }
   /// Bounds of the vertex positions in model space.
   const Bounds& bounds() const { return bounds_; }
+  /// Vertex positions in model space, kept on the CPU: the back-to-front style needs each
+  /// element's exact nearest point (its bounding box would misorder rotated or round parts).
+  const std::vector<glm::vec3>& positions() const { return positions_; }
 
  private:
   Buffer vertices_;
@@ -62,6 +65,7 @@ class GpuMesh {
   uint32_t index_count_ = 0;
   uint32_t edge_index_count_ = 0;
   Bounds bounds_;
+  std::vector<glm::vec3> positions_;
 };
 
 }  // namespace engine

@@ -21,6 +21,7 @@ struct OffscreenTargetCreateInfo {
 /// \code
 ///   engine::OffscreenTarget target(context, {.width = 1280, .height = 720});
 ///   target.render(scene, camera);   // blocks until the GPU has finished
+///   target.render(scene, camera, {.style = engine::RenderStyle::depth_darkening});
 ///   target.save_png("view.png");
 /// \endcode
 class OffscreenTarget final : public RenderTarget {
@@ -32,8 +33,11 @@ class OffscreenTarget final : public RenderTarget {
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
 
   VkExtent2D extent() const override { return extent_; }
-  /// Records, submits and waits for one frame; always returns true.
-  bool render(const Scene& scene, const Camera& camera) override;
+  /// Records, submits and waits for one frame (RenderStyle::standard); always returns true.
+  bool render(const Scene& scene, const Camera& camera) override { return render(scene, camera, RenderOptions{}); }
+  /// The same in a collage style: `target.render(scene, camera, {.style = RenderStyle::back_to_front})`.
+  /// \throw std::invalid_argument for depth-darkening settings that are negative or not finite.
+  bool render(const Scene& scene, const Camera& camera, const RenderOptions& options);
   /// The last rendered frame as RGBA8. \throw std::logic_error before the first render().
   RgbaImage read_pixels();
   /// read_pixels() written as PNG. \throw std::runtime_error naming the file on failure.

@@ -22,6 +22,10 @@ struct PipelineCreateInfo {
   bool depth_write = true;
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
   bool alpha_blend = false;
+  /// Result = destination colour * source colour: passes that darken what is already drawn.
+  bool multiply_blend = false;
+  /// Off for passes that only write depth.
+  bool colour_write = true;
   bool dynamic_line_width = false;
   VkFormat colour_format = VK_FORMAT_R8G8B8A8_UNORM;
   VkFormat depth_format = VK_FORMAT_D32_SFLOAT;

@@ -1,11 +1,13 @@
 // Records a Scene into a command buffer as one dynamic-rendering pass: lit opaque meshes,
-// wireframe overlay, ground grid, lines and points. Used by both render targets.
+// wireframe overlay, ground grid, lines and points, composed in one of the RenderStyles
+// (depth-darkening adds two full-screen passes). Used by both render targets.
 #pragma once
 
 #include "engine/buffer.hpp"
 #include "engine/camera.hpp"
 #include "engine/image.hpp"
 #include "engine/pipeline.hpp"
+#include "engine/render_style.hpp"
 #include "engine/scene.hpp"
 
 #include <memory>
@@ -28,7 +30,13 @@ struct FrameAttachments {
   VkImageView colour = VK_NULL_HANDLE;   ///< multisampled image when samples > 1, else the final image
   VkImageView resolve = VK_NULL_HANDLE;  ///< final single-sample image when samples > 1
   VkImageView depth = VK_NULL_HANDLE;
+  /// The depth image itself. RenderStyle::depth_darkening without MSAA reads it in a shader
+  /// (make_pass_attachments gives single-sample depth the SAMPLED usage for this) and
+  /// needs it; with MSAA the renderer resolves depth into an image of its own.
+  VkImage depth_image = VK_NULL_HANDLE;
 };
+
+class DepthDarkeningPass;
 
 class Renderer {
  public:
@@ -38,9 +46,12 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   /// Fills frame slot `frame` (whose previous submission must have completed) with this
-  /// frame's uniforms and line vertices, then records the pass into `cmd`.
+  /// frame's uniforms and line vertices, then records the pass into `cmd`. The final image
+  /// is left in COLOR_ATTACHMENT_OPTIMAL, the depth in DEPTH_ATTACHMENT_OPTIMAL.
+  /// \throw std::invalid_argument for depth-darkening without MSAA and without
+  ///        `target.depth_image`, or with settings that are negative or not finite.
   void record(VkCommandBuffer cmd, uint32_t frame, const FrameAttachments& target, const Scene& scene,
-              const Camera& camera);
+              const Camera& camera, const RenderOptions& options = {});
 
   VkSampleCountFlagBits samples() const { return info_.samples; }
   VkFormat colour_format() const { return info_.colour_format; }
@@ -61,7 +72,8 @@ class Renderer {
   std::vector<FrameData> frames_;
   // Built on first use: pipeline compilation dominates start-up on CPU devices.
   std::optional<Pipeline> mesh_, mesh_textured_, wire_edges_, wire_triangles_, lines_, lines_on_top_, points_,
-      points_on_top_;
+      points_on_top_, depth_reset_;
+  std::unique_ptr<DepthDarkeningPass> darkening_;  // made on the first depth-darkened frame
 };
 
 }  // namespace engine

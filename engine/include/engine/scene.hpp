@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <vector>
 
 namespace engine {
@@ -21,7 +22,14 @@ struct DrawItem {
   bool visible = true;
   bool wireframe = false;  ///< overlay the mesh's edges (its edge list, else its triangle edges)
   glm::vec4 wireframe_colour{0.05f, 0.05f, 0.05f, 1.0f};
+  /// Items with the same id are one element (one object of a collage, however many
+  /// materials it is drawn with): RenderStyle::back_to_front orders and draws whole elements.
+  uint32_t element = 0;
 };
+
+/// Whether the renderer draws `item`: visible, with a mesh, and a model matrix that can be
+/// inverted for lighting (a singular or non-finite one, scale 0 or NaN from upstream, is skipped).
+bool drawable(const DrawItem& item);
 
 struct LineVertex {
   glm::vec3 position{0.0f};
