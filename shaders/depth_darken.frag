@@ -23,7 +23,10 @@ void main() {
     sum += (up + down) * g.x;
     weights += 2.0 * g.x;
   }
-  float delta = sum / weights - scene_depth(texelFetch(depth_buffer, p, 0).r);
+  float d = texelFetch(depth_buffer, p, 0).r;
+  float delta = sum / weights - scene_depth(d);
   float darkening = min(dd.strength * max(-delta, 0.0), dd.max_darkening);
+  // Nothing was drawn where the depth is still the clear value.
+  if (d >= 1.0 && dd.darken_background < 0.5) darkening = 0.0;
   out_factor = vec4(vec3(1.0 - darkening), 1.0);
 }

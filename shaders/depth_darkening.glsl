@@ -10,6 +10,7 @@ layout(push_constant) uniform Darkening {
   float strength;
   float max_darkening;
   int radius;              // taps each side of the centre
+  float darken_background; // 1: the background is darkened too
 } dd;
 
 // Depth-buffer value -> view distance, scaled to the scene's depth range. The background

@@ -25,6 +25,7 @@ struct DarkeningConstants {
   float strength;
   float max_darkening;
   int32_t radius;
+  float darken_background;
 };
 
 constexpr VkFormat blurred_format = VK_FORMAT_R32_SFLOAT;  // normalised depth steps at intersections are small
@@ -176,6 +177,7 @@ void DepthDarkeningPass::record(VkCommandBuffer cmd, uint32_t frame, VkImage dep
   pc.strength = settings.strength;
   pc.max_darkening = settings.max_darkening;
   pc.radius = radius;
+  pc.darken_background = settings.darken_background ? 1.0f : 0.0f;
 
   // Depth becomes readable; the scene pass's colour (and its resolve) must land before the
   // darkening pass blends into it. One barrier for all three.

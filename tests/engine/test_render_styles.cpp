@@ -291,19 +291,22 @@ std::vector<float> expected_factors(const Camera& camera, uint32_t size, const D
   blur(depth, rows, 1, 0);
   blur(rows, blurred, 0, 1);
   for (std::size_t i = 0; i < factor.size(); ++i)
-    factor[i] = 1.0f - std::min(s.strength * std::max(depth[i] - blurred[i], 0.0f), s.max_darkening);
+    factor[i] = depth[i] >= 1.0f && !s.darken_background
+                    ? 1.0f
+                    : 1.0f - std::min(s.strength * std::max(depth[i] - blurred[i], 0.0f), s.max_darkening);
   return factor;
 }
 
 // Depth-darkening darkens the wall just outside the box's silhouette (behind a nearer edge),
 // by what the formula gives on the true depth, and leaves the box's flat face, the wall far
-// from the box and the background far from the wall as they are in standard.
+// from the box and the background far from the wall as they are in standard. The background
+// beside the wall (behind its edge too) is darkened only when asked for.
 TEST_F(RenderStyles, DepthDarkeningDarkensJustBehindASilhouetteAndNothingFlat) {
   WallAndBox setup(context());
   const Camera camera = front_ortho(setup.scene);
   const uint32_t size = 128;
-  const RenderOptions options{.style = RenderStyle::depth_darkening,
-                              .depth_darkening = {.radius = 0.05f, .strength = 6.0f, .max_darkening = 0.75f}};
+  RenderOptions options{.style = RenderStyle::depth_darkening,
+                        .depth_darkening = {.radius = 0.05f, .strength = 6.0f, .max_darkening = 0.75f}};
   const int radius_px = int(std::lround(options.depth_darkening.radius * size));
   const glm::vec2 viewport{float(size), float(size)};
   const float px = glm::length(glm::vec2(camera.ray_from_pixel({1.0f, 0.0f}, viewport).origin -
@@ -314,12 +317,15 @@ TEST_F(RenderStyles, DepthDarkeningDarkensJustBehindASilhouetteAndNothingFlat) {
   const Region box_face{{-h + reach, -h + reach}, {h - reach, h - reach}};
   const Region far_wall{{h + reach, -0.3f}, {2.0f - reach, 0.3f}};
   const Region far_background{{2.0f + reach, -0.3f}, {2.0f + reach + 4.0f * px, 0.3f}};
+  const Region background_by_wall{{2.0f + 1.5f * px, -0.3f}, {2.0f + 4.0f * px, 0.3f}};
   ASSERT_LT(box_face.min.x + 4.0f * px, box_face.max.x);
   ASSERT_LT(far_wall.min.x + 4.0f * px, far_wall.max.x);
   ASSERT_LT(camera.project({far_background.max.x, 0.0f, 0.0f}, viewport).x, float(size)) << "background region off screen";
 
-  for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_4_BIT, VK_SAMPLE_COUNT_1_BIT}) {
-    SCOPED_TRACE("samples " + std::to_string(int(samples)));
+  for (auto [samples, halo] : {std::pair{VK_SAMPLE_COUNT_4_BIT, false}, {VK_SAMPLE_COUNT_1_BIT, false},
+                               {VK_SAMPLE_COUNT_4_BIT, true}}) {
+    SCOPED_TRACE("samples " + std::to_string(int(samples)) + (halo ? ", background darkened" : ""));
+    options.depth_darkening.darken_background = halo;
     const glm::vec2 at = depth_sample_position(samples);
     const std::vector<float> expected = expected_factors(camera, size, options.depth_darkening, at);
     const RgbaImage standard = render(setup.scene, camera, {}, samples, size);
@@ -327,6 +333,10 @@ TEST_F(RenderStyles, DepthDarkeningDarkensJustBehindASilhouetteAndNothingFlat) {
     const float lum_std = glm::dot(mean_in(standard, camera, behind_edge), glm::vec3(1.0f / 3));
     const float lum_dark = glm::dot(mean_in(dark, camera, behind_edge), glm::vec3(1.0f / 3));
     EXPECT_LT(lum_dark, 0.75f * lum_std) << "just behind the silhouette";
+    const float bg_std = glm::dot(mean_in(standard, camera, background_by_wall), glm::vec3(1.0f / 3));
+    const float bg_dark = glm::dot(mean_in(dark, camera, background_by_wall), glm::vec3(1.0f / 3));
+    if (halo) EXPECT_LT(bg_dark, 0.97f * bg_std) << "background beside the wall";
+    else EXPECT_NEAR(bg_dark, bg_std, 0.5f) << "background beside the wall";
     for (const auto& [region, name] : {std::pair{box_face, "box face"}, {far_wall, "wall far from the box"},
                                        {far_background, "background far from the wall"}}) {
       const glm::vec3 a = mean_in(standard, camera, region), b = mean_in(dark, camera, region);

@@ -33,9 +33,13 @@ struct DepthDarkeningSettings {
   /// Radius of the Gaussian (3 sigma) as a fraction of the image height; kept to 1..64 pixels.
   float radius = 0.025f;
   /// Darkening per unit of (blurred depth - depth) below 0.
-  float strength = 6.0f;
+  float strength = 12.0f;
   /// Most a pixel is darkened (0: never, 1: down to black).
   float max_darkening = 0.75f;
+  /// Also darken the background (and the grid on it) around the scene's silhouette, the halo
+  /// of Luft et al.'s figures. Off: only surfaces are darkened, where they pass behind nearer
+  /// ones, which is what makes intersections read as cut out, and the outline stays clean.
+  bool darken_background = false;
 };
 
 struct RenderOptions {
