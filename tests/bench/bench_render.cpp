@@ -1,7 +1,7 @@
 // Frame time of the offscreen renderer (1280x720) against a bare baseline in the same run:
 // one pipeline, one draw of the same vertex/index buffers into the same kind of attachments,
 // nothing else. Both include submission and the wait for the GPU, so they measure real time.
-// Arguments: triangle count, MSAA samples.
+// Arguments: triangle count, MSAA samples. BM_StyleOverStandard: the collage styles' cost.
 #include <benchmark/benchmark.h>
 
 #include <engine/engine.hpp>
@@ -209,6 +209,48 @@ void BM_HeadlessRenderToPng(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 
+/// Each collage style beside standard on the same scene, frames alternating in one loop (same
+/// machine load): eight intersecting spheres of ~12k triangles each (one element each),
+/// 1280x720, grid on. Argument: the style (0 standard, 1 back-to-front, 2 depth-darkening),
+/// MSAA samples.
+void BM_StyleOverStandard(benchmark::State& state) {
+  engine::Context& ctx = bench_context();
+  const engine::GpuMesh& mesh = sphere_mesh(12'500);
+  engine::Scene scene;
+  for (int i = 0; i < 8; ++i) {
+    const float a = float(i) * 0.785398f;
+    scene.items.push_back({.mesh = &mesh,
+                           .model = glm::translate(glm::mat4(1.0f), {1.2f * std::cos(a), 0.3f * float(i % 3), 1.2f * std::sin(a)}),
+                           .colour = {0.4f + 0.07f * float(i), 0.5f, 0.8f - 0.07f * float(i), 1.0f},
+                           .element = uint32_t(i)});
+  }
+  const engine::Camera camera = framed_camera(scene);
+  engine::OffscreenTarget target(ctx, {.width = width, .height = height,
+                                       .max_samples = VkSampleCountFlagBits(state.range(1))});
+  const engine::RenderOptions styled{.style = engine::RenderStyle(state.range(0))};
+  target.render(scene, camera);  // builds pipelines
+  target.render(scene, camera, styled);
+  using clock = std::chrono::steady_clock;
+  clock::duration standard_time{}, style_time{};
+  for (auto _ : state) {
+    const auto t0 = clock::now();
+    target.render(scene, camera);
+    const auto t1 = clock::now();
+    target.render(scene, camera, styled);
+    const auto t2 = clock::now();
+    standard_time += t1 - t0;
+    style_time += t2 - t1;
+  }
+  const double n = double(state.iterations());
+  const double b = std::chrono::duration<double, std::milli>(standard_time).count() / n;
+  const double r = std::chrono::duration<double, std::milli>(style_time).count() / n;
+  state.counters["standard_ms"] = b;
+  state.counters["style_ms"] = r;
+  state.counters["ratio"] = r / b;
+  state.counters["samples"] = double(target.samples());
+  state.SetLabel(std::string(engine::to_string(styled.style)));
+}
+
 void frame_args(benchmark::internal::Benchmark* b) {
   for (int64_t samples : {4, 1})
     for (int64_t tris : {10'000, 100'000, 1'000'000}) b->Args({tris, samples});
@@ -220,4 +262,10 @@ void frame_args(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Baseline)->Apply(frame_args);
 BENCHMARK(BM_Renderer)->Apply(frame_args);
 BENCHMARK(BM_RendererOverBaseline)->Apply(frame_args)->MinTime(2.0);
+BENCHMARK(BM_StyleOverStandard)
+    ->ArgsProduct({{0, 1, 2}, {4, 1}})
+    ->ArgNames({"style", "samples"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 BENCHMARK(BM_HeadlessRenderToPng)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
