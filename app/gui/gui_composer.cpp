@@ -518,6 +518,7 @@ void Composer::update_scene() {
       item.model = model;
       item.colour = glm::vec4(1.0f);  // no tint: it would falsify the paints of texture mode
       item.wireframe = master || picked;
+      item.element = std::uint32_t(inst.id);  // one part, one element of the collage styles
       item.wireframe_colour = picked ? kSelectedWire : kMasterWire;
       scene_.items.push_back(item);
     };
@@ -886,6 +887,13 @@ void Composer::build_menu() {
     }
     if (ImGui::BeginMenu("View")) {
       if (ImGui::MenuItem("Frame all", "F")) frame_all();
+      ImGui::Separator();
+      // The collage styles (3D Collage, section 6): each part drawn whole,
+      // farthest first; or intersections darkened as if cut out.
+      for (const engine::RenderStyle style :
+           {engine::RenderStyle::standard, engine::RenderStyle::back_to_front, engine::RenderStyle::depth_darkening})
+        if (ImGui::MenuItem(std::string(engine::to_string(style)).c_str(), nullptr, window_.render_options.style == style))
+          set_render_style(style);
       ImGui::EndMenu();
     }
   } catch (const std::exception& e) {

@@ -147,6 +147,9 @@ class Composer {
   void decline_recovery();
   [[nodiscard]] Autosave& autosave() { return autosave_; }
 
+  /// View > the drawing style: standard, back to front or depth darkening.
+  void set_render_style(engine::RenderStyle style) { window_.render_options.style = style; }
+
   [[nodiscard]] const Composition& document() const { return *doc_; }
   [[nodiscard]] UndoStack& undo_stack() { return *undo_; }
   [[nodiscard]] std::optional<InstanceId> selected() const { return selected_; }

@@ -30,7 +30,7 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
       {"recover", {0, 0}}, {"decline-recovery", {0, 0}},
       {"collage-target", {1, 12}}, {"collage-elements", {1, 4}}, {"collage-param", {2, 2}}, {"collage-run", {0, 0}},
       {"collage-wait", {0, 0}}, {"collage-cancel", {0, 0}}, {"collage-keep", {0, 1}}, {"collage-swap", {1, 2}},
-      {"collage-adjust", {0, 1}}, {"collage-disregard", {0, 1}},
+      {"collage-adjust", {0, 1}}, {"collage-disregard", {0, 1}}, {"style", {1, 1}},
   };
   return all;
 }
@@ -210,6 +210,11 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
       collage_waiting_ = true;
       collage_deadline_ = std::chrono::steady_clock::now() + std::chrono::minutes(5);
     } else if (a == "collage-keep") composer.keep_collage_part(id_at(line, 1, composer));
+    else if (a == "style") {
+      const auto style = engine::parse_render_style(w[1]);
+      if (!style) throw std::runtime_error("style is standard, back-to-front or depth-darkening");
+      composer.set_render_style(*style);
+    }
     else if (a == "collage-adjust") composer.adjust_collage_region(id_at(line, 1, composer), false);
     else if (a == "collage-disregard") composer.adjust_collage_region(id_at(line, 1, composer), true);
     else if (a == "collage-swap") {

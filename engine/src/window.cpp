@@ -193,7 +193,7 @@ bool Window::render(const Scene& scene, const Camera& camera) {
   attachments.resolve = attachments_.multisample ? swapchain_->views()[image_index] : VK_NULL_HANDLE;
   attachments.depth = attachments_.depth.view();
   attachments.depth_image = attachments_.depth.handle();
-  renderer_->record(cmd, frame_index_, attachments, scene, camera);
+  renderer_->record(cmd, frame_index_, attachments, scene, camera, render_options);
 
   if (overlay) {
     transition_images(cmd, {{.image = image,

@@ -1055,3 +1055,30 @@ TEST(GuiComposer, CollageKeepAndDisregardAPart) {
   ASSERT_EQ(back.instances().size(), before.instances().size());
   for (const app::Instance& i : before.instances()) EXPECT_TRUE(has(back, i)) << "undo did not bring back " << i.name;
 }
+
+// View > the collage styles in the composer window: the same two
+// intersecting parts drawn standard and with depth darkening differ, and
+// darkening never brightens a pixel.
+TEST(GuiComposer, CollageStylesInTheViewMenu) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_styles");
+  const Parts parts = stacking_parts(dir);
+  ASSERT_NE(parts.bottom, 0);
+  const std::string setup = "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
+                            "\nselect 2\ndrag 0 -2 0\nrelease\nselect 1\nkey escape\nframe\nwait 2\n";
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(dir, "standard", setup + "style standard\nwait 2\n"));
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(dir, "darkened", setup + "style depth-darkening\nwait 2\n"));
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(dir, "back", setup + "style back-to-front\nwait 2\n"));
+  const auto standard = engine::read_image(dir / "standard.png");
+  const auto darkened = engine::read_image(dir / "darkened.png");
+  ASSERT_EQ(standard.pixels.size(), darkened.pixels.size());
+  std::size_t darker = 0, brighter = 0;
+  for (std::size_t i = 0; i + 3 < standard.pixels.size(); i += 4) {
+    const int a = standard.pixels[i] + standard.pixels[i + 1] + standard.pixels[i + 2];
+    const int b = darkened.pixels[i] + darkened.pixels[i + 1] + darkened.pixels[i + 2];
+    darker += b + 30 < a;
+    brighter += b > a + 30;
+  }
+  EXPECT_GT(darker, 200u) << "depth darkening darkened nothing";
+  EXPECT_LT(brighter, darker / 20 + 10) << "depth darkening brightened pixels";
+}

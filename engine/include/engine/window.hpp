@@ -73,6 +73,9 @@ class Window final : public RenderTarget {
   /// while minimised. Keys: F frames the scene, 0 iso, 1 front, 2 back, 3 right, 4 left, 5 top.
   void run(Scene& scene, const std::function<void(Window&)>& per_frame = {});
 
+  /// How frames are drawn (the collage styles of render_style.hpp); read each frame.
+  RenderOptions render_options;
+
   Camera& camera() { return camera_; }
   CameraController& controller() { return controller_; }
   GLFWwindow* glfw_window() const { return window_; }
