@@ -271,8 +271,11 @@ ImportedModel import_mesh_isolated(const fs::path& path, const ImportOptions& op
   } catch (const MeshIoError&) {
     throw;
   } catch (const std::exception&) {
+    // Ended without a whole result: a crash caught by a handler of its own
+    // (AddressSanitizer's, in a sanitizer build) or memory ran out mid-way.
     throw MeshIoError(path, "the " + reader_name(path) +
-                                " stopped without a result (it may have run out of memory); nothing was read");
+                                " crashed or ran out of memory on it (it ended without a result): the file is "
+                                "damaged or too large; nothing was read");
   }
 }
 

@@ -4,14 +4,17 @@
 #include <stdexcept>
 #include <vector>
 
-#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/optimal_bounding_box.h>
 #include <glm/geometric.hpp>
 
 namespace tools {
 namespace {
 
-using Kernel = CGAL::Simple_cartesian<double>;
+// Exact predicates: the convex hull the box is fitted to is then a true
+// hull even of nearly coplanar points (with plain doubles CGAL's own
+// postcondition checks fail on such input in a debug build).
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 OrientedBox axis_aligned(std::span<const Vec3> points) {
   Aabb box;
