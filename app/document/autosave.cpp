@@ -87,14 +87,14 @@ void Autosave::remove_file() {
   fs::remove(note_file(file_), ec);
 }
 
-std::optional<std::string> Autosave::tick(const Composition& doc, const std::optional<fs::path>& document_path) {
-  if (!have_seen_) {
-    last_seen_ = last_saved_ = doc.state();
-    have_seen_ = true;
+std::optional<std::string> Autosave::tick(const Composition& doc, std::uint64_t revision,
+                                          const std::optional<fs::path>& document_path) {
+  if (!last_revision_) {
+    last_revision_ = revision;
     return std::nullopt;
   }
-  if (doc.state() != last_seen_) {
-    last_seen_ = doc.state();
+  if (revision != *last_revision_) {
+    last_revision_ = revision;
     ++changes_;
     if (!first_change_) first_change_ = std::chrono::steady_clock::now();
   }
@@ -106,7 +106,6 @@ std::optional<std::string> Autosave::tick(const Composition& doc, const std::opt
 }
 
 std::optional<std::string> Autosave::flush(const Composition& doc, const std::optional<fs::path>& document_path) {
-  if (have_seen_ && doc.state() == last_saved_ && changes_ == 0) return std::nullopt;
   changes_ = 0;
   first_change_.reset();
   try {
@@ -115,8 +114,6 @@ std::optional<std::string> Autosave::flush(const Composition& doc, const std::op
     const std::string note = document_path ? fs::absolute(*document_path).string() : std::string();
     tools::write_file_atomically(note_file(file_), std::span<const char>(note.data(), note.size()));
     save_composition(doc, file_);
-    last_saved_ = last_seen_ = doc.state();
-    have_seen_ = true;
     ++saves_;
   } catch (const std::exception& e) {
     return std::string("autosave failed (your work is not lost, but is not safe against a crash): ") + e.what();
@@ -124,9 +121,8 @@ std::optional<std::string> Autosave::flush(const Composition& doc, const std::op
   return std::nullopt;
 }
 
-void Autosave::saved(const Composition& doc) {
-  last_seen_ = last_saved_ = doc.state();
-  have_seen_ = true;
+void Autosave::saved(std::uint64_t revision) {
+  last_revision_ = revision;
   changes_ = 0;
   first_change_.reset();
   remove_file();

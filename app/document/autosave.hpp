@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -50,15 +51,17 @@ class Autosave {
   Autosave(const Autosave&) = delete;
   Autosave& operator=(const Autosave&) = delete;
 
-  /// Call once a frame (cheap when nothing changed): counts document changes
-  /// and saves when the policy says so. `document_path` is what the document
-  /// was opened from or saved as. A failure to save is returned as a message
-  /// (the session goes on), else nothing.
-  std::optional<std::string> tick(const Composition& doc, const std::optional<std::filesystem::path>& document_path);
-  /// The document was saved by the user, or replaced by another: nothing to
-  /// recover any more until it changes again.
-  void saved(const Composition& doc);
-  /// Saves now if anything changed since the last save.
+  /// Call once a frame: `revision` is the undo stack's (UndoStack::revision),
+  /// so noticing a change costs one comparison. Counts the changes and saves
+  /// when the policy says so. `document_path` is what the document was opened
+  /// from or saved as. A failure to save is returned as a message (the
+  /// session goes on), else nothing.
+  std::optional<std::string> tick(const Composition& doc, std::uint64_t revision,
+                                  const std::optional<std::filesystem::path>& document_path);
+  /// The document at `revision` was saved by the user, or replaced by another
+  /// (a new undo stack: revision 0): nothing to recover until it changes again.
+  void saved(std::uint64_t revision);
+  /// Saves now, whatever the policy says.
   std::optional<std::string> flush(const Composition& doc, const std::optional<std::filesystem::path>& document_path);
 
   [[nodiscard]] const std::filesystem::path& file() const { return file_; }
@@ -69,8 +72,7 @@ class Autosave {
 
   AutosavePolicy policy_;
   std::filesystem::path folder_, file_;
-  CompositionState last_seen_, last_saved_;
-  bool have_seen_ = false;
+  std::optional<std::uint64_t> last_revision_;
   std::size_t changes_ = 0;
   std::optional<std::chrono::steady_clock::time_point> first_change_;
   std::size_t saves_ = 0;

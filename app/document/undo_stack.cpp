@@ -11,6 +11,7 @@ void UndoStack::apply(const Command& command) {
   doc_.replace_state(after);  // validates; throws before anything changed
   done_.push_back({command.name, std::move(before), std::move(after)});
   undone_.clear();
+  ++revision_;
 }
 
 void UndoStack::undo() {
@@ -19,6 +20,7 @@ void UndoStack::undo() {
   done_.pop_back();
   doc_.replace_state(e.before);
   undone_.push_back(std::move(e));
+  ++revision_;
 }
 
 void UndoStack::redo() {
@@ -27,6 +29,7 @@ void UndoStack::redo() {
   undone_.pop_back();
   doc_.replace_state(e.after);
   done_.push_back(std::move(e));
+  ++revision_;
 }
 
 std::optional<std::string> UndoStack::undo_name() const {

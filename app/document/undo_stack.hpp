@@ -7,6 +7,7 @@
 // outside them), which is what makes whole-state snapshots the simple choice.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -34,6 +35,9 @@ class UndoStack {
   [[nodiscard]] std::optional<std::string> undo_name() const;
   [[nodiscard]] std::optional<std::string> redo_name() const;
   /// True when the document changed since the last mark_saved().
+  /// Counts the edits applied, undone and redone: a change of the document
+  /// can be noticed by comparing one number, not the whole state.
+  [[nodiscard]] std::uint64_t revision() const { return revision_; }
   [[nodiscard]] bool modified() const { return !saved_ || doc_.state() != *saved_; }
   void mark_saved() { saved_ = doc_.state(); }
   /// The document is in no file yet (recovered work): modified whatever is undone.
@@ -47,6 +51,7 @@ class UndoStack {
   Composition& doc_;
   std::vector<Entry> done_, undone_;
   std::optional<CompositionState> saved_;
+  std::uint64_t revision_ = 0;
 };
 
 // --- the commands ----------------------------------------------------------

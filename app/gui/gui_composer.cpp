@@ -125,7 +125,7 @@ void Composer::replace_document(std::unique_ptr<Composition> doc, std::optional<
   doc_ = std::move(doc);
   undo_ = std::make_unique<UndoStack>(*doc_);
   undo_->mark_saved();
-  autosave_.saved(*doc_);
+  autosave_.saved(undo_->revision());
   path_ = std::move(path);
   framed_once_ = false;
 }
@@ -164,7 +164,7 @@ void Composer::open(Composition doc, const std::filesystem::path& path) {
 void Composer::save(const std::filesystem::path& path) {
   save_composition(*doc_, path);
   undo_->mark_saved();
-  autosave_.saved(*doc_);
+  autosave_.saved(undo_->revision());
   path_ = path;
   report("Saved " + path.string());
 }
@@ -496,7 +496,7 @@ void Composer::drop_stale_geometry() {
 }
 
 void Composer::update_scene() {
-  if (const auto failed = autosave_.tick(*doc_, path_)) report(*failed, true);
+  if (const auto failed = autosave_.tick(*doc_, undo_->revision(), path_)) report(*failed, true);
   (void)collect_collage();
   release_retired();
   drop_stale_geometry();

@@ -40,28 +40,28 @@ TEST(Autosave, SavesAfterTheStatedEditsAndRemovesItsFileWhenDone) {
   {
     Autosave autosave({.edits = 2, .interval = std::chrono::hours(1)}, dir);
     file = autosave.file();
-    EXPECT_FALSE(autosave.tick(doc, std::nullopt));  // the starting point
+    EXPECT_FALSE(autosave.tick(doc, undo.revision(), std::nullopt));  // the starting point
     undo.apply(add_instance(hash, "a", {}));
-    EXPECT_FALSE(autosave.tick(doc, std::nullopt));
+    EXPECT_FALSE(autosave.tick(doc, undo.revision(), std::nullopt));
     EXPECT_FALSE(std::filesystem::exists(file)) << "saved after one edit of two";
     undo.apply(add_instance(hash, "b", tools::Transform::from_translation({0, 5, 0})));
-    EXPECT_FALSE(autosave.tick(doc, std::string("/somewhere/house.archcollage")));
+    EXPECT_FALSE(autosave.tick(doc, undo.revision(), std::string("/somewhere/house.archcollage")));
     ASSERT_TRUE(std::filesystem::exists(file));
     EXPECT_EQ(load_composition(file).instances().size(), 2u);
     EXPECT_EQ(autosave.saves(), 1u);
     // Nothing changed: no new save.
-    EXPECT_FALSE(autosave.tick(doc, std::nullopt));
+    EXPECT_FALSE(autosave.tick(doc, undo.revision(), std::nullopt));
     EXPECT_EQ(autosave.saves(), 1u);
     // A live session's file is not offered.
     EXPECT_TRUE(find_recoverable_work(dir).empty());
     // Saved by the user: nothing to recover.
-    autosave.saved(doc);
+    autosave.saved(undo.revision());
     EXPECT_FALSE(std::filesystem::exists(file));
     // (The composer ticks every frame, so each edit is seen on its own.)
     undo.apply(add_instance(hash, "c", {}));
-    EXPECT_FALSE(autosave.tick(doc, std::nullopt));
+    EXPECT_FALSE(autosave.tick(doc, undo.revision(), std::nullopt));
     undo.apply(add_instance(hash, "d", {}));
-    EXPECT_FALSE(autosave.tick(doc, std::nullopt));
+    EXPECT_FALSE(autosave.tick(doc, undo.revision(), std::nullopt));
     EXPECT_TRUE(std::filesystem::exists(file));
   }
   EXPECT_FALSE(std::filesystem::exists(file)) << "a session that ended left its recovery file";
@@ -73,9 +73,9 @@ TEST(Autosave, TheIntervalSavesASingleEdit) {
   UndoStack undo(doc);
   const std::string hash = add_building(doc);
   Autosave autosave({.edits = 100, .interval = std::chrono::seconds(0)}, dir);
-  (void)autosave.tick(doc, std::nullopt);
+  (void)autosave.tick(doc, undo.revision(), std::nullopt);
   undo.apply(add_instance(hash, "a", {}));
-  (void)autosave.tick(doc, std::nullopt);
+  (void)autosave.tick(doc, undo.revision(), std::nullopt);
   EXPECT_TRUE(std::filesystem::exists(autosave.file()));
 }
 
