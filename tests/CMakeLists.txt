@@ -34,12 +34,16 @@ endfunction()
 
 set(ARCHCOLLAGE_TEST_LIBS tools)
 archcollage_test_binary(tools_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
+# The atomic writer's file-set move (tools/src/file_set_move.hpp) is tested with a failing rename.
+target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/src)
 
 set(ARCHCOLLAGE_TEST_LIBS content)
 archcollage_test_binary(content_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/content/*.cpp)
 
 set(ARCHCOLLAGE_TEST_LIBS engine)
 archcollage_test_binary(engine_tests render ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
+# The engine's private helpers (vk_check.hpp) are tested directly.
+target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 
 # The document and library rooms need no Vulkan device: their tests link neither engine nor gui.
 set(ARCHCOLLAGE_TEST_LIBS app_library content imaging)

@@ -1,6 +1,10 @@
 #include <GLFW/glfw3.h>
+#include <fcntl.h>
 #include <imgui.h>
+#include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "commands.hpp"
@@ -35,6 +39,43 @@ const CommandSpec& gui_spec() {
   return spec;
 }
 
+namespace {
+
+// ARCHCOLLAGE_FRAME_COUNTER=FILE: the number of frames begun so far, rewritten
+// in place at the start of each, after the frame's input events were polled.
+// Tests that drive the window with real X input (xdotool) wait on it for
+// frames instead of sleeping: two frames after an event, it has been handled.
+class FrameCounterFile {
+ public:
+  FrameCounterFile() {
+    const char* path = std::getenv("ARCHCOLLAGE_FRAME_COUNTER");
+    if (!path || !*path) return;
+    fd_ = ::open(path, O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0600);
+    if (fd_ < 0) throw std::runtime_error(std::string("ARCHCOLLAGE_FRAME_COUNTER: cannot write ") + path);
+  }
+  ~FrameCounterFile() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FrameCounterFile(const FrameCounterFile&) = delete;
+  FrameCounterFile& operator=(const FrameCounterFile&) = delete;
+  void count_frame() {
+    if (fd_ < 0) return;
+    char text[24];
+    // Fixed width, so a reader never sees a shorter number's leftover digits.
+    const int n = std::snprintf(text, sizeof text, "%20llu\n", static_cast<unsigned long long>(++frames_));
+    if (::pwrite(fd_, text, static_cast<std::size_t>(n), 0) != n) {
+      ::close(fd_);
+      fd_ = -1;  // a test hook: stop rather than fail the session
+    }
+  }
+
+ private:
+  int fd_ = -1;
+  std::uint64_t frames_ = 0;
+};
+
+}  // namespace
+
 int run_gui(const ParsedArgs& args) {
   const auto size = args.value("size") ? parse_size("--size", *args.value("size")) : std::array<int, 2>{1400, 850};
   const auto screenshot = args.value("screenshot");
@@ -68,7 +109,9 @@ int run_gui(const ParsedArgs& args) {
       closing = true;
       w.request_close();
     };
+    FrameCounterFile frame_counter;
     window.run(composer.scene(), [&](engine::Window& w) {
+      frame_counter.count_frame();
       if (!closing && glfwWindowShouldClose(w.glfw_window()) && !composer.confirm_close())
         glfwSetWindowShouldClose(w.glfw_window(), GLFW_FALSE);
       double x = 0, y = 0;

@@ -49,13 +49,26 @@ double number(const ScriptLine& line, std::size_t k) {
   return v;
 }
 
+/// A whole number from `lo` to `hi` (a double beyond an integer type's range
+/// is undefined behaviour to convert, so the range comes first).
+std::int64_t whole(const ScriptLine& line, std::size_t k, double lo, double hi, const char* what) {
+  const double v = number(line, k);
+  if (v != std::floor(v) || v < lo || v > hi)
+    throw std::runtime_error("'" + line.words[k] + "' is not " + what + " (a whole number from " +
+                             std::to_string(std::int64_t(lo)) + " to " + std::to_string(std::int64_t(hi)) + ")");
+  return static_cast<std::int64_t>(v);
+}
+
+// Doubles hold every whole number up to 2^53 exactly; ids and counts beyond are not typed by hand.
+constexpr double kLargestWhole = 9007199254740992.0;
+
 std::uint64_t id_at(const ScriptLine& line, std::size_t k, const Composer& composer) {
   if (line.words.size() <= k) {
     if (!composer.selected()) throw std::runtime_error("no instance given and none selected");
     return *composer.selected();
   }
   const double v = number(line, k);
-  if (v < 0 || v != std::floor(v)) throw std::runtime_error("'" + line.words[k] + "' is not an id");
+  if (v < 0 || v != std::floor(v) || v > kLargestWhole) throw std::runtime_error("'" + line.words[k] + "' is not an id");
   return static_cast<std::uint64_t>(v);
 }
 
@@ -117,8 +130,8 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
   const auto& w = line.words;
   const std::string& a = w[0];
   try {
-    if (a == "add") composer.add_component(static_cast<std::int64_t>(number(line, 1)));
-    else if (a == "preview") composer.preview_source(static_cast<std::int64_t>(number(line, 1)));
+    if (a == "add") composer.add_component(whole(line, 1, 0, kLargestWhole, "a component id"));
+    else if (a == "preview") composer.preview_source(whole(line, 1, 0, kLargestWhole, "a component id"));
     else if (a == "find") {
       std::string text;
       for (std::size_t k = 1; k < w.size(); ++k) text += (k > 1 ? " " : "") + w[k];
@@ -194,7 +207,7 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
       } else if (w[1] == "composition") {
         panel.set_target(CollageTargetKind::composition);
       } else if (w[1] == "component" && w.size() == 3) {
-        panel.set_target_component(static_cast<std::int64_t>(number(line, 2)));
+        panel.set_target_component(whole(line, 2, 0, kLargestWhole, "a component id"));
         panel.set_target(CollageTargetKind::component);
       } else {
         throw std::runtime_error("collage-target massing BOXES | composition | component ID");
@@ -219,7 +232,7 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
     else if (a == "collage-disregard") composer.adjust_collage_region(id_at(line, 1, composer), true);
     else if (a == "collage-swap") {
       composer.swap_collage_part(w.size() > 2 ? id_at(line, 2, composer) : id_at(line, 99, composer),
-                                 static_cast<std::size_t>(number(line, 1)));
+                                 static_cast<std::size_t>(whole(line, 1, 0, kLargestWhole, "a candidate number")));
     }
     else if (a == "decline-recovery") composer.decline_recovery();
     else if (a == "redo") composer.redo();
@@ -228,8 +241,8 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
       composer.set_mode(w[1] == "texture" ? ComposerMode::texture : ComposerMode::normal);
     } else if (a == "paint") composer.paint(id_at(line, 1, composer), w[2]);
     else if (a == "deform") {
-      composer.begin_deform(id_at(line, 1, composer), static_cast<tools::PolygonMesh::Index>(number(line, 2)));
-      if (w.size() > 4) composer.set_deform_resolution(static_cast<int>(number(line, 4)));
+      composer.begin_deform(id_at(line, 1, composer), static_cast<tools::PolygonMesh::Index>(whole(line, 2, 0, tools::PolygonMesh::kMaxIndex - 1, "a face number")));
+      if (w.size() > 4) composer.set_deform_resolution(static_cast<int>(whole(line, 4, 1, 64, "a resolution")));
       composer.deform_to(number(line, 3));
       composer.commit_deform();
     } else if (a == "auto-resize") {
@@ -256,7 +269,7 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
       awaiting_ = w[1];
       await_deadline_ = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     }
-    else if (a == "wait") wait_ = static_cast<int>(number(line, 1));
+    else if (a == "wait") wait_ = static_cast<int>(whole(line, 1, 0, 1000000, "a frame count"));
     else if (a == "quit") quit_ = true;
   } catch (const std::exception& e) {
     throw std::runtime_error("script line " + std::to_string(line.number) + " (" + a + "): " + e.what());

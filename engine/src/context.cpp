@@ -58,12 +58,16 @@ bool has_extension(const std::vector<VkExtensionProperties>& list, const char* n
 }
 
 std::vector<VkPhysicalDevice> enumerate_devices(VkInstance instance) {
-  uint32_t count = 0;
-  VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
-  std::vector<VkPhysicalDevice> devices(count);
-  VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
-  devices.resize(count);
-  return devices;
+  return detail::vk_enumerate<VkPhysicalDevice>("vkEnumeratePhysicalDevices", [&](uint32_t* n, VkPhysicalDevice* out) {
+    return vkEnumeratePhysicalDevices(instance, n, out);
+  });
+}
+
+std::vector<VkExtensionProperties> device_extensions(VkPhysicalDevice device) {
+  return detail::vk_enumerate<VkExtensionProperties>(
+      "vkEnumerateDeviceExtensionProperties", [&](uint32_t* n, VkExtensionProperties* out) {
+        return vkEnumerateDeviceExtensionProperties(device, nullptr, n, out);
+      });
 }
 
 std::string device_name_of(VkPhysicalDevice device) {
@@ -90,10 +94,7 @@ std::optional<std::string> unsuitable_reason(VkInstance instance, VkPhysicalDevi
   vkGetPhysicalDeviceFeatures2(device, &f2);
   if (!f13.dynamicRendering || !f13.synchronization2) return std::string("lacks dynamic rendering or synchronization2");
 
-  uint32_t ext_count = 0;
-  vkEnumerateDeviceExtensionProperties(device, nullptr, &ext_count, nullptr);
-  std::vector<VkExtensionProperties> exts(ext_count);
-  vkEnumerateDeviceExtensionProperties(device, nullptr, &ext_count, exts.data());
+  const std::vector<VkExtensionProperties> exts = device_extensions(device);
   if (!has_extension(exts, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)) return std::string("lacks VK_KHR_push_descriptor");
   if (presentation && !has_extension(exts, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) return std::string("lacks VK_KHR_swapchain");
 
@@ -111,15 +112,14 @@ std::optional<std::string> unsuitable_reason(VkInstance instance, VkPhysicalDevi
 }
 
 VkInstance create_instance(const ContextCreateInfo& info, bool* portability_out) {
-  uint32_t layer_count = 0;
-  vkEnumerateInstanceLayerProperties(&layer_count, nullptr);
-  std::vector<VkLayerProperties> layers(layer_count);
-  vkEnumerateInstanceLayerProperties(&layer_count, layers.data());
-
-  uint32_t ext_count = 0;
-  vkEnumerateInstanceExtensionProperties(nullptr, &ext_count, nullptr);
-  std::vector<VkExtensionProperties> available(ext_count);
-  vkEnumerateInstanceExtensionProperties(nullptr, &ext_count, available.data());
+  const auto layers = detail::vk_enumerate<VkLayerProperties>(
+      "vkEnumerateInstanceLayerProperties", [](uint32_t* n, VkLayerProperties* out) {
+        return vkEnumerateInstanceLayerProperties(n, out);
+      });
+  const auto available = detail::vk_enumerate<VkExtensionProperties>(
+      "vkEnumerateInstanceExtensionProperties", [](uint32_t* n, VkExtensionProperties* out) {
+        return vkEnumerateInstanceExtensionProperties(nullptr, n, out);
+      });
 
   std::vector<const char*> extensions;
   std::vector<const char*> enabled_layers;
@@ -296,11 +296,7 @@ Context::Context(const ContextCreateInfo& info) {
 
     std::vector<const char*> extensions{VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
     if (presentation_) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-    uint32_t ext_count = 0;
-    vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &ext_count, nullptr);
-    std::vector<VkExtensionProperties> exts(ext_count);
-    vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &ext_count, exts.data());
-    if (has_extension(exts, "VK_KHR_portability_subset")) extensions.push_back("VK_KHR_portability_subset");
+    if (has_extension(device_extensions(physical_device_), "VK_KHR_portability_subset")) extensions.push_back("VK_KHR_portability_subset");
 
     VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
     di.queueCreateInfoCount = 1;

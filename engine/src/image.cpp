@@ -82,12 +82,10 @@ void GpuImage::release() {
 }
 
 void transition_images(VkCommandBuffer cmd, std::initializer_list<ImageTransition> transitions) {
-  VkImageMemoryBarrier2 barriers[8];
-  uint32_t count = 0;
+  std::vector<VkImageMemoryBarrier2> barriers;
+  barriers.reserve(transitions.size());
   for (const ImageTransition& t : transitions) {
-    if (count == 8) break;
-    VkImageMemoryBarrier2& b = barriers[count++];
-    b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    VkImageMemoryBarrier2& b = barriers.emplace_back(VkImageMemoryBarrier2{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2});
     b.srcStageMask = t.src_stage;
     b.srcAccessMask = t.src_access;
     b.dstStageMask = t.dst_stage;
@@ -100,8 +98,8 @@ void transition_images(VkCommandBuffer cmd, std::initializer_list<ImageTransitio
     b.subresourceRange = {t.aspect, 0, VK_REMAINING_MIP_LEVELS, 0, 1};
   }
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = count;
-  dep.pImageMemoryBarriers = barriers;
+  dep.imageMemoryBarrierCount = static_cast<uint32_t>(barriers.size());
+  dep.pImageMemoryBarriers = barriers.data();
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 

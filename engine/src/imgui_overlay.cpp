@@ -6,12 +6,52 @@
 #include <backends/imgui_impl_vulkan.h>
 #include <imgui.h>
 
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <array>
 #include <atomic>
+#include <deque>
 
 namespace engine {
 namespace {
 
 std::atomic<bool> overlay_exists{false};
+
+// ImGui's default double-click time: the floor the frame-time rule below keeps.
+constexpr float kDoubleClickSeconds = 0.30f;
+
+// Dear ImGui 1.86's GLFW backend holds a button down for a frame when it was
+// pressed at any moment of it, so two clicks inside one frame (a double click
+// while frames are slow) reach ImGui as one. The overlay queues each press
+// and release and hands ImGui one change per button per frame, as ImGui's
+// later input queue does. One overlay exists at a time, so one queue.
+struct ButtonEvents {
+  static constexpr int kButtons = 5;  // ImGuiIO::MouseDown's size
+  std::array<std::deque<bool>, kButtons> pending;
+  std::array<bool, kButtons> down{};
+  GLFWmousebuttonfun chained = nullptr;  // the ImGui backend's callback, which chains the window's
+};
+ButtonEvents button_events;
+
+void queue_mouse_button(GLFWwindow* window, int button, int action, int mods) {
+  if (button >= 0 && button < ButtonEvents::kButtons && action != GLFW_REPEAT)
+    button_events.pending[button].push_back(action == GLFW_PRESS);
+  if (button_events.chained) button_events.chained(window, button, action, mods);
+}
+
+void feed_one_button_change_per_frame() {
+  ImGuiIO& io = ImGui::GetIO();
+  for (int b = 0; b < ButtonEvents::kButtons; ++b) {
+    std::deque<bool>& queue = button_events.pending[b];
+    while (!queue.empty() && queue.front() == button_events.down[b]) queue.pop_front();  // no change
+    if (!queue.empty()) {
+      button_events.down[b] = queue.front();
+      queue.pop_front();
+    }
+    io.MouseDown[b] = button_events.down[b];
+  }
+}
 
 void check_imgui_vk(VkResult result) {
   if (result != VK_SUCCESS) detail::throw_vk_error(result, "Dear ImGui Vulkan backend");
@@ -67,6 +107,8 @@ ImGuiOverlay::ImGuiOverlay(const Context& context, Window& window) : context_(co
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to wherever the app was started
     // Installs its callbacks in front of the window's, chaining to them.
     backend_glfw_ = ImGui_ImplGlfw_InitForVulkan(window.glfw_window(), true);
+    button_events = {};
+    if (backend_glfw_) button_events.chained = glfwSetMouseButtonCallback(window.glfw_window(), queue_mouse_button);
     const auto image_count = uint32_t(window.swapchain().images().size());
     ImGui_ImplVulkan_InitInfo info{};
     info.Instance = context.instance();
@@ -108,7 +150,10 @@ void ImGuiOverlay::release() {
   window_.mouse_captured = nullptr;
   window_.keyboard_captured = nullptr;
   if (backend_vulkan_) ImGui_ImplVulkan_Shutdown();
-  if (backend_glfw_) ImGui_ImplGlfw_Shutdown();
+  if (backend_glfw_) {
+    glfwSetMouseButtonCallback(window_.glfw_window(), button_events.chained);
+    ImGui_ImplGlfw_Shutdown();
+  }
   backend_vulkan_ = backend_glfw_ = false;
   if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
   destroy_framebuffers();
@@ -143,6 +188,11 @@ void ImGuiOverlay::destroy_framebuffers() {
 void ImGuiOverlay::draw(const OverlayFrame& frame) {
   ImGui_ImplVulkan_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  feed_one_button_change_per_frame();
+  // The second click of a double click, handed over two frames after the
+  // first, must still count where frames are slow.
+  ImGuiIO& io = ImGui::GetIO();
+  io.MouseDoubleClickTime = std::max(kDoubleClickSeconds, 2.5f * io.DeltaTime);
   ImGui::NewFrame();
   if (build) build();
   ImGui::Render();

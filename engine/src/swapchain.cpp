@@ -11,10 +11,10 @@ Swapchain::Swapchain(const Context& context, const SwapchainCreateInfo& info) : 
   VkSurfaceCapabilitiesKHR caps;
   VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(gpu, info.surface, &caps));
 
-  uint32_t count = 0;
-  VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, info.surface, &count, nullptr));
-  std::vector<VkSurfaceFormatKHR> formats(count);
-  VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, info.surface, &count, formats.data()));
+  const auto formats = detail::vk_enumerate<VkSurfaceFormatKHR>(
+      "vkGetPhysicalDeviceSurfaceFormatsKHR", [&](uint32_t* n, VkSurfaceFormatKHR* out) {
+        return vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, info.surface, n, out);
+      });
   if (formats.empty()) throw std::runtime_error("the window surface offers no image formats");
   // UNORM, like the offscreen target, so windows and PNGs look the same.
   VkSurfaceFormatKHR chosen = formats.front();
@@ -26,9 +26,10 @@ Swapchain::Swapchain(const Context& context, const SwapchainCreateInfo& info) : 
     }
   format_ = chosen.format;
 
-  VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(gpu, info.surface, &count, nullptr));
-  std::vector<VkPresentModeKHR> modes(count);
-  VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(gpu, info.surface, &count, modes.data()));
+  const auto modes = detail::vk_enumerate<VkPresentModeKHR>(
+      "vkGetPhysicalDeviceSurfacePresentModesKHR", [&](uint32_t* n, VkPresentModeKHR* out) {
+        return vkGetPhysicalDeviceSurfacePresentModesKHR(gpu, info.surface, n, out);
+      });
   VkPresentModeKHR mode = VK_PRESENT_MODE_FIFO_KHR;  // always available
   if (!info.vsync) {
     for (VkPresentModeKHR m : {VK_PRESENT_MODE_MAILBOX_KHR, VK_PRESENT_MODE_IMMEDIATE_KHR})
@@ -67,9 +68,9 @@ Swapchain::Swapchain(const Context& context, const SwapchainCreateInfo& info) : 
   VK_CHECK(vkCreateSwapchainKHR(device_, &ci, nullptr, &swapchain_));
 
   try {
-    VK_CHECK(vkGetSwapchainImagesKHR(device_, swapchain_, &count, nullptr));
-    images_.resize(count);
-    VK_CHECK(vkGetSwapchainImagesKHR(device_, swapchain_, &count, images_.data()));
+    images_ = detail::vk_enumerate<VkImage>("vkGetSwapchainImagesKHR", [&](uint32_t* n, VkImage* out) {
+      return vkGetSwapchainImagesKHR(device_, swapchain_, n, out);
+    });
     for (VkImage image : images_) {
       VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
       vi.image = image;

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,7 +71,10 @@ inline int channel_difference(std::array<uint8_t, 4> a, std::array<uint8_t, 4> b
 
 /// Compares `image` with tests/engine/golden/<name>.png: fails when more than
 /// `max_bad_fraction` of the pixels differ by more than `tolerance` in some channel
-/// (rasterisation rules differ slightly between devices at triangle edges).
+/// (rasterisation rules differ slightly between devices at triangle edges), or
+/// when the differing pixels include a solid 3x3 block anywhere. Edge jitter
+/// moves one-pixel bands; a block means a feature (a point sprite, a thick
+/// line, a small face) is missing, added or moved, however few pixels it has.
 /// Regenerate all goldens with ARCHCOLLAGE_UPDATE_GOLDEN=1 ./engine_tests, then look at them.
 inline void expect_matches_golden(const engine::RgbaImage& image, const std::string& name, int tolerance = 12,
                                   double max_bad_fraction = 0.01) {
@@ -94,12 +98,26 @@ inline void expect_matches_golden(const engine::RgbaImage& image, const std::str
       diff.pixels[i] = diff.pixels[i + 1] = diff.pixels[i + 2] = uint8_t(255 - std::min(255, d * 4));
       if (d > tolerance) ++bad;
     }
+  auto is_bad = [&](uint32_t x, uint32_t y) {
+    return channel_difference(image.at(x, y), expected.at(x, y)) > tolerance;
+  };
+  std::optional<std::pair<uint32_t, uint32_t>> block;
+  for (uint32_t y = 1; y + 1 < image.height && !block; ++y)
+    for (uint32_t x = 1; x + 1 < image.width && !block; ++x) {
+      bool solid = true;
+      for (int dy = -1; dy <= 1 && solid; ++dy)
+        for (int dx = -1; dx <= 1 && solid; ++dx) solid = is_bad(x + dx, y + dy);
+      if (solid) block = std::pair{x, y};
+    }
   const double fraction = double(bad) / (double(image.width) * image.height);
-  if (fraction > max_bad_fraction) {
+  if (fraction > max_bad_fraction || block) {
     const std::filesystem::path dir = testsupport::scratch_dir("golden-" + name);
     engine::write_png(dir / "actual.png", image);
     engine::write_png(dir / "diff.png", diff);
     ADD_FAILURE() << name << ": " << bad << " pixels (" << fraction * 100 << "%) differ by more than " << tolerance
+                  << (block ? "; a solid 3x3 block of them around (" + std::to_string(block->first) + ", " +
+                                  std::to_string(block->second) + ")"
+                            : std::string())
                   << "; actual and diff images in " << dir;
   }
 }

@@ -4,6 +4,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <limits>
 
 using namespace engine;
 using enginetest::channel_difference;
@@ -331,7 +332,18 @@ TEST_F(Offscreen, GoldenIsoScene) {
   scene.lines = {{{-1.5f, 2.5f, 0.0f}, {1, 1, 0, 1}}, {{3.0f, 2.5f, 0.0f}, {1, 1, 0, 1}}};
   scene.points = {{{3.0f, 2.5f, 0.0f}, {1, 0.5f, 0, 1}}};
   Camera camera = camera_for(scene, ViewPreset::Iso);
-  enginetest::expect_matches_golden(render(scene, camera), "iso_scene");
+  const RgbaImage image = render(scene, camera);
+  enginetest::expect_matches_golden(image, "iso_scene");
+  // The small features, each where it projects: the comparison's budget is
+  // about the whole image, these are about themselves.
+  const auto point = pixel_at(image, camera, {3.0f, 2.5f, 0.0f});
+  EXPECT_GT(point[0], 200) << "the orange point";
+  EXPECT_NEAR(point[1], 128, 40) << "the orange point";
+  EXPECT_LT(point[2], 60) << "the orange point";
+  const auto line = pixel_at(image, camera, {0.0f, 2.5f, 0.0f});
+  EXPECT_GT(line[0], 200) << "the yellow line";
+  EXPECT_GT(line[1], 200) << "the yellow line";
+  EXPECT_LT(line[2], 60) << "the yellow line";
 }
 
 TEST_F(Offscreen, GoldenOrthoTopTextured) {
@@ -403,6 +415,32 @@ TEST_F(OffscreenRobustness, SingularOrNanModelMatricesAreSkippedNotDrawn) {
   const RgbaImage image = target.read_pixels();
   for (uint32_t y = 0; y < 64; y += 7)
     for (uint32_t x = 0; x < 64; x += 7) EXPECT_LE(channel_difference(image.at(x, y), bytes(grey)), 1);
+}
+
+// The renderer itself refuses every non-finite matrix entry (what a GPU draws
+// from NaN positions is undefined: lavapipe happens to drop them), and the
+// scene's bounds leave such items out.
+TEST_F(OffscreenRobustness, AnyNonFiniteMatrixEntryMakesAnItemUndrawable) {
+  GpuMesh cube(context(), make_box(glm::vec3(-1), glm::vec3(1)));
+  const DrawItem regular{.mesh = &cube, .model = glm::mat4(1.0f)};
+  EXPECT_TRUE(drawable(regular));
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      for (float bad : {std::nanf(""), std::numeric_limits<float>::infinity()}) {
+        DrawItem item = regular;
+        item.model[c][r] = bad;
+        EXPECT_FALSE(drawable(item)) << "entry [" << c << "][" << r << "] = " << bad;
+      }
+  Scene scene = plain_scene();
+  // Moved far away, with a NaN in the projective row the 3x3 part and the
+  // bounds' affine transform do not read.
+  glm::mat4 far_nan = glm::translate(glm::mat4(1.0f), glm::vec3(100.0f, 0.0f, 0.0f));
+  far_nan[0][3] = std::nanf("");
+  scene.items.push_back(regular);
+  scene.items.push_back({.mesh = &cube, .model = far_nan});
+  const Bounds b = scene.bounds();
+  EXPECT_EQ(b.min, glm::vec3(-1));
+  EXPECT_EQ(b.max, glm::vec3(1)) << "the non-finite item widened the bounds";
 }
 
 }  // namespace

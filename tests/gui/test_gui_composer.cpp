@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <csignal>
 #include <cstdlib>
 #include <chrono>
@@ -581,6 +583,19 @@ TEST(GuiComposer, ScriptErrorsNameTheLine) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("line 1"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("42"), std::string::npos) << r.err;
+
+  // Numbers beyond what an action takes are errors, not wrapped integers
+  // (a double past int's range is undefined behaviour to convert).
+  for (const auto& [line, says] : {std::pair<std::string, std::string>{"wait 1e30", "frame count"},
+                                   {"wait -3", "frame count"},
+                                   {"add 1e300", "component id"},
+                                   {"add 2.5", "component id"},
+                                   {"select 1e30", "not an id"}}) {
+    write(dir / "range.txt", line + "\nquit\n");
+    r = run("gui --size 400x300 --script " + quote(dir / "range.txt"), dir);
+    EXPECT_EQ(r.exit_code, 1) << line;
+    EXPECT_NE(r.err.find(says), std::string::npos) << line << ": " << r.err;
+  }
 }
 
 namespace {
@@ -593,60 +608,87 @@ bool wait_for(const std::filesystem::path& file, int seconds) {
   return false;
 }
 
+// Drives a running composer with real X input. Each event is followed by a
+// wait for two frames the composer reports (ARCHCOLLAGE_FRAME_COUNTER): by
+// then it has polled and handled the event, however slow the machine.
+class XInput {
+ public:
+  XInput(std::filesystem::path counter, std::string pid) : counter_(std::move(counter)) {
+    const std::string find = "xdotool search --sync --onlyvisible --pid " + pid + " | head -1";
+    FILE* out = popen(find.c_str(), "r");
+    char line[64] = {};
+    if (out && std::fgets(line, sizeof line, out)) window_ = std::string(line, std::strcspn(line, "\n"));
+    if (out) pclose(out);
+  }
+  [[nodiscard]] bool found() const { return !window_.empty(); }
+  /// `xdotool COMMAND` (with `--window W` after mousemove), then two frames.
+  void send(const std::string& command) {
+    std::string full = "xdotool " + command;
+    if (command.rfind("mousemove", 0) == 0) full = "xdotool mousemove --window " + window_ + command.substr(9);
+    ASSERT_EQ(std::system(full.c_str()), 0) << full;
+    ASSERT_TRUE(wait_frames(2)) << "the composer drew no frames after: " << full;
+  }
+
+ private:
+  long long frames() const {
+    std::ifstream in(counter_);
+    long long n = -1;
+    in >> n;
+    return in ? n : -1;
+  }
+  bool wait_frames(long long n) const {
+    const long long from = frames();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (frames() >= from + n && from >= 0) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  }
+  std::filesystem::path counter_;
+  std::string window_;
+};
+
 }  // namespace
 
 // The real mouse path: xdotool presses on the part in the middle of the view
 // and shift-drags it a few pixels towards its master; on release it snaps,
 // and that is ONE undoable step (one undo puts it back where it was placed).
+// Each event waits for drawn frames, never for time, and the drag is made
+// once: an input lost on the way is a failure.
 TEST(GuiComposer, MouseDragSnapsInOneUndoableStep) {
   REQUIRE_DISPLAY();
   if (std::system("command -v xdotool >/dev/null 2>&1") != 0) GTEST_SKIP() << "xdotool is not installed";
   const auto dir = testsupport::scratch_dir("gui_mouse");
   const Parts parts = stacking_parts(dir);
   ASSERT_NE(parts.bottom, 0);
-  const auto placed = dir / "placed.archcollage", first_try = dir / "first_try.archcollage",
-             dragged = dir / "dragged.archcollage", undone = dir / "undone.archcollage";
-  // Two rounds: X events reach a window asynchronously, and on a loaded
-  // machine the first drag can land before the window takes pointer input.
-  // The test drags again only when the first drag moved nothing; either way
-  // the last drag must snap and be undone by one undo.
+  const auto placed = dir / "placed.archcollage", dragged = dir / "dragged.archcollage",
+             undone = dir / "undone.archcollage";
   write(dir / "mouse.txt", "add " + std::to_string(parts.bottom) + "\nadd " + std::to_string(parts.central) +
                                "\nframe 2\nsave " + placed.string() + "\nwait 3\ntouch " + (dir / "ready").string() +
-                               "\nawait " + (dir / "go1").string() + "\nsave " + first_try.string() + "\ntouch " +
-                               (dir / "tried").string() + "\nawait " + (dir / "go2").string() + "\nsave " +
-                               dragged.string() + "\nundo\nsave " + undone.string() + "\ntouch " +
-                               (dir / "done").string() + "\n");
-  const std::string launch = "ARCHCOLLAGE_VALIDATION=1 ARCHCOLLAGE_LIBRARY=" + quote(dir / "library.sqlite") + " " +
-                             quote(ARCHCOLLAGE_EXE) + " gui --size 900x600 --script " + quote(dir / "mouse.txt") +
-                             " --screenshot " + quote(dir / "mouse.png") + " >" + quote(dir / "out.txt") + " 2>" +
-                             quote(dir / "err.txt") + " </dev/null & echo $! >" + quote(dir / "pid");
+                               "\nawait " + (dir / "go").string() + "\nsave " + dragged.string() + "\nundo\nsave " +
+                               undone.string() + "\ntouch " + (dir / "done").string() + "\n");
+  const std::string launch = "ARCHCOLLAGE_VALIDATION=1 ARCHCOLLAGE_FRAME_COUNTER=" + quote(dir / "frames") +
+                             " ARCHCOLLAGE_LIBRARY=" + quote(dir / "library.sqlite") + " " + quote(ARCHCOLLAGE_EXE) +
+                             " gui --size 900x600 --script " + quote(dir / "mouse.txt") + " --screenshot " +
+                             quote(dir / "mouse.png") + " >" + quote(dir / "out.txt") + " 2>" + quote(dir / "err.txt") +
+                             " </dev/null & echo $! >" + quote(dir / "pid");
   ASSERT_EQ(std::system(launch.c_str()), 0);
   ASSERT_TRUE(wait_for(dir / "ready", 60)) << "the composer did not get ready";
-  std::ifstream pid_file(dir / "pid");
   std::string pid;
-  pid_file >> pid;
+  std::ifstream(dir / "pid") >> pid;
+  XInput input(dir / "frames", pid);
+  ASSERT_TRUE(input.found()) << "no visible composer window";
   // The viewport's middle lies between the palette (270 px) and the inspector (280 px).
   const int x = (270 + 900 - 280) / 2, y = 300;
-  // Generous pauses: on lavapipe under a loaded CI machine a frame can take a
-  // few hundred milliseconds, and each event must be seen by a frame.
-  std::string drag = "w=$(xdotool search --sync --onlyvisible --pid " + pid + " | head -1) && xdotool mousemove --window $w " +
-                     std::to_string(x) + " " + std::to_string(y) + " && sleep 1 && xdotool keydown shift && sleep 0.5" +
-                     " && xdotool mousedown 1";
-  for (int step = 1; step <= 4; ++step)
-    drag += " && sleep 0.5 && xdotool mousemove --window $w " + std::to_string(x) + " " + std::to_string(y + 2 * step);
-  drag += " && sleep 1 && xdotool mouseup 1 && sleep 0.5 && xdotool keyup shift && sleep 1";
-  EXPECT_EQ(std::system(drag.c_str()), 0);
-  write(dir / "go1", "go\n");
-  ASSERT_TRUE(wait_for(dir / "tried", 60)) << "the script did not save the first try";
-  {
-    const app::Composition before = app::load_composition(placed), tried = app::load_composition(first_try);
-    const app::InstanceId part = before.instances()[1].id;
-    if (tried.instance(part).transform == before.instance(part).transform) {
-      std::cerr << "the first drag moved nothing (events too early); dragging again\n";
-      EXPECT_EQ(std::system(drag.c_str()), 0);
-    }
-  }
-  write(dir / "go2", "go\n");
+  auto at = [](int px, int py) { return " " + std::to_string(px) + " " + std::to_string(py); };
+  ASSERT_NO_FATAL_FAILURE(input.send("mousemove" + at(x, y)));
+  ASSERT_NO_FATAL_FAILURE(input.send("keydown shift"));
+  ASSERT_NO_FATAL_FAILURE(input.send("mousedown 1"));
+  for (int step = 1; step <= 4; ++step) ASSERT_NO_FATAL_FAILURE(input.send("mousemove" + at(x, y + 2 * step)));
+  ASSERT_NO_FATAL_FAILURE(input.send("mouseup 1"));
+  ASSERT_NO_FATAL_FAILURE(input.send("keyup shift"));
+  write(dir / "go", "go\n");
   ASSERT_TRUE(wait_for(dir / "done", 60)) << "the script did not finish";
   for (int i = 0; i < 100 && std::system(("kill -0 " + pid + " 2>/dev/null").c_str()) == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -677,42 +719,35 @@ TEST(GuiComposer, FilePanelDoubleClicksEnterAFolderThenOpenAFile) {
   std::filesystem::create_directories(dir / "models");
   const auto decoy = dir / "models" / "a_decoy.archcollage", inner = dir / "models" / "inner.archcollage";
   const std::string bottom = std::to_string(parts.bottom), central = std::to_string(parts.central);
-  // inner: one part; the decoy: two; the document left open: three. Two
-  // rounds, as in the mouse drag test: X events reach a window
-  // asynchronously, and a loaded machine can lose the first clicks.
-  std::string script = "add " + bottom + "\nsave " + inner.string() + "\nadd " + central + "\nsave " + decoy.string() +
-                       "\nadd " + bottom + "\nsave " + (dir / "outer.archcollage").string() + "\n";
-  for (int round = 1; round <= 2; ++round) {
-    const std::string k = std::to_string(round);
-    script += "file-panel open\nwait 3\ntouch " + (dir / ("ready" + k)).string() + "\nawait " +
-              (dir / ("go" + k)).string() + "\nsave " + (dir / ("try" + k + ".archcollage")).string() + "\n";
-  }
-  write(dir / "clicks.txt", script + "quit\n");
-  const std::string launch = "ARCHCOLLAGE_VALIDATION=1 ARCHCOLLAGE_LIBRARY=" + quote(dir / "library.sqlite") + " " +
-                             quote(ARCHCOLLAGE_EXE) + " gui --size 1280x800 --script " + quote(dir / "clicks.txt") +
-                             " >" + quote(dir / "out.txt") + " 2>" + quote(dir / "err.txt") + " </dev/null & echo $! >" +
+  // inner: one part; the decoy: two; the document left open: three.
+  const std::string script = "add " + bottom + "\nsave " + inner.string() + "\nadd " + central + "\nsave " +
+                             decoy.string() + "\nadd " + bottom + "\nsave " + (dir / "outer.archcollage").string() +
+                             "\nfile-panel open\nwait 3\ntouch " + (dir / "ready").string() + "\nawait " +
+                             (dir / "go").string() + "\nsave " + (dir / "tried.archcollage").string() + "\nquit\n";
+  write(dir / "clicks.txt", script);
+  const std::string launch = "ARCHCOLLAGE_VALIDATION=1 ARCHCOLLAGE_FRAME_COUNTER=" + quote(dir / "frames") +
+                             " ARCHCOLLAGE_LIBRARY=" + quote(dir / "library.sqlite") + " " + quote(ARCHCOLLAGE_EXE) +
+                             " gui --size 1280x800 --script " + quote(dir / "clicks.txt") + " >" +
+                             quote(dir / "out.txt") + " 2>" + quote(dir / "err.txt") + " </dev/null & echo $! >" +
                              quote(dir / "pid");
   ASSERT_EQ(std::system(launch.c_str()), 0);
+  ASSERT_TRUE(wait_for(dir / "ready", 60)) << "the composer did not get ready";
   std::string pid;
-  std::size_t opened = 0;
-  for (int round = 1; round <= 2 && opened != 1 && opened != 2; ++round) {
-    const std::string k = std::to_string(round);
-    ASSERT_TRUE(wait_for(dir / ("ready" + k), 60)) << "the composer did not get ready";
-    if (pid.empty()) std::ifstream(dir / "pid") >> pid;
-    // The panel sits in the middle of a 1280 x 800 window: its listing's first
-    // row at y = 301 (the folder, then in it the decoy), the second at 318.
-    const std::string clicks = "w=$(xdotool search --sync --onlyvisible --pid " + pid +
-                               " | head -1) && xdotool mousemove --window $w 640 700 && sleep 1 && "
-                               "xdotool mousemove --window $w 430 301 && sleep 1 && xdotool click --repeat 2 --delay 80 1 "
-                               "&& sleep 1.5 && xdotool mousemove --window $w 430 318 && sleep 1 && "
-                               "xdotool click --repeat 2 --delay 80 1 && sleep 1.5";
-    EXPECT_EQ(std::system(clicks.c_str()), 0);
-    write(dir / ("go" + k), "go\n");
-    const auto tried = dir / ("try" + k + ".archcollage");
-    ASSERT_TRUE(wait_for(tried, 60)) << "the script did not save round " << k;
-    opened = app::load_composition(tried).instances().size();
-    if (opened == 3) std::cerr << "round " << k << ": the clicks opened nothing (events too early)\n";
-  }
+  std::ifstream(dir / "pid") >> pid;
+  XInput input(dir / "frames", pid);
+  ASSERT_TRUE(input.found()) << "no visible composer window";
+  // The panel sits in the middle of a 1280 x 800 window: its listing's first
+  // row at y = 301 (the folder, then in it the decoy), the second at 318. A
+  // double click is two clicks 80 ms apart, within ImGui's double-click time.
+  ASSERT_NO_FATAL_FAILURE(input.send("mousemove 640 700"));
+  ASSERT_NO_FATAL_FAILURE(input.send("mousemove 430 301"));
+  ASSERT_NO_FATAL_FAILURE(input.send("click --repeat 2 --delay 80 1"));
+  ASSERT_NO_FATAL_FAILURE(input.send("mousemove 430 318"));
+  ASSERT_NO_FATAL_FAILURE(input.send("click --repeat 2 --delay 80 1"));
+  write(dir / "go", "go\n");
+  const auto tried = dir / "tried.archcollage";
+  ASSERT_TRUE(wait_for(tried, 60)) << "the script did not save";
+  const std::size_t opened = app::load_composition(tried).instances().size();
   for (int i = 0; i < 100 && std::system(("kill -0 " + pid + " 2>/dev/null").c_str()) == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   std::ifstream err_file(dir / "err.txt");

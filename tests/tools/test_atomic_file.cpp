@@ -169,3 +169,67 @@ TEST(AtomicFile, SameFileForTwoOutputsIsRefused) {
   EXPECT_THROW(tools::check_distinct_outputs({dir / "a.obj", dir / "b.obj"}), tools::FileError);
   EXPECT_NO_THROW(tools::check_distinct_outputs({dir / "a.obj", dir / "c.obj"}));
 }
+
+#include <fstream>
+#include <sstream>
+
+#include "file_set_move.hpp"
+
+namespace {
+
+std::string text_of(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void put_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+}  // namespace
+
+// An export is a set (model.obj, model.mtl, a texture): when a rename fails
+// part-way, the folder holds the previous set, not new companions beside an
+// old model. Every failing position is tried.
+TEST(AtomicFile, AFileSetThatFailsPartWayLeavesThePreviousSet) {
+  namespace fs = std::filesystem;
+  using tools::detail::StagedMove;
+  const std::vector<std::string> names = {"tex.png", "model.mtl", "model.obj"};  // companions first, as the writer moves them
+  for (std::size_t fail_at = 0; fail_at < names.size(); ++fail_at) {
+    SCOPED_TRACE("rename " + std::to_string(fail_at) + " fails");
+    const fs::path dir = testsupport::scratch_dir("atomic_file_set_" + std::to_string(fail_at));
+    const fs::path staging = dir / ".staging", backups = staging / ".previous";
+    fs::create_directories(backups);
+    // Before: an older export without a texture.
+    put_text(dir / "model.mtl", "old mtl");
+    put_text(dir / "model.obj", "old obj");
+    std::vector<StagedMove> moves;
+    for (const std::string& n : names) {
+      put_text(staging / n, "new " + n);
+      moves.push_back({staging / n, dir / n});
+    }
+    int calls = 0;
+    auto failing_rename = [&](const fs::path& from, const fs::path& to) {
+      if (calls++ == static_cast<int>(fail_at))
+        throw fs::filesystem_error("injected", from, to, std::make_error_code(std::errc::io_error));
+      fs::rename(from, to);
+    };
+    EXPECT_THROW(tools::detail::move_file_set(moves, backups, failing_rename), fs::filesystem_error);
+    EXPECT_FALSE(fs::exists(dir / "tex.png")) << "a file the old set did not have stayed";
+    EXPECT_EQ(text_of(dir / "model.mtl"), "old mtl");
+    EXPECT_EQ(text_of(dir / "model.obj"), "old obj");
+  }
+  // And when nothing fails, the whole new set is in place.
+  const fs::path dir = testsupport::scratch_dir("atomic_file_set_ok");
+  const fs::path staging = dir / ".staging";
+  fs::create_directories(staging / ".previous");
+  put_text(dir / "model.obj", "old obj");
+  std::vector<StagedMove> moves;
+  for (const std::string& n : names) {
+    put_text(staging / n, "new " + n);
+    moves.push_back({staging / n, dir / n});
+  }
+  tools::detail::move_file_set(moves, staging / ".previous",
+                               [](const fs::path& from, const fs::path& to) { fs::rename(from, to); });
+  for (const std::string& n : names) EXPECT_EQ(text_of(dir / n), "new " + n);
+}

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -66,6 +67,27 @@ double signed_patch_area(const DeformResult& r, const Vec3& n) {
   return area;
 }
 
+// The cubic Bernstein polynomials and the bicubic patch by their
+// definitions, as oracles independent of tools::cubic_bernstein and
+// tools::BezierPatch.
+std::array<double, 4> bernstein(double t) {
+  const double s = 1.0 - t;
+  return {s * s * s, 3.0 * t * s * s, 3.0 * t * t * s, t * t * t};
+}
+Vec3 bezier_point(const tools::ControlNet& net, double u, double v) {
+  const auto bu = bernstein(u), bv = bernstein(v);
+  Vec3 p(0.0);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) p += bu[i] * bv[j] * net[i][j];
+  return p;
+}
+tools::ControlNet moved_net(const tools::ControlNet& net, const tools::ControlNet& offsets) {
+  tools::ControlNet out = net;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) out[i][j] += offsets[i][j];
+  return out;
+}
+
 // What must hold for every deformation of a closed mesh.
 void expect_watertight_and_fixed_outline(const PolygonMesh& base, const DeformResult& r) {
   const auto before = tools::build_edge_topology(base);
@@ -81,8 +103,9 @@ void expect_watertight_and_fixed_outline(const PolygonMesh& base, const DeformRe
 
 TEST(BezierPatch, BernsteinBasisAndBilinearNet) {
   for (double t : {0.0, 0.25, 0.5, 0.9, 1.0}) {
-    const auto b = tools::cubic_bernstein(t);
+    const auto b = tools::cubic_bernstein(t), expected = bernstein(t);
     EXPECT_NEAR(b[0] + b[1] + b[2] + b[3], 1.0, 1e-15);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(b[i], expected[i], 1e-15) << "B" << i << "(" << t << ")";
   }
   EXPECT_DOUBLE_EQ(tools::cubic_bernstein(0.5)[1], 0.375);
   // A net made by bilinear interpolation of four points is that bilinear map.
@@ -97,6 +120,7 @@ TEST(BezierPatch, BernsteinBasisAndBilinearNet) {
     for (double v : {0.0, 0.3, 0.7}) {
       const Vec3 expected = (1 - u) * (1 - v) * p00 + u * (1 - v) * p10 + u * v * p11 + (1 - u) * v * p01;
       EXPECT_NEAR(glm::length(patch.evaluate(u, v) - expected), 0.0, 1e-12);
+      EXPECT_NEAR(glm::length(bezier_point(patch.control, u, v) - expected), 0.0, 1e-12);
     }
 }
 
@@ -131,11 +155,11 @@ TEST(BezierPatch, LiftingTheCentralPointsLiftsTheCentreByNineSixteenths) {
   EXPECT_NEAR(centre.z, 1.0 + 9.0 / 16.0 * h, 1e-12);
   EXPECT_NEAR(centre.x, 1.0, 1e-12);
   EXPECT_NEAR(centre.y, 1.5, 1e-12);
-  EXPECT_NEAR(glm::length(r.patch.evaluate(0.5, 0.5) - centre), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(bezier_point(r.patch.control, 0.5, 0.5) - centre), 0.0, 1e-12);
   // Every interior grid point rose, by the Bernstein weights' sum there.
   for (int j = 1; j < 10; ++j)
     for (int i = 1; i < 10; ++i) {
-      const auto bu = tools::cubic_bernstein(i / 10.0), bv = tools::cubic_bernstein(j / 10.0);
+      const auto bu = bernstein(i / 10.0), bv = bernstein(j / 10.0);
       EXPECT_NEAR(r.mesh.position(r.grid_vertices[j * 11 + i]).z, 1.0 + h * (bu[1] + bu[2]) * (bv[1] + bv[2]), 1e-12);
     }
   expect_watertight_and_fixed_outline(box, r);
@@ -237,9 +261,10 @@ TEST(BezierPatch, ChangingTheResolutionKeepsTheSurface) {
       const Vec3 a = coarse.mesh.position(coarse.grid_vertices[j * 11 + i]);
       const Vec3 b = fine.mesh.position(fine.grid_vertices[2 * j * 21 + 2 * i]);
       EXPECT_NEAR(glm::length(a - b), 0.0, 1e-12) << i << ", " << j;
-      EXPECT_NEAR(glm::length(a - prepared.evaluate(i / 10.0, j / 10.0, d.offsets)), 0.0, 1e-12);
-      // The four-sided patch is the Bezier patch of the moved net.
-      EXPECT_NEAR(glm::length(a - coarse.patch.evaluate(i / 10.0, j / 10.0)), 0.0, 1e-12);
+      // The four-sided patch is the Bezier patch of the moved net, by its definition.
+      const Vec3 expected = bezier_point(moved_net(coarse.initial_patch.control, d.offsets), i / 10.0, j / 10.0);
+      EXPECT_NEAR(glm::length(a - expected), 0.0, 1e-12);
+      EXPECT_NEAR(glm::length(prepared.evaluate(i / 10.0, j / 10.0, d.offsets) - expected), 0.0, 1e-12);
     }
   expect_watertight_and_fixed_outline(box, finest);
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "tools/mesh_blob.hpp"
 
@@ -86,4 +88,46 @@ TEST(MeshBlob, ContentHashTellsMeshesApart) {
   EXPECT_EQ(tools::content_hash(a), tools::content_hash(a));
   EXPECT_NE(tools::content_hash(a), tools::content_hash(b));
   EXPECT_EQ(tools::content_hash(a).size(), 64u);  // SHA-256
+}
+
+namespace {
+
+// Little-endian bytes of an unsigned value, least significant first: the
+// documented layout spelled out by shifts, whatever the host's byte order.
+void little_endian(std::vector<std::uint8_t>& out, std::uint64_t value, int bytes) {
+  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<std::uint8_t>(value >> (8 * i)));
+}
+
+}  // namespace
+
+TEST(MeshBlob, LayoutIsTheDocumentedLittleEndianBytes) {
+  PolygonMesh m;
+  m.add_vertex({0.0, 1.0, 2.0});
+  m.add_vertex({-0.5, 0.0, 0.0});
+  m.add_vertex({1.0, 1.0, -0.5});
+  m.add_face({0, 1, 2});
+
+  // IEEE 754 bit patterns, by hand.
+  const std::uint64_t zero = 0, one = 0x3FF0000000000000, two = 0x4000000000000000, minus_half = 0xBFE0000000000000;
+  const std::uint32_t f_point_eight = 0x3F4CCCCD, f_one = 0x3F800000;
+  std::vector<std::uint8_t> expected{'A', 'C', 'M', 'E', 'S', 'H'};
+  little_endian(expected, 1, 2);  // version
+  little_endian(expected, 3, 8);  // vertices
+  little_endian(expected, 1, 8);  // faces
+  little_endian(expected, 1, 4);  // materials
+  little_endian(expected, 0, 1);  // no uvs
+  for (std::uint64_t bits : {zero, one, two, minus_half, zero, zero, one, one, minus_half}) little_endian(expected, bits, 8);
+  little_endian(expected, 3, 4);  // valence
+  for (std::uint64_t v : {0, 1, 2}) little_endian(expected, v, 4);
+  little_endian(expected, 0, 4);  // face material
+  little_endian(expected, 7, 4);
+  for (char c : std::string("default")) expected.push_back(static_cast<std::uint8_t>(c));
+  for (std::uint32_t bits : {f_point_eight, f_point_eight, f_point_eight, f_one}) little_endian(expected, bits, 4);
+  little_endian(expected, 0, 4);  // no texture
+
+  const std::vector<std::uint8_t> bytes = tools::encode_mesh_blob(m);
+  EXPECT_EQ(bytes, expected);
+  const PolygonMesh back = tools::decode_mesh_blob(expected);
+  EXPECT_EQ(back.position(1), Vec3(-0.5, 0.0, 0.0));
+  EXPECT_EQ(back.position(2), Vec3(1.0, 1.0, -0.5));
 }

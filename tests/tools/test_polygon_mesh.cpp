@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <stdexcept>
+#include <string>
 
 #include "tools/polygon_mesh.hpp"
 
@@ -157,17 +159,47 @@ TEST(PolygonMesh, BulkWriteRejectsBadRowsAndClears) {
   }
 }
 
-// Trusted rows (the cut's) skip the check in release builds; debug builds,
-// which CI's sanitizer run uses, still check them.
-TEST(PolygonMesh, TrustedBulkWriteIsCheckedInDebugBuilds) {
+// Trusted rows (the cut's) are checked in debug builds only (CI's sanitizer
+// run is one); in every build they must give the mesh add_face would make.
+TEST(PolygonMesh, TrustedBulkWriteGivesTheAddFaceMeshAndIsCheckedInDebugBuilds) {
   PolygonMesh m;
-  auto rows = write_square_and_triangle(m, false);
-#ifdef NDEBUG
+  write_square_and_triangle(m, false);
   m.finish_bulk_write(PolygonMesh::BulkCheck::trusted);
-  EXPECT_EQ(m.face_count(), 2u);
-  (void)rows;
-#else
+  PolygonMesh reference;
+  for (Vec3 p : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), Vec3(2, 0, 0)}) reference.add_vertex(p);
+  reference.add_face({0, 1, 2, 3});
+  reference.add_face({1, 4, 2});
+  EXPECT_EQ(m.positions(), reference.positions());
+  EXPECT_EQ(m.corner_vertices(), reference.corner_vertices());
+  ASSERT_EQ(m.face_count(), reference.face_count());
+  for (PolygonMesh::Index f = 0; f < m.face_count(); ++f) EXPECT_EQ(m.valence(f), reference.valence(f));
+  EXPECT_NEAR(m.face_area(0) + m.face_area(1), 1.5, 1e-15);
+
+  PolygonMesh bad;
+  auto rows = write_square_and_triangle(bad, false);
   rows.corners[5] = 9;  // no such vertex
-  EXPECT_THROW(m.finish_bulk_write(PolygonMesh::BulkCheck::trusted), std::invalid_argument);
+#ifdef NDEBUG
+  std::cout << "[   NOTE   ] release build: trusted rows are not validated (the debug/sanitize run checks that)\n";
+#else
+  EXPECT_THROW(bad.finish_bulk_write(PolygonMesh::BulkCheck::trusted), std::invalid_argument);
 #endif
+  EXPECT_THROW(bad.finish_bulk_write(PolygonMesh::BulkCheck::checked), std::invalid_argument);
+}
+
+// 32-bit indices: the room check every growth path asks (a mesh of 2^32
+// vertices or corners is 100 GB, past any test machine, so the arithmetic is
+// tested at its edges directly).
+TEST(PolygonMesh, IndexRoomStopsAtTheLargest32BitIndex) {
+  constexpr std::size_t max = PolygonMesh::kMaxIndex;
+  EXPECT_NO_THROW(PolygonMesh::check_index_room(0, max, "vertices"));
+  EXPECT_NO_THROW(PolygonMesh::check_index_room(max - 10, 10, "vertices"));
+  EXPECT_THROW(PolygonMesh::check_index_room(max - 10, 11, "vertices"), std::length_error);
+  EXPECT_THROW(PolygonMesh::check_index_room(max, 1, "corners"), std::length_error);
+  EXPECT_THROW(PolygonMesh::check_index_room(1, std::size_t(-1), "corners"), std::length_error);  // no wrap in the sum
+  try {
+    PolygonMesh::check_index_room(std::size_t(3) << 31, std::size_t(1) << 31, "corners");
+    ADD_FAILURE() << "expected std::length_error";
+  } catch (const std::length_error& e) {
+    EXPECT_NE(std::string(e.what()).find("corners"), std::string::npos) << e.what();
+  }
 }

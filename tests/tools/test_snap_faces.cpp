@@ -49,6 +49,40 @@ void expect_snapped(const SnapResult& r, const tools::SnapComponent& slave, doub
     }
 }
 
+// Brute force over the two faces' outlines in world space, not the result's
+// own measures: every slave edge parallels some master edge, and (when
+// `inside`) every slave corner lies within the convex master face.
+void expect_edges_aligned(const SnapResult& r, const tools::SnapComponent& master, const tools::SnapComponent& slave,
+                          bool inside, double diag) {
+  auto world_loop = [](const tools::SnapComponent& c, std::size_t region, const Transform& t) {
+    std::vector<Vec3> out;
+    for (auto v : c.regions[region].boundary_loops[0]) out.push_back(t.apply_point(c.mesh->position(v)));
+    return out;
+  };
+  const std::vector<Vec3> m = world_loop(master, r.faces.master.region, master.transform);
+  const std::vector<Vec3> s = world_loop(slave, r.faces.slave.region, r.slave_transform);
+  ASSERT_GE(m.size(), 3u);
+  ASSERT_GE(s.size(), 3u);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec3 e = s[(i + 1) % s.size()] - s[i];
+    if (glm::length(e) < 1e-9 * diag) continue;
+    double best = 1.0;
+    for (std::size_t j = 0; j < m.size(); ++j) {
+      const Vec3 f = m[(j + 1) % m.size()] - m[j];
+      if (glm::length(f) > 1e-9 * diag) best = std::min(best, glm::length(glm::cross(glm::normalize(e), glm::normalize(f))));
+    }
+    EXPECT_LT(best, 1e-9) << "slave edge " << i << " parallels no master edge";
+  }
+  if (!inside) return;
+  const Vec3 n = r.master_face.normal;
+  for (const Vec3& p : s)
+    for (std::size_t j = 0; j < m.size(); ++j) {
+      // Outward test against each master edge (loops run counter-clockwise about n).
+      const Vec3 edge = m[(j + 1) % m.size()] - m[j];
+      EXPECT_GE(glm::dot(glm::cross(edge, p - m[j]), n), -1e-9 * diag) << "slave corner outside the master face";
+    }
+}
+
 // Master: a 2 x 2 x 1 box at the origin; slave above it turned by `yaw` about z.
 struct StackedPair {
   PolygonMesh master_mesh = snaptest::grid_box(Vec3(2, 2, 1), 2);
@@ -87,6 +121,10 @@ TEST(SnapFaces, BoxesUnderRandomPlacementsEndCoplanarOpposedAndAligned) {
       expect_snapped(r, slave, 3.0);
       // Dominant edges agree: every slave outline edge parallels a master edge.
       EXPECT_LT(r.fit.residual_angle, 1e-9) << "trial " << trial;
+      {
+        SCOPED_TRACE("trial " + std::to_string(trial));
+        expect_edges_aligned(r, master, slave, resize == tools::AutoResize::fit_inside, 3.0);
+      }
       if (resize == tools::AutoResize::off) {
         EXPECT_DOUBLE_EQ(r.scale, 1.0);
         EXPECT_NEAR(r.slave_face.area, r.faces.slave.area, 1e-12);

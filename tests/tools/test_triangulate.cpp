@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <vector>
 
@@ -65,6 +66,35 @@ void expect_corners_used(const PolygonMesh& m, const tools::Triangulation& t) {
     for (const auto& tri : t.triangles) used = used || tri[0] == v || tri[1] == v || tri[2] == v;
     EXPECT_TRUE(used) << "corner " << v;
   }
+}
+
+// Brute force: does any pair of non-adjacent edges of face f's outline,
+// projected on the plane of its Newell normal, meet (cross, touch or
+// overlap)? Repeated corners count as touching.
+bool outline_crosses_itself(const PolygonMesh& m, PolygonMesh::Index f) {
+  const Vec3 n = m.face_normal(f);
+  const Vec3 u = glm::normalize(std::abs(n.x) < 0.9 ? glm::cross(n, Vec3(1, 0, 0)) : glm::cross(n, Vec3(0, 1, 0)));
+  const Vec3 v = glm::cross(n, u);
+  std::vector<Vec2> p;
+  for (auto i : m.face(f)) p.push_back({glm::dot(m.position(i), u), glm::dot(m.position(i), v)});
+  const std::size_t k = p.size();
+  auto orient = [](Vec2 a, Vec2 b, Vec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); };
+  auto on_segment = [](Vec2 a, Vec2 b, Vec2 c) {
+    return std::min(a.x, b.x) <= c.x && c.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= c.y && c.y <= std::max(a.y, b.y);
+  };
+  auto meet = [&](Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+    const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+    if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) return true;
+    return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) || (o3 == 0 && on_segment(c, d, a)) ||
+           (o4 == 0 && on_segment(c, d, b));
+  };
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i + 1; j < k; ++j) {
+      if (p[i] == p[j]) return true;
+      if (j == i + 1 || (i == 0 && j == k - 1)) continue;  // adjacent edges share a corner
+      if (meet(p[i], p[(i + 1) % k], p[j], p[(j + 1) % k])) return true;
+    }
+  return false;
 }
 
 const glm::dmat4 kTilted = glm::rotate(glm::translate(glm::dmat4(1.0), Vec3(100, -50, 7)), 0.7, glm::normalize(Vec3(1, 2, 3)));
@@ -245,12 +275,19 @@ TEST(Triangulate, RealNgonModelsCoverTheirFaces) {
                                                     m.position(tri[2]) - m.position(tri[0])),
                                          m.face_normal(f)));
     }
-    std::size_t mismatched = 0;
-    for (PolygonMesh::Index f = 0; f < m.face_count(); ++f)
+    std::size_t mismatched = 0, crossing = 0;
+    for (PolygonMesh::Index f = 0; f < m.face_count(); ++f) {
       // 1e-7: float-sourced, nearly collinear corners leave ~1e-9 of noise;
       // an overlapping or outside triangle costs a visible fraction.
-      if (std::abs(area[f] - m.face_area(f)) > 1e-7 * (1.0 + m.face_area(f))) ++mismatched;
-    // Only a face whose outline crosses itself may fail to be tiled.
-    EXPECT_LE(mismatched, t.fan_fallbacks);
+      if (std::abs(area[f] - m.face_area(f)) <= 1e-7 * (1.0 + m.face_area(f))) continue;
+      ++mismatched;
+      // Only a face whose outline crosses or touches itself may fail to be
+      // tiled: checked here by brute force on the outline, not by what the
+      // triangulation reports of itself.
+      if (outline_crosses_itself(m, f)) ++crossing;
+      else ADD_FAILURE() << "face " << f << " (" << m.valence(f) << " corners) is simple but not tiled";
+    }
+    std::cout << "[   INFO   ] " << rel << ": " << m.face_count() << " faces, " << mismatched
+              << " not tiled, all with self-crossing outlines (" << crossing << ")\n";
   }
 }

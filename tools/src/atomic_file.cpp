@@ -1,5 +1,6 @@
 #include "tools/atomic_file.hpp"
 
+#include "file_set_move.hpp"
 #include "open_beneath.hpp"
 
 #include <dirent.h>
@@ -163,13 +164,48 @@ void replace_file_atomically(const fs::path& path, const std::function<void(cons
     check_replaceable(dir / file.filename());
     sync_path(file, path, O_RDONLY);
   }
-  for (const fs::path& file : written) {
-    fs::rename(file, dir / file.filename(), ec);
-    if (ec) throw FileError(path.string() + ": cannot save: cannot move " + file.filename().string() +
-                            " into place: " + ec.message());
+  std::vector<detail::StagedMove> moves;
+  for (const fs::path& file : written) moves.push_back({file, dir / file.filename()});
+  const fs::path backups = staging / ".previous";
+  fs::create_directory(backups, ec);
+  if (ec) throw FileError(path.string() + ": cannot save: cannot create a folder in " + dir.string() + ": " + ec.message());
+  try {
+    detail::move_file_set(moves, backups, [](const fs::path& from, const fs::path& to) { fs::rename(from, to); });
+  } catch (const fs::filesystem_error& e) {
+    const std::string name = e.path1().filename().string();
+    throw FileError(path.string() + ": cannot save: cannot move " + name + " into place (" + e.code().message() +
+                    "); the previous files were kept");
   }
   sync_path(dir, path, O_RDONLY | O_DIRECTORY);
 }
+
+namespace detail {
+
+void move_file_set(const std::vector<StagedMove>& moves, const fs::path& backup_dir,
+                   const std::function<void(const fs::path&, const fs::path&)>& rename) {
+  // Backups first: a hard link costs no copy, and keeps the old file's bytes
+  // reachable after the rename replaces its name.
+  std::vector<bool> had_previous(moves.size(), false);
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(moves[i].to, ec))) continue;
+    fs::create_hard_link(moves[i].to, backup_dir / std::to_string(i));
+    had_previous[i] = true;
+  }
+  std::size_t moved = 0;
+  try {
+    for (; moved < moves.size(); ++moved) rename(moves[moved].from, moves[moved].to);
+  } catch (...) {
+    for (std::size_t i = 0; i < moved; ++i) {
+      std::error_code ignore;
+      if (had_previous[i]) fs::rename(backup_dir / std::to_string(i), moves[i].to, ignore);
+      else fs::remove(moves[i].to, ignore);
+    }
+    throw;
+  }
+}
+
+}  // namespace detail
 
 void write_file_atomically(const fs::path& path, std::span<const char> bytes) {
   replace_file_atomically(path, [&](const fs::path& tmp) {

@@ -2,8 +2,11 @@
 
 #include <openssl/evp.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 namespace tools {
 
@@ -12,13 +15,34 @@ namespace {
 constexpr char kMagic[6] = {'A', 'C', 'M', 'E', 'S', 'H'};
 constexpr std::uint16_t kVersion = 1;
 
+// The layout is little-endian on every host: scalars go through these two,
+// and vectors (glm) component by component.
+template <typename S>
+void store_little_endian(S value, std::uint8_t* out) {
+  std::memcpy(out, &value, sizeof(S));
+  if constexpr (std::endian::native == std::endian::big) std::reverse(out, out + sizeof(S));
+}
+template <typename S>
+S load_little_endian(const std::uint8_t* in) {
+  std::uint8_t b[sizeof(S)];
+  std::memcpy(b, in, sizeof(S));
+  if constexpr (std::endian::native == std::endian::big) std::reverse(b, b + sizeof(S));
+  S value;
+  std::memcpy(&value, b, sizeof(S));
+  return value;
+}
+
 class Writer {
  public:
   std::vector<std::uint8_t> bytes;
   template <typename T>
   void put(const T& v) {
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-    bytes.insert(bytes.end(), p, p + sizeof(T));
+    if constexpr (std::is_arithmetic_v<T>) {
+      bytes.resize(bytes.size() + sizeof(T));
+      store_little_endian(v, bytes.data() + bytes.size() - sizeof(T));
+    } else {
+      for (int i = 0; i < T::length(); ++i) put(v[i]);
+    }
   }
   void put_string(const std::string& s) {
     put<std::uint32_t>(static_cast<std::uint32_t>(s.size()));
@@ -31,11 +55,16 @@ class Reader {
   explicit Reader(std::span<const std::uint8_t> b) : bytes_(b) {}
   template <typename T>
   T get(const char* what) {
-    need(sizeof(T), what);
-    T v;
-    std::memcpy(&v, bytes_.data() + at_, sizeof(T));
-    at_ += sizeof(T);
-    return v;
+    if constexpr (std::is_arithmetic_v<T>) {
+      need(sizeof(T), what);
+      const T v = load_little_endian<T>(bytes_.data() + at_);
+      at_ += sizeof(T);
+      return v;
+    } else {
+      T v;
+      for (int i = 0; i < T::length(); ++i) v[i] = get<typename T::value_type>(what);
+      return v;
+    }
   }
   std::string get_string(const char* what) {
     const auto n = get<std::uint32_t>(what);

@@ -418,6 +418,9 @@ void add_instance(const fs::path& path, const aiMesh& mesh, unsigned mesh_index,
     if (face.mNumIndices < 3) continue;
     ++report.instanced_faces;
     const std::size_t first = soup.corners.size();
+    if (face.mNumIndices > std::numeric_limits<Index>::max() - first)
+      throw MeshIoError(path, "too large: more than " + std::to_string(std::numeric_limits<Index>::max()) +
+                                  " face corners after instancing");
     for (unsigned k = 0; k < face.mNumIndices; ++k) {
       const unsigned i = face.mIndices[k];
       if (i >= mesh.mNumVertices)

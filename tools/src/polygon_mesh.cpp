@@ -23,7 +23,14 @@ void Aabb::extend(const Aabb& b) {
 
 double Aabb::diagonal() const { return empty() ? 0.0 : glm::length(max - min); }
 
+void PolygonMesh::check_index_room(std::size_t have, std::size_t adding, const char* what) {
+  if (have > kMaxIndex || adding > kMaxIndex - have)
+    throw std::length_error("mesh too large: " + std::to_string(have) + " + " + std::to_string(adding) + " " + what +
+                            " is more than the " + std::to_string(kMaxIndex) + " that 32-bit indices can number");
+}
+
 PolygonMesh::Index PolygonMesh::add_vertex(const Vec3& p) {
+  check_index_room(positions_.size(), 1, "vertices");
   positions_.push_back(p);
   return static_cast<Index>(positions_.size() - 1);
 }
@@ -37,6 +44,7 @@ PolygonMesh::Index PolygonMesh::add_face(std::span<const Index> vertices, Index 
                                   std::to_string(positions_.size()) + " vertices)");
   if (material >= materials_.size())
     throw std::invalid_argument("face material index " + std::to_string(material) + " is out of range");
+  check_index_room(corner_vertex_.size(), vertices.size(), "corners");
   if (face_start_.empty()) face_start_.push_back(0);
   corner_vertex_.insert(corner_vertex_.end(), vertices.begin(), vertices.end());
   face_start_.push_back(static_cast<Index>(corner_vertex_.size()));
@@ -47,6 +55,8 @@ PolygonMesh::Index PolygonMesh::add_face(std::span<const Index> vertices, Index 
 }
 
 void PolygonMesh::append(const PolygonMesh& other) {
+  check_index_room(positions_.size(), other.positions_.size(), "vertices");
+  check_index_room(corner_vertex_.size(), other.corner_vertex_.size(), "corners");
   const Index vertex_offset = static_cast<Index>(positions_.size());
   std::vector<Index> material_map(other.materials_.size());
   for (std::size_t m = 0; m < other.materials_.size(); ++m) material_map[m] = add_material(other.materials_[m]);

@@ -56,15 +56,23 @@ class PolygonMesh {
   /// writers that know them up front: no default material made and replaced.
   explicit PolygonMesh(std::vector<Material> materials);
 
+  /// Vertices and corners are numbered by 32-bit Index, so a mesh holds at
+  /// most kMaxIndex of each. Every way of growing a mesh asks this first.
+  /// \throw std::length_error naming `what` when `have + adding` would not fit.
+  static void check_index_room(std::size_t have, std::size_t adding, const char* what);
+
   // --- construction -------------------------------------------------------
+  /// \throw std::length_error past kMaxIndex vertices.
   Index add_vertex(const Vec3& p);
   /// Appends a face. \pre at least 3 indices, each < vertex_count().
-  /// \throw std::invalid_argument on fewer than 3 vertices or an index out of range.
+  /// \throw std::invalid_argument on fewer than 3 vertices or an index out of range;
+  /// std::length_error past kMaxIndex corners.
   Index add_face(std::span<const Index> vertices, Index material = 0);
   Index add_face(std::initializer_list<Index> vertices, Index material = 0) {
     return add_face(std::span<const Index>(vertices.begin(), vertices.size()), material);
   }
   /// Appends every vertex and face of `other`, remapping materials by name.
+  /// \throw std::length_error (the mesh unchanged) when the sum would pass kMaxIndex vertices or corners.
   void append(const PolygonMesh& other);
   void clear();
   void reserve(std::size_t vertices, std::size_t faces, std::size_t corners);
