@@ -12,9 +12,9 @@
 #include "composition.hpp"
 #include "add_placement.hpp"
 #include "composition_geometry.hpp"
-#include "face_at_point.hpp"
 #include "paints.hpp"
 #include "tools/atomic_file.hpp"
+#include "tools/closest_point.hpp"
 #include "tools/mesh_io.hpp"
 #include "undo_stack.hpp"
 
@@ -142,7 +142,7 @@ class Composer {
       const Instance& inst = doc_.instance(id);
       const tools::PolygonMesh local = instance_local_mesh(doc_, id);
       const tools::Vec3 local_point = inst.transform.apply_inverse_point({p[0], p[1], p[2]});
-      const FaceAtPoint face = face_at_point(local, local_point);
+      const tools::FaceAtPoint face = tools::face_at_point(local, local_point);
       tools::BezierDeformation d = tools::make_bezier_deformation(local, face.face, resolution, resolution);
       // h is a world distance along the face normal; offsets live in the component's frame.
       const tools::Vec3 world_normal = inst.transform.apply_normal(local.face_normal(face.face));

@@ -20,7 +20,8 @@ const CommandSpec& cut_spec() {
       "is the side the normal points to. Every closed loop the cut opens is patched with\n"
       "flat cap polygons, so each part is closed again where the input was.\n"
       "With --extent the plane is a rectangle (half width, half height; height along --up,\n"
-      "default world up): only loops wholly inside it are cut, the rest stays whole.",
+      "default world up, or world -z on a plane within 26 degrees of level): only loops\n"
+      "wholly inside it are cut, the rest stays whole.",
       {{"plane", "px,py,pz,nx,ny,nz", "point on the plane and its normal"},
        {"extent", "hw,hh", "bound the plane to a rectangle of these half extents"},
        {"up", "ux,uy,uz", "height direction of the rectangle (with --extent)"},

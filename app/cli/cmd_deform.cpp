@@ -6,8 +6,8 @@
 #include "export_images.hpp"
 #include "commands.hpp"
 #include "component_source.hpp"
-#include "face_at_point.hpp"
 #include "tools/bezier_patch.hpp"
+#include "tools/closest_point.hpp"
 #include "tools/mesh_io.hpp"
 
 namespace app {
@@ -92,7 +92,7 @@ int run_deform(const ParsedArgs& args) {
   const tools::ImportedModel model = import_model_file(args.positionals()[0]);
   print_refused_files(args.positionals()[0], model.report.refused_files);
   const tools::PolygonMesh& mesh = model.mesh;
-  const FaceAtPoint picked = face_at_point(mesh, {p[0], p[1], p[2]});
+  const tools::FaceAtPoint picked = tools::face_at_point(mesh, {p[0], p[1], p[2]});
   tools::BezierDeformation d = tools::make_bezier_deformation(mesh, picked.face, resolution, resolution);
   for (const std::string& m : args.values("move")) apply_move(d, "move", m);
   for (const std::string& g : args.values("group")) apply_move(d, "group", g);

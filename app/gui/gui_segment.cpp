@@ -12,6 +12,7 @@
 
 #include "cli_args.hpp"
 #include "engine/png.hpp"
+#include "tools/plane_outline.hpp"
 #include "tools/transform.hpp"
 
 namespace app {
@@ -59,51 +60,6 @@ tools::CutPlane plane_of(const SegmentCut& cut, const tools::Aabb& box) {
                                       double(cut.half_extent[1]) * size[uv[1]]};
   }
   return p;
-}
-
-// A thin box from a to b, for drawing a plane's outline.
-void add_bar(tools::PolygonMesh& mesh, const tools::Vec3& a, const tools::Vec3& b, const tools::Vec3& across,
-             double thickness) {
-  const tools::Vec3 d = glm::normalize(b - a);
-  const tools::Vec3 u = glm::normalize(across) * thickness, w = glm::normalize(glm::cross(d, across)) * thickness;
-  const auto base = static_cast<tools::PolygonMesh::Index>(mesh.vertex_count());
-  for (const tools::Vec3& end : {a - d * thickness, b + d * thickness})
-    for (const tools::Vec3& corner : {-u - w, u - w, u + w, -u + w}) mesh.add_vertex(end + corner);
-  const tools::Vec3 centre = 0.5 * (a + b);
-  auto quad = [&](std::array<tools::PolygonMesh::Index, 4> q) {
-    for (auto& i : q) i += base;
-    const tools::Vec3 n = glm::cross(mesh.position(q[1]) - mesh.position(q[0]), mesh.position(q[2]) - mesh.position(q[0]));
-    if (glm::dot(n, mesh.position(q[0]) - centre) < 0) std::swap(q[1], q[3]);
-    mesh.add_face(q);
-  };
-  quad({0, 1, 2, 3});
-  quad({4, 5, 6, 7});
-  for (tools::PolygonMesh::Index k = 0; k < 4; ++k) quad({k, (k + 1) % 4, 4 + (k + 1) % 4, 4 + k});
-}
-
-// The rectangle a plane cuts in (its own, or one a little larger than the model).
-void add_plane_outline(tools::PolygonMesh& mesh, const tools::CutPlane& plane, const tools::Aabb& box) {
-  tools::Vec3 up = plane.rectangle ? plane.rectangle->up : (std::abs(plane.normal.y) > 0.9 ? unit(2) : unit(1));
-  const tools::Vec3 right = glm::normalize(glm::cross(up, plane.normal));
-  up = glm::normalize(glm::cross(plane.normal, right));
-  double hw = 0.0, hh = 0.0;
-  if (plane.rectangle) {
-    hw = plane.rectangle->half_width, hh = plane.rectangle->half_height;
-  } else {
-    const tools::Vec3 size = box.size() * 0.55;
-    hw = std::abs(right.x) * size.x + std::abs(right.y) * size.y + std::abs(right.z) * size.z;
-    hh = std::abs(up.x) * size.x + std::abs(up.y) * size.y + std::abs(up.z) * size.z;
-  }
-  tools::Vec3 c = plane.point;
-  if (!plane.rectangle) {
-    // Centred on the model within the plane.
-    const tools::Vec3 to_centre = box.center() - plane.point;
-    c += to_centre - glm::dot(to_centre, plane.normal) * plane.normal;
-  }
-  const std::array<tools::Vec3, 4> corner{c - right * hw - up * hh, c + right * hw - up * hh, c + right * hw + up * hh,
-                                          c - right * hw + up * hh};
-  const double thickness = 0.006 * box.diagonal();
-  for (int k = 0; k < 4; ++k) add_bar(mesh, corner[k], corner[(k + 1) % 4], plane.normal, thickness);
 }
 
 }  // namespace
@@ -208,7 +164,7 @@ void SegmentPanel::update_preview() {
         scaled.rectangle->half_width *= units_.metres_per_unit;
         scaled.rectangle->half_height *= units_.metres_per_unit;
       }
-      add_plane_outline(outlines, scaled, box);
+      outlines.append(tools::plane_outline_mesh(scaled, box, 0.006 * box.diagonal(), plane_material));
     }
     shown.append(outlines);
     if (!preview_maker_) preview_maker_ = std::make_unique<ThumbnailMaker>(context_, kPreviewWidth, kPreviewHeight);

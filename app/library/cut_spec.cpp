@@ -6,6 +6,7 @@
 
 #include "cli_args.hpp"
 #include "tools/atomic_file.hpp"
+#include "tools/cut_plane.hpp"
 
 namespace app {
 
@@ -29,9 +30,7 @@ tools::CutPlane make_cut_plane(const std::vector<double>& plane, const std::vect
     tools::CutRectangle r;
     r.half_width = (*extent)[0];
     r.half_height = (*extent)[1];
-    // Default up: world up, unless the plane is horizontal, then world -z.
-    r.up = up ? tools::Vec3((*up)[0], (*up)[1], (*up)[2])
-              : (std::abs(glm::normalize(p.normal).y) > 0.9 ? tools::Vec3(0, 0, -1) : tools::Vec3(0, 1, 0));
+    r.up = up ? tools::Vec3((*up)[0], (*up)[1], (*up)[2]) : tools::default_plane_up(p.normal);
     p.rectangle = r;
   }
   return p;

@@ -32,47 +32,6 @@ std::uint64_t edge_key(Index a, Index b) {
   return (std::uint64_t(a) << 32) | b;
 }
 
-// The plane's frame: e1 x e2 = n, so counter-clockwise in (e1, e2) means a
-// normal along +n. For a bounded plane e2 is `up` and e1 its "right".
-struct Frame {
-  Vec3 origin, n, e1, e2;
-  [[nodiscard]] Vec2 to_2d(const Vec3& p) const {
-    const Vec3 d = p - origin;
-    return {glm::dot(d, e1), glm::dot(d, e2)};
-  }
-  [[nodiscard]] Vec3 to_3d(const Vec2& q) const { return origin + q.x * e1 + q.y * e2; }
-};
-
-Frame make_frame(const CutPlane& plane) {
-  const double len = glm::length(plane.normal);
-  if (!(len > 0.0) || !std::isfinite(len)) throw std::invalid_argument("cut plane normal must be non-zero and finite");
-  for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(plane.point[i])) throw std::invalid_argument("cut plane point must be finite");
-  Frame fr;
-  fr.origin = plane.point;
-  fr.n = plane.normal / len;
-  Vec3 up;
-  if (plane.rectangle) {
-    const CutRectangle& r = *plane.rectangle;
-    if (!(r.half_width > 0.0) || !(r.half_height > 0.0) || !std::isfinite(r.half_width) || !std::isfinite(r.half_height))
-      throw std::invalid_argument("cut rectangle half extents must be positive and finite");
-    up = r.up - glm::dot(r.up, fr.n) * fr.n;
-    const double up_len = glm::length(up);
-    if (!(up_len > 1e-9 * glm::length(r.up)) || !std::isfinite(up_len))
-      throw std::invalid_argument("cut rectangle up direction must not be parallel to the plane normal");
-    up /= up_len;
-  } else {
-    // Any direction in the plane; take the world axis least aligned with n.
-    const Vec3 a = std::abs(fr.n.x) < std::abs(fr.n.y)
-                       ? (std::abs(fr.n.x) < std::abs(fr.n.z) ? Vec3(1, 0, 0) : Vec3(0, 0, 1))
-                       : (std::abs(fr.n.y) < std::abs(fr.n.z) ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
-    up = glm::normalize(a - glm::dot(a, fr.n) * fr.n);
-  }
-  fr.e2 = up;
-  fr.e1 = glm::cross(up, fr.n);
-  return fr;
-}
-
 // Scratch arrays of one cut, all drawn from the cut's arena (see Cutter).
 template <class T>
 using Scratch = std::pmr::vector<T>;
@@ -158,7 +117,7 @@ class Cutter {
       : mesh_(mesh),
         plane_(plane),
         options_(options),
-        frame_(make_frame(plane)),
+        frame_(plane_axes(plane)),
         cut_vertex_of_edge_(0, &arena_),
         in_plane_edges_(0, &arena_) {}
 
@@ -193,13 +152,13 @@ class Cutter {
   [[nodiscard]] Vec3 position_of(Index id) const {
     if (id < vertex_count_) {
       const Vec3& p = mesh_.position(id);
-      return sign_[id] == 0 ? p - distance(id) * frame_.n : p;  // snapped onto the plane
+      return sign_[id] == 0 ? p - distance(id) * frame_.normal : p;  // snapped onto the plane
     }
     return extra_position_[id - vertex_count_];
   }
   // Recomputed rather than stored: only the few vertices near the cut need
   // it, and an array per vertex would double the classification's memory traffic.
-  [[nodiscard]] double distance(Index v) const { return glm::dot(mesh_.position(v) - frame_.origin, frame_.n); }
+  [[nodiscard]] double distance(Index v) const { return glm::dot(mesh_.position(v) - frame_.origin, frame_.normal); }
   [[nodiscard]] int sign_of(Index id) const { return id < vertex_count_ ? sign_[id] : 0; }
   /// kNone for ids off the plane.
   [[nodiscard]] Index plane_slot(Index id) const {
@@ -233,7 +192,7 @@ class Cutter {
   const PolygonMesh& mesh_;
   const CutPlane& plane_;
   const CutOptions& options_;
-  Frame frame_;
+  PlaneAxes frame_;  // (right, up, normal): caps are triangulated and textured in (right, up)
   Index vertex_count_ = 0;
   double diagonal_ = 0.0;  // of the input's bounding box
   Index total_ids_ = 0;  // original vertices + cut vertices (after splitting)
@@ -296,7 +255,7 @@ void Cutter::classify_vertices() {
     throw std::invalid_argument("cut gap tolerance must be finite and non-negative");
   const double eps = options_.plane_tolerance * diagonal_;
   sign_.resize(vertex_count_);
-  const Vec3 n = frame_.n, o = frame_.origin;
+  const Vec3 n = frame_.normal, o = frame_.origin;
   // Branch-free but for the rare vertex on the plane; a non-finite distance
   // (NaN or infinite coordinates) fails `finite` and is named after the loop.
   // Through local pointers: a byte store may alias anything, so through the
@@ -329,7 +288,7 @@ Index Cutter::cut_vertex(Index a, Index b, double t_lo) {
     const Vec3& p = mesh_.position(std::min(a, b));
     const Vec3& q = mesh_.position(std::max(a, b));
     Vec3 x = p + t_lo * (q - p);
-    x -= glm::dot(x - frame_.origin, frame_.n) * frame_.n;  // onto the plane, against rounding
+    x -= glm::dot(x - frame_.origin, frame_.normal) * frame_.normal;  // onto the plane, against rounding
     extra_position_.push_back(x);
   }
   return id;
@@ -471,7 +430,7 @@ void Cutter::classify_faces(Scratch<Index>& straddling, std::size_t& straddling_
     else {
       // In the plane: it faces away from the part behind it, so it closes that part.
       ++report_.in_plane_faces;
-      side = glm::dot(newell_vector(mesh_, f), frame_.n) < 0.0 ? kFrontSide : kBackSide;
+      side = glm::dot(newell_vector(mesh_, f), frame_.normal) < 0.0 ? kFrontSide : kBackSide;
     }
     face_class_[f] = static_cast<std::uint8_t>(side);
     front_faces += side;  // kFrontSide == 1

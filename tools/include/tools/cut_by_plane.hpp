@@ -2,35 +2,19 @@
 // (paper, section 3.2.1: "slice a model by a size-adjustable plane ... the
 // resulting holes are automatically patched with polygons").
 //
-// Faces that straddle the plane are split; every closed intersection loop is
+// Faces that straddle the plane are split; every closed intersection loop
+// the cut makes (for a bounded plane, those wholly inside its rectangle) is
 // capped with flat polygons on both sides, so each cap can later serve as an
-// attachable face for snapping.
+// attachable face for snapping. The plane and its axes: cut_plane.hpp.
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <vector>
 
+#include "tools/cut_plane.hpp"
 #include "tools/polygon_mesh.hpp"
 
 namespace tools {
-
-/// A bounded cutting plane: a rectangle centred on CutPlane::point.
-/// Its axes are `up` projected into the plane (height direction) and
-/// right = normalize(cross(up, normal)) (width direction).
-struct CutRectangle {
-  Vec3 up{0.0, 1.0, 0.0};
-  double half_width = 1.0;   ///< along right
-  double half_height = 1.0;  ///< along up
-};
-
-/// The cutting plane. The front side is the half-space the normal points into.
-struct CutPlane {
-  Vec3 point{0.0};
-  Vec3 normal{0.0, 1.0, 0.0};
-  /// Empty: the plane is infinite and cuts everything it meets.
-  std::optional<CutRectangle> rectangle;
-};
 
 struct CutOptions {
   /// Vertices closer to the plane than this fraction of the mesh's bounding-box
@@ -139,16 +123,20 @@ struct CutResult {
 /// - Bounded plane: only curves wholly inside the rectangle are cut. The
 ///   surface region they cut off goes to its side; every region not bounded
 ///   by such a curve stays whole (faces not split) and goes with the side its
-///   vertex centroid lies on (ties to the back). A curve crossing the border is
-///   counted in loops_skipped and left uncut.
+///   vertex centroid lies on (ties to the back). A curve crossing the border
+///   (loops_skipped), wholly outside it (loops_outside) or inside but
+///   separating nothing (loops_not_separating) is left uncut.
 /// - Open, non-manifold or self-intersecting input is cut anyway; chains that
 ///   do not close are reported in CutReport::open_chains, never guessed at.
+/// - Caps are laid out and textured in the plane's axes (plane_axes: for an
+///   infinite plane, the default up of cut_plane.hpp).
 ///
 /// Either output may be empty when the plane misses the model.
-/// \pre plane.normal non-zero; the rectangle (when given) has positive finite
-///      half extents and an up direction not parallel to the normal.
+/// \pre plane.normal non-zero and finite; the rectangle (when given) has
+///      positive finite half extents and an up direction not parallel to the
+///      normal (plane_axes); the tolerances are finite and non-negative.
 /// \throw std::invalid_argument on a bad plane, non-finite vertex coordinates,
-///        or an input_is_cap of the wrong size.
+///        a negative or non-finite tolerance, or an input_is_cap of the wrong size.
 [[nodiscard]] CutResult cut_by_plane(const PolygonMesh& mesh, const CutPlane& plane, const CutOptions& options = {});
 
 }  // namespace tools
