@@ -262,7 +262,11 @@ Vec3 PreparedBezierDeformation::Chain::at(double t) const {
   return points[k - 1] + w * (points[k] - points[k - 1]);
 }
 
-PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, const BezierDeformation& d) {
+// --- the constructor's steps ---------------------------------------------------
+
+namespace {
+
+void check_request(const PolygonMesh& base, const BezierDeformation& d) {
   const Index seed = d.seed_face;
   if (seed >= base.face_count())
     refuse(seed, "no such face (the mesh has " + std::to_string(base.face_count()) + " faces)");
@@ -273,10 +277,12 @@ PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, co
   if (!(d.collinear_tolerance_radians >= 0.0 && d.collinear_tolerance_radians < 0.5) ||
       !(d.flatness_tolerance >= 0.0 && std::isfinite(d.flatness_tolerance)))
     refuse(seed, "collinear or flatness tolerance out of range");
-  n_ = d.resolution_u;
-  m_ = d.resolution_v;
+}
 
-  // --- the region and its outline -------------------------------------------
+// The planar region of the seed face, checked to be one the patch can
+// replace: as recorded, traceable, without holes, not touching itself.
+PlanarRegion grow_deformable_region(const PolygonMesh& base, const BezierDeformation& d) {
+  const Index seed = d.seed_face;
   const EdgeTopology topo = build_edge_topology(base);
   PlanarRegion region;
   try {
@@ -293,135 +299,236 @@ PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, co
   if (region.boundary_loops.size() > 1)
     refuse(seed, "its planar region has " + std::to_string(region.boundary_loops.size() - 1) +
                      " hole(s); Bezier deformation needs a face without holes");
-  const std::vector<Index>& loop = region.boundary_loops[0];
-  const std::size_t loop_size = loop.size();
-  {
-    std::vector<Index> sorted(loop);
-    std::sort(sorted.begin(), sorted.end());
-    const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
-    if (dup != sorted.end())
-      refuse(seed, "the outline of its planar region touches itself at vertex " + std::to_string(*dup));
-  }
+  std::vector<Index> sorted(region.boundary_loops[0]);
+  std::sort(sorted.begin(), sorted.end());
+  const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+  if (dup != sorted.end())
+    refuse(seed, "the outline of its planar region touches itself at vertex " + std::to_string(*dup));
+  return region;
+}
 
-  const Vec3 normal = region.normal;
-  const Frame frame = plane_frame(normal);
+// The region's outline measured: arc length at each vertex and the vertices
+// where it turns (by more than the collinear tolerance), in loop order.
+}  // namespace
+
+struct PreparedBezierDeformation::Outline {
+  PlanarRegion region;
+  Frame frame;
+  std::vector<double> arc;  // loop size + 1: arc[k] at loop[k], arc.back() the perimeter
+  double perimeter = 0.0;
+  std::vector<std::size_t> turning;  // loop positions
+  std::vector<double> turn;          // signed turning angle at each of them
+  [[nodiscard]] const std::vector<Index>& loop() const { return region.boundary_loops[0]; }
+};
+
+PreparedBezierDeformation::Outline PreparedBezierDeformation::trace_outline(const PolygonMesh& base,
+                                                                        const BezierDeformation& d) {
+  const Index seed = d.seed_face;
+  Outline out{grow_deformable_region(base, d), {}, {}, 0.0, {}, {}};
+  const std::vector<Index>& loop = out.loop();
+  const std::size_t loop_size = loop.size();
+  const Vec3 normal = out.region.normal;
+  out.frame = plane_frame(normal);
   Aabb box;
   for (Index v : loop) box.extend(base.position(v));
   const double diameter = box.diagonal();
   double off_plane = 0.0;
-  for (Index v : loop) off_plane = std::max(off_plane, std::abs(glm::dot(base.position(v) - region.centroid, normal)));
+  for (Index v : loop) off_plane = std::max(off_plane, std::abs(glm::dot(base.position(v) - out.region.centroid, normal)));
   if (!(off_plane <= d.flatness_tolerance * diameter))
     refuse(seed, "it is not flat (an outline vertex lies " + std::to_string(off_plane) +
                      " off its plane); Bezier deformation needs a flat face");
 
-  // Arc length along the outline and the turning angle at each vertex.
-  std::vector<double> arc(loop_size + 1, 0.0);
+  out.arc.assign(loop_size + 1, 0.0);
   for (std::size_t k = 0; k < loop_size; ++k) {
     const double len = glm::length(base.position(loop[(k + 1) % loop_size]) - base.position(loop[k]));
     if (!(len > 1e-12 * diameter))
       refuse(seed, "its outline has a zero-length edge at vertex " + std::to_string(loop[k]));
-    arc[k + 1] = arc[k] + len;
+    out.arc[k + 1] = out.arc[k] + len;
   }
-  const double perimeter = arc[loop_size];
-  std::vector<std::size_t> turning;
-  std::vector<double> turn;
+  out.perimeter = out.arc[loop_size];
   for (std::size_t k = 0; k < loop_size; ++k) {
     const Vec3 p = base.position(loop[k]);
-    const Vec2 a = frame.flat(p - base.position(loop[(k + loop_size - 1) % loop_size]));
-    const Vec2 b = frame.flat(base.position(loop[(k + 1) % loop_size]) - p);
+    const Vec2 a = out.frame.flat(p - base.position(loop[(k + loop_size - 1) % loop_size]));
+    const Vec2 b = out.frame.flat(base.position(loop[(k + 1) % loop_size]) - p);
     const double angle = std::atan2(a.x * b.y - a.y * b.x, glm::dot(a, b));
     if (std::abs(angle) > d.collinear_tolerance_radians) {
-      turning.push_back(k);
-      turn.push_back(angle);
+      out.turning.push_back(k);
+      out.turn.push_back(angle);
     }
   }
-  if (turning.size() < 3) refuse(seed, "its outline is degenerate (fewer than three corners)");
+  if (out.turning.size() < 3) refuse(seed, "its outline is degenerate (fewer than three corners)");
+  return out;
+}
 
-  // --- corners -----------------------------------------------------------------
+// The patch's four corners on the outline (positions in `outline`, which is
+// the region's loop, plus a triangle's fourth corner when one was made).
+struct PreparedBezierDeformation::Corners {
   std::vector<OutlinePoint> outline;
-  outline.reserve(loop_size + 1);
-  for (Index v : loop) outline.push_back({base.position(v), v, true});
-  std::array<std::size_t, 4> corner_at{};  // positions in `outline`
-  Index next_vertex = static_cast<Index>(base.vertex_count());
+  std::array<std::size_t, 4> at{};
+  bool four_sided = false;
+  bool added_corner = false;
+};
+
+namespace {
+
+// The corners the deformation names, checked to be on the outline in order.
+std::array<std::size_t, 4> given_corners(const BezierDeformation& d, const std::vector<Index>& loop) {
+  std::array<std::size_t, 4> corner_at{};
+  for (int c = 0; c < 4; ++c) {
+    const auto it = std::find(loop.begin(), loop.end(), d.corners[c]);
+    if (it == loop.end())
+      refuse(d.seed_face, "corner " + std::to_string(c) + " (vertex " + std::to_string(d.corners[c]) +
+                              ") is not on the outline of its planar region");
+    corner_at[c] = std::size_t(it - loop.begin());
+  }
+  for (int c = 1; c < 4; ++c) {
+    const auto step = [&](int k) { return (corner_at[k] + loop.size() - corner_at[0]) % loop.size(); };
+    if (step(c) <= (c == 1 ? 0 : step(c - 1)))
+      refuse(d.seed_face, "the corners given are not distinct and counter-clockwise along the outline");
+  }
+  return corner_at;
+}
+
+}  // namespace
+
+// A triangle's corners: its three, and a fourth in the middle of its longest
+// side (an outline vertex near there, else a new point inserted into
+// `corners.outline` as vertex next_vertex++).
+void PreparedBezierDeformation::corners_of_triangle(const PolygonMesh& base, const Outline& o, Corners& corners,
+                                                    Index& next_vertex) {
+  const std::vector<Index>& loop = o.loop();
+  const std::size_t loop_size = loop.size();
+  const std::vector<std::size_t>& turning = o.turning;
+  const std::vector<double>& arc = o.arc;
+  std::size_t longest = 0;
+  double longest_len = -1.0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const std::size_t from = turning[c], to = turning[(c + 1) % 3];
+    const double len = to > from ? arc[to] - arc[from] : o.perimeter - arc[from] + arc[to];
+    if (len > longest_len) {
+      longest_len = len;
+      longest = c;
+    }
+  }
+  const std::size_t from = turning[longest];
+  double middle = arc[from] + 0.5 * longest_len;
+  if (middle >= o.perimeter) middle -= o.perimeter;
+  // An existing vertex on that side near the middle serves as the corner.
+  std::size_t nearest = loop_size;
+  double nearest_gap = 0.25 * longest_len;
+  for (std::size_t k = (from + 1) % loop_size; k != turning[(longest + 1) % 3]; k = (k + 1) % loop_size) {
+    double gap = std::abs(arc[k] - middle);
+    gap = std::min(gap, o.perimeter - gap);
+    if (gap < nearest_gap) {
+      nearest_gap = gap;
+      nearest = k;
+    }
+  }
+  std::array<std::size_t, 4> at{turning[0], turning[1], turning[2], 0};
+  if (nearest != loop_size) {
+    at[3] = nearest;
+  } else {
+    const std::size_t seg = std::size_t(std::upper_bound(arc.begin(), arc.end(), middle) - arc.begin()) - 1;
+    const double w = (middle - arc[seg]) / (arc[seg + 1] - arc[seg]);
+    const Vec3 a = base.position(loop[seg]), b = base.position(loop[(seg + 1) % loop_size]);
+    corners.outline.insert(corners.outline.begin() + std::ptrdiff_t(seg + 1),
+                           OutlinePoint{a + w * (b - a), next_vertex++, false});
+    for (auto& c : at)
+      if (c > seg) ++c;
+    at[3] = seg + 1;
+    corners.added_corner = true;
+  }
+  std::sort(at.begin(), at.end());
+  corners.at = at;
+}
+
+// The corners: as given; the four turning vertices of a four-sided outline;
+// the best-shaped choice among few turning vertices, the most even among
+// many; or a triangle's three and a fourth.
+PreparedBezierDeformation::Corners PreparedBezierDeformation::choose_patch_corners(const PolygonMesh& base,
+                                                                                   const BezierDeformation& d,
+                                                                                   const Outline& o,
+                                                                                   Index& next_vertex) {
+  const std::vector<Index>& loop = o.loop();
+  const std::vector<std::size_t>& turning = o.turning;
+  Corners corners;
+  corners.outline.reserve(loop.size() + 1);
+  for (Index v : loop) corners.outline.push_back({base.position(v), v, true});
+  corners.four_sided = turning.size() == 4;
   const bool explicit_corners = d.corners[0] != kNone || d.corners[1] != kNone || d.corners[2] != kNone ||
                                 d.corners[3] != kNone;
-  report_.four_sided = turning.size() == 4;
   if (explicit_corners) {
-    for (int c = 0; c < 4; ++c) {
-      const auto it = std::find(loop.begin(), loop.end(), d.corners[c]);
-      if (it == loop.end())
-        refuse(seed, "corner " + std::to_string(c) + " (vertex " + std::to_string(d.corners[c]) +
-                         ") is not on the outline of its planar region");
-      corner_at[c] = std::size_t(it - loop.begin());
-    }
-    for (int c = 1; c < 4; ++c) {
-      const auto step = [&](int k) { return (corner_at[k] + loop_size - corner_at[0]) % loop_size; };
-      if (step(c) <= (c == 1 ? 0 : step(c - 1)))
-        refuse(seed, "the corners given are not distinct and counter-clockwise along the outline");
-    }
-    report_.four_sided = report_.four_sided && std::all_of(corner_at.begin(), corner_at.end(), [&](std::size_t k) {
+    corners.at = given_corners(d, loop);
+    corners.four_sided = corners.four_sided && std::all_of(corners.at.begin(), corners.at.end(), [&](std::size_t k) {
                            return std::find(turning.begin(), turning.end(), k) != turning.end();
                          });
   } else if (turning.size() == 4) {
-    for (int c = 0; c < 4; ++c) corner_at[c] = turning[c];
+    for (int c = 0; c < 4; ++c) corners.at[c] = turning[c];
   } else if (turning.size() > 4 && turning.size() <= kExhaustiveCornerSearch) {
     std::vector<Vec2> flat_loop;
-    for (Index v : loop) flat_loop.push_back(frame.flat(base.position(v) - region.centroid));
-    corner_at = choose_corners_by_shape(turning, flat_loop, arc, perimeter);
+    for (Index v : loop) flat_loop.push_back(o.frame.flat(base.position(v) - o.region.centroid));
+    corners.at = choose_corners_by_shape(turning, flat_loop, o.arc, o.perimeter);
   } else if (turning.size() > 4) {
-    corner_at = choose_corners(turning, turn, arc, perimeter);
+    corners.at = choose_corners(turning, o.turn, o.arc, o.perimeter);
   } else {
-    // A triangle: its fourth corner goes in the middle of its longest side.
-    std::size_t longest = 0;
-    double longest_len = -1.0;
-    for (std::size_t c = 0; c < 3; ++c) {
-      const std::size_t from = turning[c], to = turning[(c + 1) % 3];
-      const double len = to > from ? arc[to] - arc[from] : perimeter - arc[from] + arc[to];
-      if (len > longest_len) {
-        longest_len = len;
-        longest = c;
-      }
-    }
-    const std::size_t from = turning[longest];
-    double middle = arc[from] + 0.5 * longest_len;
-    if (middle >= perimeter) middle -= perimeter;
-    // An existing vertex on that side near the middle serves as the corner.
-    std::size_t nearest = loop_size;
-    double nearest_gap = 0.25 * longest_len;
-    for (std::size_t k = (from + 1) % loop_size; k != turning[(longest + 1) % 3]; k = (k + 1) % loop_size) {
-      double gap = std::abs(arc[k] - middle);
-      gap = std::min(gap, perimeter - gap);
-      if (gap < nearest_gap) {
-        nearest_gap = gap;
-        nearest = k;
-      }
-    }
-    std::array<std::size_t, 4> corners{turning[0], turning[1], turning[2], 0};
-    if (nearest != loop_size) {
-      corners[3] = nearest;
-    } else {
-      const std::size_t seg = std::size_t(std::upper_bound(arc.begin(), arc.end(), middle) - arc.begin()) - 1;
-      const double w = (middle - arc[seg]) / (arc[seg + 1] - arc[seg]);
-      const Vec3 a = base.position(loop[seg]), b = base.position(loop[(seg + 1) % loop_size]);
-      outline.insert(outline.begin() + std::ptrdiff_t(seg + 1), OutlinePoint{a + w * (b - a), next_vertex++, false});
-      for (auto& c : corners)
-        if (c > seg) ++c;
-      corners[3] = seg + 1;
-      report_.added_corner = true;
-    }
-    std::sort(corners.begin(), corners.end());
-    corner_at = corners;
+    corners_of_triangle(base, o, corners, next_vertex);
   }
-  report_.outline_vertices = loop_size;
+  return corners;
+}
 
-  // --- chains and the grid points on them --------------------------------------
-  const std::size_t outline_size = outline.size();
-  std::vector<Vec3> new_positions;  // vertices next_vertex - new_positions.size() ...
-  if (report_.added_corner)
-    for (const auto& p : outline)
-      if (!p.is_base) new_positions.push_back(p.position);
+// The outline as four chains between the corners, with the grid points
+// merged in by arc length (an outline vertex where one falls on it, else a
+// new vertex): fills chains_ and corner_positions_.
+struct PreparedBezierDeformation::Grid {
   std::array<std::vector<ChainEntry>, 4> merged;
   std::array<std::vector<std::size_t>, 4> grid_at;  // position of grid point g in merged[c]
+  std::vector<Vec3> new_positions;                  // of the vertices made, in index order
+};
+
+// Where outline vertices that are not grid points sit between consecutive
+// base vertices of the outline: the faces across those edges get them too.
+struct PreparedBezierDeformation::Insertions {
+  struct Insertion {
+    Index from, to;
+    std::vector<Index> between;  // in the order from -> to
+  };
+  std::vector<Insertion> insertions;
+  std::unordered_map<std::uint64_t, std::size_t> of_edge;  // edge_key -> insertion
+};
+
+PreparedBezierDeformation::Insertions PreparedBezierDeformation::insertions_along(const Grid& grid) {
+  const std::array<std::vector<ChainEntry>, 4>& merged = grid.merged;
+  Insertions out;
+  std::vector<ChainEntry> around;  // the whole outline, corner 0 first, without repeats
+  for (int c = 0; c < 4; ++c) around.insert(around.end(), merged[c].begin(), merged[c].end() - 1);
+  std::size_t first_base = 0;
+  while (!around[first_base].is_base) ++first_base;
+  Insertions::Insertion current{around[first_base].vertex, kNone, {}};
+  for (std::size_t step = 1; step <= around.size(); ++step) {
+    const ChainEntry& e = around[(first_base + step) % around.size()];
+    if (!e.is_base) {
+      current.between.push_back(e.vertex);
+      continue;
+    }
+    current.to = e.vertex;
+    if (!current.between.empty()) {
+      out.of_edge[edge_key(current.from, current.to)] = out.insertions.size();
+      out.insertions.push_back(current);
+    }
+    current = Insertions::Insertion{e.vertex, kNone, {}};
+  }
+  return out;
+}
+
+PreparedBezierDeformation::Grid PreparedBezierDeformation::place_grid_on_outline(const Corners& corners,
+                                                                               Index& next_vertex) {
+  const std::vector<OutlinePoint>& outline = corners.outline;
+  const std::array<std::size_t, 4>& corner_at = corners.at;
+  const std::size_t outline_size = outline.size();
+  Grid grid;
+  if (corners.added_corner)
+    for (const auto& p : outline)
+      if (!p.is_base) grid.new_positions.push_back(p.position);
   for (int c = 0; c < 4; ++c) {
     Chain& chain = chains_[c];
     std::vector<const OutlinePoint*> pts;
@@ -438,42 +545,46 @@ PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, co
     const int cells = c % 2 == 0 ? n_ : m_;
     const double snap = 1e-9 * length;  // a grid point this close to an outline vertex is that vertex
     std::size_t k = 0;                  // next outline point of the chain not yet merged
+    std::vector<ChainEntry>& merged = grid.merged[c];
     for (int g = 0; g <= cells; ++g) {
       const double s = g == cells ? length : double(g) / cells * length;
       while (k < pts.size() && chain.lengths[k] < s - snap) {
-        merged[c].push_back({pts[k]->vertex, pts[k]->is_base});
+        merged.push_back({pts[k]->vertex, pts[k]->is_base});
         ++k;
       }
+      grid.grid_at[c].push_back(merged.size());
       if (k < pts.size() && std::abs(chain.lengths[k] - s) <= snap) {
-        grid_at[c].push_back(merged[c].size());
-        merged[c].push_back({pts[k]->vertex, pts[k]->is_base});
+        merged.push_back({pts[k]->vertex, pts[k]->is_base});
         ++k;
       } else {
-        grid_at[c].push_back(merged[c].size());
-        merged[c].push_back({next_vertex++, false});
-        new_positions.push_back(chain.at(double(g) / cells));
+        merged.push_back({next_vertex++, false});
+        grid.new_positions.push_back(chain.at(double(g) / cells));
       }
     }
-    while (k < pts.size()) merged[c].push_back({pts[k]->vertex, pts[k]->is_base}), ++k;
+    while (k < pts.size()) merged.push_back({pts[k]->vertex, pts[k]->is_base}), ++k;
   }
   for (int c = 0; c < 4; ++c) corner_positions_[c] = chains_[c].points.front();
+  return grid;
+}
 
-  // --- output mesh: base vertices keep their indices -----------------------------
-  const std::size_t base_vertices = base.vertex_count();
+// The output's positions: the base's (indices kept), the outline's new
+// vertices, then the patch interior, undeformed: the Coons patch of the four
+// chains. Fills grid_vertices_.
+std::vector<Vec3> PreparedBezierDeformation::grid_positions(const PolygonMesh& base, const Grid& grid,
+                                                           Index& next_vertex) {
   std::vector<Vec3> positions(base.positions());
-  positions.insert(positions.end(), new_positions.begin(), new_positions.end());
+  positions.insert(positions.end(), grid.new_positions.begin(), grid.new_positions.end());
   const int n = n_, m = m_;
   grid_vertices_.assign(std::size_t(n + 1) * (m + 1), kNone);
   auto gv = [&](int i, int j) -> Index& { return grid_vertices_[std::size_t(j) * (n + 1) + i]; };
   for (int i = 0; i <= n; ++i) {
-    gv(i, 0) = merged[0][grid_at[0][i]].vertex;
-    gv(i, m) = merged[2][grid_at[2][n - i]].vertex;
+    gv(i, 0) = grid.merged[0][grid.grid_at[0][i]].vertex;
+    gv(i, m) = grid.merged[2][grid.grid_at[2][n - i]].vertex;
   }
   for (int j = 0; j <= m; ++j) {
-    gv(n, j) = merged[1][grid_at[1][j]].vertex;
-    gv(0, j) = merged[3][grid_at[3][m - j]].vertex;
+    gv(n, j) = grid.merged[1][grid.grid_at[1][j]].vertex;
+    gv(0, j) = grid.merged[3][grid.grid_at[3][m - j]].vertex;
   }
-  // Undeformed interior: the Coons patch of the four chains.
   const Vec3 p00 = corner_positions_[0], p10 = corner_positions_[1], p11 = corner_positions_[2],
              p01 = corner_positions_[3];
   for (int j = 1; j < m; ++j)
@@ -485,62 +596,43 @@ PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, co
       gv(i, j) = next_vertex++;
       positions.push_back((1 - v) * bottom + v * top + (1 - u) * left + u * right - bilinear);
     }
-  report_.new_vertices = positions.size() - base_vertices;
+  return positions;
+}
 
-  basis_u_.resize(std::size_t(n + 1) * 2);
-  basis_v_.resize(std::size_t(m + 1) * 2);
-  for (int i = 0; i <= n; ++i) {
-    const auto b = cubic_bernstein(double(i) / n);
+// The Bernstein weights B_1, B_2 at each grid column and row (what apply
+// needs), and the initial patch: the bilinear net over the corners.
+void PreparedBezierDeformation::prepare_bases_and_initial_patch() {
+  basis_u_.resize(std::size_t(n_ + 1) * 2);
+  basis_v_.resize(std::size_t(m_ + 1) * 2);
+  for (int i = 0; i <= n_; ++i) {
+    const auto b = cubic_bernstein(double(i) / n_);
     basis_u_[2 * i] = b[1];
     basis_u_[2 * i + 1] = b[2];
   }
-  for (int j = 0; j <= m; ++j) {
-    const auto b = cubic_bernstein(double(j) / m);
+  for (int j = 0; j <= m_; ++j) {
+    const auto b = cubic_bernstein(double(j) / m_);
     basis_v_[2 * j] = b[1];
     basis_v_[2 * j + 1] = b[2];
   }
+  const Vec3 p00 = corner_positions_[0], p10 = corner_positions_[1], p11 = corner_positions_[2],
+             p01 = corner_positions_[3];
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
       const double u = i / 3.0, v = j / 3.0;
       initial_patch_.control[i][j] = (1 - u) * (1 - v) * p00 + u * (1 - v) * p10 + u * v * p11 + (1 - u) * v * p01;
     }
+}
 
-  // New points between consecutive base vertices of the outline, for the
-  // faces across those edges.
-  struct Insertion {
-    Index from, to;
-    std::vector<Index> between;  // in the order from -> to
-  };
-  std::vector<Insertion> insertions;
-  std::unordered_map<std::uint64_t, std::size_t> insertion_of_edge;
-  {
-    std::vector<ChainEntry> around;  // the whole outline, corner 0 first, without repeats
-    for (int c = 0; c < 4; ++c) around.insert(around.end(), merged[c].begin(), merged[c].end() - 1);
-    std::size_t first_base = 0;
-    while (!around[first_base].is_base) ++first_base;
-    Insertion current{around[first_base].vertex, kNone, {}};
-    for (std::size_t step = 1; step <= around.size(); ++step) {
-      const ChainEntry& e = around[(first_base + step) % around.size()];
-      if (!e.is_base) {
-        current.between.push_back(e.vertex);
-        continue;
-      }
-      current.to = e.vertex;
-      if (!current.between.empty()) {
-        insertion_of_edge[edge_key(current.from, current.to)] = insertions.size();
-        insertions.push_back(current);
-      }
-      current = Insertion{e.vertex, kNone, {}};
-    }
-  }
-
+// The base's faces outside the region, in their order, with the outline's
+// new vertices inserted where they border it (texture coordinates
+// interpolated along the edge), appended to mesh_ and `out_uvs`.
+void PreparedBezierDeformation::add_faces_outside_region(const PolygonMesh& base, const Outline& o,
+                                                         const std::vector<Vec3>& positions,
+                                                         const Insertions& insertions,
+                                                         std::vector<Vec2>& out_uvs) {
   std::vector<char> in_region(base.face_count(), 0);
-  for (Index f : region.faces) in_region[f] = 1;
-  mesh_.reserve(positions.size(), base.face_count() + std::size_t(n) * m, base.corner_count() + 4 * std::size_t(n) * m);
-  for (const Vec3& p : positions) mesh_.add_vertex(p);
-  mesh_.materials() = base.materials();
+  for (Index f : o.region.faces) in_region[f] = 1;
   const bool uvs = base.has_uvs();
-  std::vector<Vec2> out_uvs;
   std::vector<Index> face;
   for (Index f = 0; f < base.face_count(); ++f) {
     if (in_region[f]) continue;
@@ -551,9 +643,9 @@ PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, co
       const Index a = verts[i], b = verts[(i + 1) % verts.size()];
       face.push_back(a);
       if (uvs) out_uvs.push_back(base.corner_uvs()[base.first_corner(f) + i]);
-      const auto it = insertion_of_edge.find(edge_key(a, b));
-      if (it == insertion_of_edge.end() || a == b) continue;
-      const Insertion& ins = insertions[it->second];
+      const auto it = insertions.of_edge.find(edge_key(a, b));
+      if (it == insertions.of_edge.end() || a == b) continue;
+      const Insertions::Insertion& ins = insertions.insertions[it->second];
       split = true;
       const std::size_t count = ins.between.size();
       for (std::size_t k = 0; k < count; ++k) {
@@ -571,14 +663,24 @@ PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, co
     report_.neighbour_faces_split += split;
     mesh_.add_face(face, base.face_material(f));
   }
+}
 
-  // Patch cells, counter-clockwise about the normal like the face they replace.
-  report_.first_patch_face = static_cast<Index>(mesh_.face_count());
+// The patch's cells, counter-clockwise about the normal like the face they
+// replace, each with the outline vertices on its border; textured by the
+// flat face's affine texture map. Appended to mesh_ and `out_uvs`.
+void PreparedBezierDeformation::add_patch_cells(const PolygonMesh& base, Index seed, const Outline& o,
+                                                const Grid& grid, const std::vector<Vec3>& positions,
+                                                std::vector<Vec2>& out_uvs) {
+  const int n = n_, m = m_;
+  auto gv = [&](int i, int j) { return grid_vertices_[std::size_t(j) * (n + 1) + i]; };
   const Index material = base.face_material(seed);
-  const UvMap uv_map = fit_uv_map(base, region.faces, frame, region.centroid);
+  const UvMap uv_map = fit_uv_map(base, o.region.faces, o.frame, o.region.centroid);
   auto between = [&](int c, int g) {  // chain entries strictly between grid points g and g+1
-    return std::span<const ChainEntry>(merged[c].data() + grid_at[c][g] + 1, grid_at[c][g + 1] - grid_at[c][g] - 1);
+    return std::span<const ChainEntry>(grid.merged[c].data() + grid.grid_at[c][g] + 1,
+                                       grid.grid_at[c][g + 1] - grid.grid_at[c][g] - 1);
   };
+  const bool uvs = base.has_uvs();
+  std::vector<Index> face;
   for (int j = 0; j < m; ++j)
     for (int i = 0; i < n; ++i) {
       face.clear();
@@ -596,18 +698,44 @@ PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, co
         for (const ChainEntry& e : between(3, m - j - 1)) face.push_back(e.vertex);
       if (uvs)
         for (Index v : face)
-          out_uvs.push_back(uv_map.valid ? uv_map.at(frame.flat(positions[v] - region.centroid)) : Vec2(0.0));
+          out_uvs.push_back(uv_map.valid ? uv_map.at(o.frame.flat(positions[v] - o.region.centroid)) : Vec2(0.0));
       mesh_.add_face(face, material);
     }
-  if (uvs) mesh_.set_corner_uvs(std::move(out_uvs));
+}
+
+PreparedBezierDeformation::PreparedBezierDeformation(const PolygonMesh& base, const BezierDeformation& d) {
+  check_request(base, d);
+  n_ = d.resolution_u;
+  m_ = d.resolution_v;
+  const Outline outline = trace_outline(base, d);
+  Index next_vertex = static_cast<Index>(base.vertex_count());
+  const Corners corners = choose_patch_corners(base, d, outline, next_vertex);
+  report_.four_sided = corners.four_sided;
+  report_.added_corner = corners.added_corner;
+  report_.outline_vertices = outline.loop().size();
+
+  const Grid grid = place_grid_on_outline(corners, next_vertex);
+  const std::vector<Vec3> positions = grid_positions(base, grid, next_vertex);
+  report_.new_vertices = positions.size() - base.vertex_count();
+  prepare_bases_and_initial_patch();
+
+  const std::size_t cells = std::size_t(n_) * m_;
+  mesh_.reserve(positions.size(), base.face_count() + cells, base.corner_count() + 4 * cells);
+  for (const Vec3& p : positions) mesh_.add_vertex(p);
+  mesh_.materials() = base.materials();
+  std::vector<Vec2> out_uvs;
+  add_faces_outside_region(base, outline, positions, insertions_along(grid), out_uvs);
+  report_.first_patch_face = static_cast<Index>(mesh_.face_count());
+  add_patch_cells(base, d.seed_face, outline, grid, positions, out_uvs);
+  if (base.has_uvs()) mesh_.set_corner_uvs(std::move(out_uvs));
+
   report_.patch_faces = mesh_.face_count() - report_.first_patch_face;
   for (Index f = report_.first_patch_face; f < mesh_.face_count(); ++f)
-    report_.folded_cells += !(glm::dot(newell_vector(mesh_, f), normal) > 0.0);
-
-  report_.region_faces = region.faces;
-  for (int c = 0; c < 4; ++c) report_.corners[c] = outline[corner_at[c]].vertex;
-  report_.resolution_u = n;
-  report_.resolution_v = m;
+    report_.folded_cells += !(glm::dot(newell_vector(mesh_, f), outline.region.normal) > 0.0);
+  report_.region_faces = outline.region.faces;
+  for (int c = 0; c < 4; ++c) report_.corners[c] = corners.outline[corners.at[c]].vertex;
+  report_.resolution_u = n_;
+  report_.resolution_v = m_;
 }
 
 DeformResult PreparedBezierDeformation::apply(const ControlNet& offsets) const& { return deform(mesh_, offsets); }

@@ -181,6 +181,26 @@ class PreparedBezierDeformation {
 
   [[nodiscard]] DeformResult deform(PolygonMesh mesh, const ControlNet& offsets) const;
 
+  // The constructor's steps, in the order it takes them; the types they
+  // hand on are defined with them in bezier_patch.cpp.
+  struct Outline;     // the seed's planar region and its outline, measured
+  struct Corners;     // the patch's four corners on the outline
+  struct Grid;        // the grid points merged into the outline's four chains
+  struct Insertions;  // outline vertices the faces beyond the outline get
+  static Outline trace_outline(const PolygonMesh& base, const BezierDeformation& d);
+  static Corners choose_patch_corners(const PolygonMesh& base, const BezierDeformation& d, const Outline& outline,
+                                      Index& next_vertex);
+  static void corners_of_triangle(const PolygonMesh& base, const Outline& outline, Corners& corners,
+                                  Index& next_vertex);
+  Grid place_grid_on_outline(const Corners& corners, Index& next_vertex);
+  std::vector<Vec3> grid_positions(const PolygonMesh& base, const Grid& grid, Index& next_vertex);
+  void prepare_bases_and_initial_patch();
+  static Insertions insertions_along(const Grid& grid);
+  void add_faces_outside_region(const PolygonMesh& base, const Outline& outline, const std::vector<Vec3>& positions,
+                                const Insertions& insertions, std::vector<Vec2>& uvs);
+  void add_patch_cells(const PolygonMesh& base, Index seed, const Outline& outline, const Grid& grid,
+                       const std::vector<Vec3>& positions, std::vector<Vec2>& uvs);
+
   std::array<Chain, 4> chains_;
   std::array<Vec3, 4> corner_positions_{};
   BezierPatch initial_patch_;
