@@ -109,6 +109,50 @@ std::size_t expected_cut_edges(const PolygonMesh& mesh) {
   return 4 * static_cast<std::size_t>(std::sqrt(static_cast<double>(mesh.face_count())));
 }
 
+// --- what the caps are made from (Cutter::make_caps) ---------------------------
+
+// An in-plane edge a cap runs along, from -> to as the front cap runs.
+struct CapEdge {
+  Index from, to;
+  Index from_slot, to_slot;  // their plane slots
+  std::array<Index, 2> material;
+  std::array<Vec2, 2> uv;  // the walls' texture coordinates at from and to, when the mesh has UVs
+  bool used = false;
+};
+
+// The cap edges leaving each plane slot (compressed rows; the walk takes
+// them in order, a cursor skipping the used ones), and the chain being walked.
+struct CapEdgeWalk {
+  static constexpr std::uint32_t kNoEdge = ~0u;
+  struct SlotState {
+    std::uint32_t out_start = 0, cursor = 0;
+    int balance = 0;                                // out minus in
+    std::uint32_t position_in_chain = kNotInChain;  // where the walk passed it
+  };
+  CapEdgeWalk(Scratch<CapEdge>& cap_edges, Index plane_slots, std::pmr::memory_resource* arena);
+  /// The next unused cap edge leaving `slot`, or kNoEdge.
+  std::uint32_t next_edge(Index slot);
+
+  Scratch<CapEdge>& edges;
+  Scratch<SlotState> slots;
+  Scratch<std::uint32_t> out_edge;
+  Scratch<Index> chain;       // vertex ids
+  Scratch<Index> chain_slot;  // their plane slots
+};
+
+// The closed loops found, with per loop the materials (back, front) of a wall it borders.
+struct CapLoops {
+  Scratch<detail::CapLoop> loops;
+  Scratch<std::array<Index, 2>> material;
+};
+
+// A chain of cap edges that does not close (yet: bridge_gaps may join it).
+struct OpenCapChain {
+  std::vector<Index> vertices;
+  std::array<Index, 2> material;
+  Vec2 first_uv;  // the walls' texture coordinates at vertices[0]
+};
+
 class Cutter {
  public:
   // The edge maps start empty: split_faces sizes them once it has counted
@@ -144,6 +188,14 @@ class Cutter {
   void assign_regions();
   // --- stage 4: caps -------------------------------------------------------------
   void make_caps();
+  Scratch<CapEdge> collect_cap_edges();
+  void walk_cap_edges(CapEdgeWalk& walk, Index from, Index from_slot, CapLoops& caps, std::vector<OpenCapChain>& open);
+  void add_cap_loop(CapLoops& caps, const Index* verts, std::size_t count, const std::array<Index, 2>& material,
+                    const Vec2& anchor_uv, bool distinct_vertices = false);
+  void bridge_gaps(std::vector<OpenCapChain>& chains, CapLoops& caps);
+  void report_open_chain(const std::vector<Index>& chain);
+  [[nodiscard]] double wall_texture_scale(const Scratch<CapEdge>& edges) const;
+  void triangulate_cap_loops(const CapLoops& caps);
   // --- stage 5: output -----------------------------------------------------------
   template <class Visit>
   void for_each_output_face(bool counting, bool with_cap_uvs, Visit&& visit);
@@ -642,21 +694,13 @@ void Cutter::assign_regions() {
   }
 }
 
-void Cutter::make_caps() {
-  // Cap edges: in-plane edges used unevenly on the front while balanced over
-  // both sides, i.e. closed before the cut; the back then uses them exactly
-  // the other way. Loops are traced once, as the front cap runs (against the
-  // front faces), and both caps are made from the same loops, so they are
-  // mirror images and cancel exactly in any volume sum.
+// Cap edges: in-plane edges used unevenly on the front while balanced over
+// both sides, i.e. closed before the cut; the back then uses them exactly
+// the other way. Each is listed as the front cap runs (against the front
+// faces), as often as the front's uses are out of balance.
+Scratch<CapEdge> Cutter::collect_cap_edges() {
   const int side = kFrontSide;
   const bool bounded = plane_.rectangle.has_value();
-  struct CapEdge {
-    Index from, to;
-    Index from_slot, to_slot;  // their plane slots
-    std::array<Index, 2> material;
-    std::array<Vec2, 2> uv;  // the walls' texture coordinates at from and to, when the mesh has UVs
-    bool used = false;
-  };
   Scratch<CapEdge> edges(&arena_);
   edges.reserve(in_plane_edges_.size());
   in_plane_edges_.for_each([&](std::uint64_t key, const InPlaneEdge& e) {
@@ -675,166 +719,180 @@ void Cutter::make_caps() {
         edges.push_back({a, b, sa, sb, e.material, e.uv});
     }
   });
-  if (edges.empty()) return;
-  // Per plane slot: the cap edges leaving it, as compressed rows (the walk
-  // takes them in order, a cursor skipping the used ones); out minus in
-  // (open chains start where it is positive); where the walk passed it.
-  struct SlotState {
-    std::uint32_t out_start = 0, cursor = 0;
-    int balance = 0;
-    std::uint32_t position_in_chain = kNotInChain;
-  };
-  Scratch<SlotState> slots(plane_slots_ + 1, &arena_);
-  Scratch<std::uint32_t> out_edge(edges.size(), &arena_);
+  return edges;
+}
+
+// The cap edges leaving each plane slot, as compressed rows, with each
+// slot's balance (out minus in: open chains start where it is positive).
+CapEdgeWalk::CapEdgeWalk(Scratch<CapEdge>& cap_edges, Index plane_slots, std::pmr::memory_resource* arena)
+    : edges(cap_edges), slots(plane_slots + 1, arena), out_edge(cap_edges.size(), arena), chain(arena),
+      chain_slot(arena) {
   for (const CapEdge& e : edges) {
     ++slots[e.from_slot + 1].out_start;
     ++slots[e.from_slot].balance;
     --slots[e.to_slot].balance;
   }
-  for (Index s = 0; s < plane_slots_; ++s) slots[s + 1].out_start += slots[s].out_start;
-  for (Index s = 0; s < plane_slots_; ++s) slots[s].cursor = slots[s].out_start;
+  for (Index s = 0; s < plane_slots; ++s) slots[s + 1].out_start += slots[s].out_start;
+  for (Index s = 0; s < plane_slots; ++s) slots[s].cursor = slots[s].out_start;
   for (std::uint32_t e = 0; e < edges.size(); ++e) out_edge[slots[edges[e].from_slot].cursor++] = e;
-  for (Index s = 0; s < plane_slots_; ++s) slots[s].cursor = slots[s].out_start;
-  auto next_edge = [&](Index s) -> std::uint32_t {
-    for (std::uint32_t& c = slots[s].cursor; c < slots[s + 1].out_start; ++c)
-      if (!edges[out_edge[c]].used) return out_edge[c];
-    return ~0u;
-  };
-
-  Scratch<detail::CapLoop> loops(&arena_);
-  Scratch<std::array<Index, 2>> loop_material(&arena_);
-  cap_loop_anchor_.clear();
-  // anchor_uv: the walls' texture coordinates at the loop's first vertex.
-  auto add_loop = [&](const Index* verts, std::size_t count, const std::array<Index, 2>& material,
-                      const Vec2& anchor_uv, bool distinct_vertices = false) {
-    if (count < 3) return;  // there and back along one edge: encloses nothing
-    detail::CapLoop loop{Scratch<Index>(verts, verts + count, &arena_), Scratch<Vec2>(count, &arena_), distinct_vertices};
-    for (std::size_t i = 0; i < count; ++i) loop.points[i] = frame_.to_2d(position_of(verts[i]));
-    cap_loop_anchor_.push_back({loop.points[0], anchor_uv});
-    loops.push_back(std::move(loop));
-    loop_material.push_back(material);
-  };
-  auto report_open = [&](const std::vector<Index>& chain) {
-    OpenChain oc;
-    for (Index v : chain) oc.points.push_back(position_of(v));
-    for (std::size_t i = 1; i < oc.points.size(); ++i) oc.length += glm::length(oc.points[i] - oc.points[i - 1]);
-    oc.gap = glm::length(oc.points.back() - oc.points.front());
-    report_.open_chains.push_back(std::move(oc));
-  };
-  // Unwelded input leaves chains that end where another starts (or where
-  // they began): join ends closer than the gap tolerance, bridging the gap
-  // with a cap edge, and cap the loops that closes. Quadratic in the number
-  // of open chains, so skipped when there are very many.
-  auto bridge_gaps = [&](auto& chains, auto& close_loop) {
-    const double tol = options_.gap_tolerance * diagonal_;
-    if (!(tol > 0.0) || chains.size() > 4096) return;
-    for (std::size_t i = 0; i < chains.size(); ++i) {
-      auto& c = chains[i].vertices;
-      bool joined = false;  // a walked chain has no vertex twice; joined to another, it may
-      while (!c.empty()) {
-        const Vec3 end = position_of(c.back());
-        if (c.size() >= 3 && glm::length(position_of(c.front()) - end) <= tol) {
-          ++report_.gaps_bridged;
-          close_loop(c.data(), c.size(), chains[i].material, chains[i].first_uv, !joined);
-          c.clear();
-          break;
-        }
-        std::size_t best = chains.size();
-        double best_d = tol;
-        for (std::size_t j = 0; j < chains.size(); ++j) {
-          if (j == i || chains[j].vertices.empty()) continue;
-          const double d = glm::length(position_of(chains[j].vertices.front()) - end);
-          if (d <= best_d) best = j, best_d = d;
-        }
-        if (best == chains.size()) break;
-        ++report_.gaps_bridged;
-        auto& next = chains[best].vertices;
-        c.insert(c.end(), next.begin() + (next.front() == c.back() ? 1 : 0), next.end());
-        joined = true;
-        next.clear();
-      }
-    }
-  };
-  // Walks unused edges from `from` until stuck. Whenever the walk comes back
-  // to a vertex it passed, the part in between is a closed loop and is cut
-  // out, so loops touching at a vertex (or a fin on a loop) stay separate.
-  // Every cap vertex is on an inside curve, so plane slots index it.
-  Scratch<Index> chain(&arena_);  // vertex ids
-  Scratch<Index> chain_slot(&arena_);  // their plane slots
+  for (Index s = 0; s < plane_slots; ++s) slots[s].cursor = slots[s].out_start;
   chain.reserve(edges.size() + 1);
   chain_slot.reserve(edges.size() + 1);
-  struct Open {
-    std::vector<Index> vertices;
-    std::array<Index, 2> material;
-    Vec2 first_uv;  // the walls' texture coordinates at vertices[0]
-  };
-  std::vector<Open> open;
-  auto walk = [&](Index from, Index from_slot) {
-    chain.assign(1, from);
-    chain_slot.assign(1, from_slot);
-    slots[from_slot].position_in_chain = 0;
-    std::array<Index, 2> first_material{kNone, kNone};
-    Vec2 first_uv(0.0);
-    for (std::uint32_t e = next_edge(from_slot); e != ~0u; e = next_edge(chain_slot.back())) {
-      CapEdge& edge = edges[e];
-      edge.used = true;
-      if (first_material[0] == kNone && first_material[1] == kNone) first_material = edge.material;
-      if (chain.size() == 1) first_uv = edge.uv[0];
-      std::uint32_t& at = slots[edge.to_slot].position_in_chain;
-      if (at == kNotInChain) {
-        at = static_cast<std::uint32_t>(chain.size());
-        chain.push_back(edge.to);
-        chain_slot.push_back(edge.to_slot);
-        continue;
-      }
-      const std::size_t i = at;
-      // From a vertex back to it, none twice; e arrives at its first vertex.
-      add_loop(&chain[i], chain.size() - i, edge.material, edge.uv[1], true);
-      for (std::size_t k = i + 1; k < chain.size(); ++k) slots[chain_slot[k]].position_in_chain = kNotInChain;
-      chain.resize(i + 1);
-      chain_slot.resize(i + 1);
+}
+
+std::uint32_t CapEdgeWalk::next_edge(Index slot) {
+  for (std::uint32_t& c = slots[slot].cursor; c < slots[slot + 1].out_start; ++c)
+    if (!edges[out_edge[c]].used) return out_edge[c];
+  return kNoEdge;
+}
+
+// A closed loop of cap vertices (in the plane's coordinates) for the caps;
+// anchor_uv: the walls' texture coordinates at its first vertex.
+void Cutter::add_cap_loop(CapLoops& caps, const Index* verts, std::size_t count, const std::array<Index, 2>& material,
+                          const Vec2& anchor_uv, bool distinct_vertices) {
+  if (count < 3) return;  // there and back along one edge: encloses nothing
+  detail::CapLoop loop{Scratch<Index>(verts, verts + count, &arena_), Scratch<Vec2>(count, &arena_), distinct_vertices};
+  for (std::size_t i = 0; i < count; ++i) loop.points[i] = frame_.to_2d(position_of(verts[i]));
+  cap_loop_anchor_.push_back({loop.points[0], anchor_uv});
+  caps.loops.push_back(std::move(loop));
+  caps.material.push_back(material);
+}
+
+// Walks unused edges from `from` until stuck. Whenever the walk comes back
+// to a vertex it passed, the part in between is a closed loop and is cut
+// out, so loops touching at a vertex (or a fin on a loop) stay separate.
+// What is left when the walk is stuck, if more than a vertex, is an open
+// chain. Every cap vertex is on an inside curve, so plane slots index it.
+void Cutter::walk_cap_edges(CapEdgeWalk& walk, Index from, Index from_slot, CapLoops& caps,
+                            std::vector<OpenCapChain>& open) {
+  auto& chain = walk.chain;
+  auto& chain_slot = walk.chain_slot;
+  auto& slots = walk.slots;
+  chain.assign(1, from);
+  chain_slot.assign(1, from_slot);
+  slots[from_slot].position_in_chain = 0;
+  std::array<Index, 2> first_material{kNone, kNone};
+  Vec2 first_uv(0.0);
+  for (std::uint32_t e = walk.next_edge(from_slot); e != CapEdgeWalk::kNoEdge; e = walk.next_edge(chain_slot.back())) {
+    CapEdge& edge = walk.edges[e];
+    edge.used = true;
+    if (first_material[0] == kNone && first_material[1] == kNone) first_material = edge.material;
+    if (chain.size() == 1) first_uv = edge.uv[0];
+    std::uint32_t& at = slots[edge.to_slot].position_in_chain;
+    if (at == kNotInChain) {
+      at = static_cast<std::uint32_t>(chain.size());
+      chain.push_back(edge.to);
+      chain_slot.push_back(edge.to_slot);
+      continue;
     }
-    for (Index s : chain_slot) slots[s].position_in_chain = kNotInChain;
-    if (chain.size() > 1) open.push_back({std::vector<Index>(chain.begin(), chain.end()), first_material, first_uv});
-  };
+    const std::size_t i = at;
+    // From a vertex back to it, none twice; e arrives at its first vertex.
+    add_cap_loop(caps, &chain[i], chain.size() - i, edge.material, edge.uv[1], true);
+    for (std::size_t k = i + 1; k < chain.size(); ++k) slots[chain_slot[k]].position_in_chain = kNotInChain;
+    chain.resize(i + 1);
+    chain_slot.resize(i + 1);
+  }
+  for (Index s : chain_slot) slots[s].position_in_chain = kNotInChain;
+  if (chain.size() > 1) open.push_back({std::vector<Index>(chain.begin(), chain.end()), first_material, first_uv});
+}
+
+// Unwelded input leaves chains that end where another starts (or where
+// they began): join ends closer than the gap tolerance, bridging the gap
+// with a cap edge, and cap the loops that closes. Quadratic in the number
+// of open chains, so skipped when there are very many.
+void Cutter::bridge_gaps(std::vector<OpenCapChain>& chains, CapLoops& caps) {
+  const double tol = options_.gap_tolerance * diagonal_;
+  if (!(tol > 0.0) || chains.size() > 4096) return;
+  for (std::size_t i = 0; i < chains.size(); ++i) {
+    auto& c = chains[i].vertices;
+    bool joined = false;  // a walked chain has no vertex twice; joined to another, it may
+    while (!c.empty()) {
+      const Vec3 end = position_of(c.back());
+      if (c.size() >= 3 && glm::length(position_of(c.front()) - end) <= tol) {
+        ++report_.gaps_bridged;
+        add_cap_loop(caps, c.data(), c.size(), chains[i].material, chains[i].first_uv, !joined);
+        c.clear();
+        break;
+      }
+      std::size_t best = chains.size();
+      double best_d = tol;
+      for (std::size_t j = 0; j < chains.size(); ++j) {
+        if (j == i || chains[j].vertices.empty()) continue;
+        const double d = glm::length(position_of(chains[j].vertices.front()) - end);
+        if (d <= best_d) best = j, best_d = d;
+      }
+      if (best == chains.size()) break;
+      ++report_.gaps_bridged;
+      auto& next = chains[best].vertices;
+      c.insert(c.end(), next.begin() + (next.front() == c.back() ? 1 : 0), next.end());
+      joined = true;
+      next.clear();
+    }
+  }
+}
+
+void Cutter::report_open_chain(const std::vector<Index>& chain) {
+  OpenChain oc;
+  for (Index v : chain) oc.points.push_back(position_of(v));
+  for (std::size_t i = 1; i < oc.points.size(); ++i) oc.length += glm::length(oc.points[i] - oc.points[i - 1]);
+  oc.gap = glm::length(oc.points.back() - oc.points.front());
+  report_.open_chains.push_back(std::move(oc));
+}
+
+// The walls' texture scale along the cut (texture units per model unit),
+// which the caps take: a tiled texture goes on at the walls' scale, and a
+// palette (each face one texel, as many kit models are textured) gives
+// each cap the plain colour of a wall it borders.
+double Cutter::wall_texture_scale(const Scratch<CapEdge>& edges) const {
+  double uv_length = 0.0, length = 0.0;
+  for (const CapEdge& e : edges) {
+    uv_length += glm::length(e.uv[1] - e.uv[0]);
+    length += glm::length(position_of(e.to) - position_of(e.from));
+  }
+  return length > 0.0 && std::isfinite(uv_length / length) ? uv_length / length : 0.0;
+}
+
+// The loops run as the front cap must (against the front's faces); the
+// back cap is the same polygons reversed, sharing any added points.
+void Cutter::triangulate_cap_loops(const CapLoops& caps) {
+  const Index first_new = vertex_count_ + static_cast<Index>(extra_position_.size());
+  detail::CapFaces faces = detail::triangulate_caps(caps.loops, first_new, &arena_);
+  for (const Vec2& q : faces.new_points) extra_position_.push_back(frame_.to_3d(q));
+  report_.cap_crossings = faces.new_points.size();
+  report_.cap_touching_points = faces.touching_points;
+  report_.caps_front = report_.caps_back = faces.regions;
+  report_.cap_faces_front = report_.cap_faces_back = faces.face_loop.size();
+  caps_ = std::move(faces);
+  for (int s : {kFrontSide, kBackSide}) {
+    cap_loop_material_[s].clear();
+    for (const auto& m : caps.material) cap_loop_material_[s].push_back(m[s]);
+  }
+}
+
+// Loops are traced once, as the front cap runs, and both caps are made from
+// the same loops, so they are mirror images and cancel exactly in any
+// volume sum.
+void Cutter::make_caps() {
+  Scratch<CapEdge> edges = collect_cap_edges();
+  if (edges.empty()) return;
+  CapEdgeWalk walk(edges, plane_slots_, &arena_);
+  CapLoops caps{Scratch<detail::CapLoop>(&arena_), Scratch<std::array<Index, 2>>(&arena_)};
+  cap_loop_anchor_.clear();
+  std::vector<OpenCapChain> open;
   // Open chains start where more cap edges leave a vertex than arrive; start
   // there first, so what is left is balanced and falls into closed loops.
   for (const CapEdge& e : edges)
-    for (int& out_minus_in = slots[e.from_slot].balance; out_minus_in > 0; --out_minus_in) walk(e.from, e.from_slot);
+    for (int& out_minus_in = walk.slots[e.from_slot].balance; out_minus_in > 0; --out_minus_in)
+      walk_cap_edges(walk, e.from, e.from_slot, caps, open);
   for (const CapEdge& e : edges)
-    if (!e.used) walk(e.from, e.from_slot);
-  bridge_gaps(open, add_loop);
-  for (const Open& o : open)
-    if (!o.vertices.empty()) report_open(o.vertices);
-  report_.loops_capped += loops.size();
-  if (loops.empty()) return;
-  if (has_uvs_) {
-    // The walls' texture scale along the cut (texture units per model unit),
-    // which the caps take: a tiled texture goes on at the walls' scale, and a
-    // palette (each face one texel, as many kit models are textured) gives
-    // each cap the plain colour of a wall it borders.
-    double uv_length = 0.0, length = 0.0;
-    for (const CapEdge& e : edges) {
-      uv_length += glm::length(e.uv[1] - e.uv[0]);
-      length += glm::length(position_of(e.to) - position_of(e.from));
-    }
-    cap_uv_scale_ = length > 0.0 && std::isfinite(uv_length / length) ? uv_length / length : 0.0;
-  }
-
-  // The loops run as the front cap must (against the front's faces); the
-  // back cap is the same polygons reversed, sharing any added points.
-  const Index first_new = vertex_count_ + static_cast<Index>(extra_position_.size());
-  detail::CapFaces caps = detail::triangulate_caps(loops, first_new, &arena_);
-  for (const Vec2& q : caps.new_points) extra_position_.push_back(frame_.to_3d(q));
-  report_.cap_crossings = caps.new_points.size();
-  report_.cap_touching_points = caps.touching_points;
-  report_.caps_front = report_.caps_back = caps.regions;
-  report_.cap_faces_front = report_.cap_faces_back = caps.face_loop.size();
-  caps_ = std::move(caps);
-  for (int s : {kFrontSide, kBackSide}) {
-    cap_loop_material_[s].clear();
-    for (const auto& m : loop_material) cap_loop_material_[s].push_back(m[s]);
-  }
+    if (!e.used) walk_cap_edges(walk, e.from, e.from_slot, caps, open);
+  bridge_gaps(open, caps);
+  for (const OpenCapChain& o : open)
+    if (!o.vertices.empty()) report_open_chain(o.vertices);
+  report_.loops_capped += caps.loops.size();
+  if (caps.loops.empty()) return;
+  if (has_uvs_) cap_uv_scale_ = wall_texture_scale(edges);
+  triangulate_cap_loops(caps);
 }
 
 // Calls visit(side, vertex ids, uvs, count, material, source face, is cap)
