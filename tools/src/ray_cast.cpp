@@ -42,10 +42,52 @@ double box_entry(const Aabb& b, const Vec3& origin, const Vec3& inv_dir, double 
   return t0;
 }
 
-}  // namespace
+// --- building the tree ---------------------------------------------------------
 
-FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
-  for (Index v = 0; v < mesh.vertex_count(); ++v) {
+// A face as the build sees it: its box, single precision, rounded outwards
+// (so still conservative), to halve the memory the build streams through:
+// it is bandwidth-bound. Partitioned in place, so the passes read in order.
+struct Prim {
+  glm::vec3 lo, hi;
+  PolygonMesh::Index face;
+  [[nodiscard]] float center(int axis) const { return 0.5f * (lo[axis] + hi[axis]); }
+};
+
+struct Box {  // single-precision Aabb for the build
+  glm::vec3 lo{std::numeric_limits<float>::infinity()}, hi{-std::numeric_limits<float>::infinity()};
+  void grow(const Box& b) {
+    lo = glm::min(lo, b.lo);
+    hi = glm::max(hi, b.hi);
+  }
+  void grow(const Prim& p) {
+    lo = glm::min(lo, p.lo);
+    hi = glm::max(hi, p.hi);
+  }
+  void grow_center(const Prim& p) {
+    const glm::vec3 c = 0.5f * (p.lo + p.hi);
+    lo = glm::min(lo, c);
+    hi = glm::max(hi, c);
+  }
+  [[nodiscard]] bool empty() const { return lo.x > hi.x; }
+  [[nodiscard]] double half_area() const {
+    if (empty()) return 0.0;
+    const glm::dvec3 e = glm::dvec3(hi) - glm::dvec3(lo);
+    return e.x * e.y + e.y * e.z + e.z * e.x;
+  }
+  [[nodiscard]] Aabb to_aabb() const { return empty() ? Aabb{} : Aabb{glm::dvec3(lo), glm::dvec3(hi)}; }
+};
+
+float round_down(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float round_up(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+void check_buildable(const PolygonMesh& mesh) {
+  for (PolygonMesh::Index v = 0; v < mesh.vertex_count(); ++v) {
     const Vec3& p = mesh.position(v);
     // The bound keeps the single-precision build boxes finite.
     constexpr double kLimit = 1e30;
@@ -54,170 +96,163 @@ FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
                                   " has a NaN, infinite or huge (beyond 1e30) coordinate");
   }
   const std::size_t n = mesh.face_count();
-  if (n == 0) return;
   if (n >= std::numeric_limits<std::uint32_t>::max() / 2)
     throw std::invalid_argument("cannot build a ray-cast BVH over " + std::to_string(n) + " faces (too many)");
-  // Fill the normal cache now, so that later const queries only read it.
-  (void)mesh.face_normals();
+}
 
-  // Primitives carry their box so that the passes below read memory in
-  // order; they are partitioned in place. The boxes are single precision,
-  // rounded outwards (so still conservative), to halve the memory the build
-  // streams through: it is bandwidth-bound.
-  struct Prim {
-    glm::vec3 lo, hi;
-    Index face;
-    [[nodiscard]] float center(int axis) const { return 0.5f * (lo[axis] + hi[axis]); }
-  };
-  struct Box {  // single-precision Aabb for the build
-    glm::vec3 lo{std::numeric_limits<float>::infinity()}, hi{-std::numeric_limits<float>::infinity()};
-    void grow(const Box& b) {
-      lo = glm::min(lo, b.lo);
-      hi = glm::max(hi, b.hi);
-    }
-    void grow(const Prim& p) {
-      lo = glm::min(lo, p.lo);
-      hi = glm::max(hi, p.hi);
-    }
-    void grow_center(const Prim& p) {
-      const glm::vec3 c = 0.5f * (p.lo + p.hi);
-      lo = glm::min(lo, c);
-      hi = glm::max(hi, c);
-    }
-    [[nodiscard]] bool empty() const { return lo.x > hi.x; }
-    [[nodiscard]] double half_area() const {
-      if (empty()) return 0.0;
-      const glm::dvec3 e = glm::dvec3(hi) - glm::dvec3(lo);
-      return e.x * e.y + e.y * e.z + e.z * e.x;
-    }
-    [[nodiscard]] Aabb to_aabb() const { return empty() ? Aabb{} : Aabb{glm::dvec3(lo), glm::dvec3(hi)}; }
-  };
-  auto round_down = [](double x) {
-    float f = static_cast<float>(x);
-    return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-  };
-  auto round_up = [](double x) {
-    float f = static_cast<float>(x);
-    return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-  };
+// Every face's box, with the box of them all and of their centres.
+struct FaceBoxes {
+  std::vector<Prim> prims;
+  Box box, centers;
+};
 
-  std::vector<Prim> prims(n);
-  Box root_box, root_centers;
-  for (Index f = 0; f < n; ++f) {
+FaceBoxes face_boxes(const PolygonMesh& mesh) {
+  FaceBoxes out;
+  out.prims.resize(mesh.face_count());
+  for (PolygonMesh::Index f = 0; f < mesh.face_count(); ++f) {
     Aabb b;
-    for (Index v : mesh.face(f)) grow(b, mesh.position(v));
-    Prim& p = prims[f];
+    for (PolygonMesh::Index v : mesh.face(f)) grow(b, mesh.position(v));
+    Prim& p = out.prims[f];
     p.lo = glm::vec3(round_down(b.min.x), round_down(b.min.y), round_down(b.min.z));
     p.hi = glm::vec3(round_up(b.max.x), round_up(b.max.y), round_up(b.max.z));
     p.face = f;
-    root_box.grow(p);
-    root_centers.grow_center(p);
+    out.box.grow(p);
+    out.centers.grow_center(p);
   }
+  return out;
+}
+
+// A node still to be built. It knows its box and the bounds of its face
+// centres (from the parent's bins), so a split costs one binning and one
+// partition pass.
+struct BuildTask {
+  std::uint32_t node, begin, end;
+  int depth;
+  Box box, centers;
+  [[nodiscard]] std::uint32_t count() const { return end - begin; }
+};
+
+// Faces [begin, mid) go left, [mid, end) right, with the boxes of each side.
+struct Split {
+  std::uint32_t mid = 0;
+  Box left_box, left_centers, right_box, right_centers;
+};
+
+// What the surface-area heuristic says of a node: split it (where), keep it
+// a leaf (cheaper than any split), or no answer (every face in one bin).
+struct SahVerdict {
+  enum class Kind { split, leaf, none } kind = Kind::none;
+  Split split;
+};
+
+// Binned SAH along `axis`, the widest of the face centres' (extent along it > 0).
+SahVerdict sah_split(std::vector<Prim>& prims, const BuildTask& task, int axis, float extent) {
+  std::array<Box, kBins> bin_box, bin_centers;
+  std::array<std::uint32_t, kBins> bin_count{};
+  const float lo = task.centers.lo[axis];
+  const float scale = static_cast<float>(kBins / static_cast<double>(extent) * (1.0 - 1e-6));
+  auto bin_of = [&](const Prim& p) { return std::clamp(static_cast<int>((p.center(axis) - lo) * scale), 0, kBins - 1); };
+  for (std::uint32_t i = task.begin; i < task.end; ++i) {
+    const int b = bin_of(prims[i]);
+    ++bin_count[b];
+    bin_box[b].grow(prims[i]);
+    bin_centers[b].grow_center(prims[i]);
+  }
+  // Cost of every split between bins: right sides swept from the top, left from the bottom.
+  std::array<double, kBins> right_cost{};
+  Box acc;
+  std::uint32_t acc_count = 0;
+  for (int b = kBins - 1; b > 0; --b) {
+    acc.grow(bin_box[b]);
+    acc_count += bin_count[b];
+    right_cost[b] = acc.half_area() * acc_count;
+  }
+  acc = Box{};
+  acc_count = 0;
+  double best = std::numeric_limits<double>::infinity();
+  int best_bin = -1;
+  for (int b = 1; b < kBins; ++b) {
+    acc.grow(bin_box[b - 1]);
+    acc_count += bin_count[b - 1];
+    if (acc_count == 0 || acc_count == task.count()) continue;
+    const double cost = acc.half_area() * acc_count + right_cost[b];
+    if (cost < best) {
+      best = cost;
+      best_bin = b;
+    }
+  }
+  SahVerdict verdict;
+  if (best_bin <= 0) return verdict;
+  const double node_area = task.box.half_area();
+  if (task.count() <= kMaxLeafFaces && node_area * task.count() <= kTraversalCost * node_area + best) {
+    verdict.kind = SahVerdict::Kind::leaf;
+    return verdict;
+  }
+  Split& s = verdict.split;
+  s.mid = static_cast<std::uint32_t>(std::partition(prims.begin() + task.begin, prims.begin() + task.end,
+                                                    [&](const Prim& p) { return bin_of(p) < best_bin; }) -
+                                     prims.begin());
+  if (s.mid == task.begin || s.mid == task.end) return verdict;
+  for (int b = 0; b < kBins; ++b) {
+    (b < best_bin ? s.left_box : s.right_box).grow(bin_box[b]);
+    (b < best_bin ? s.left_centers : s.right_centers).grow(bin_centers[b]);
+  }
+  verdict.kind = SahVerdict::Kind::split;
+  return verdict;
+}
+
+// Median split along `axis`: always halves, which bounds the depth.
+Split median_split(std::vector<Prim>& prims, const BuildTask& task, int axis) {
+  Split s;
+  s.mid = task.begin + task.count() / 2;
+  std::nth_element(prims.begin() + task.begin, prims.begin() + s.mid, prims.begin() + task.end,
+                   [&](const Prim& a, const Prim& b) { return a.center(axis) < b.center(axis); });
+  for (std::uint32_t i = task.begin; i < task.end; ++i) {
+    (i < s.mid ? s.left_box : s.right_box).grow(prims[i]);
+    (i < s.mid ? s.left_centers : s.right_centers).grow_center(prims[i]);
+  }
+  return s;
+}
+
+}  // namespace
+
+FaceBvh::FaceBvh(const PolygonMesh& mesh) : mesh_(&mesh) {
+  check_buildable(mesh);
+  const std::size_t n = mesh.face_count();
+  if (n == 0) return;
+  // Fill the normal cache now, so that later const queries only read it.
+  (void)mesh.face_normals();
+  FaceBoxes faces = face_boxes(mesh);
+  std::vector<Prim>& prims = faces.prims;
   // A binary tree with at least one face per leaf has at most 2n - 1 nodes;
   // reserving that only claims address space.
   nodes_.reserve(2 * n);
   nodes_.push_back({});
-
-  // Each task knows its node's box and the bounds of its face centres (from
-  // the parent's bins), so a split costs one binning and one partition pass.
-  struct Task {
-    std::uint32_t node, begin, end;
-    int depth;
-    Box box, centers;
-  };
-  std::vector<Task> stack{{0, 0, static_cast<std::uint32_t>(n), 1, root_box, root_centers}};
+  std::vector<BuildTask> stack{{0, 0, static_cast<std::uint32_t>(n), 1, faces.box, faces.centers}};
   while (!stack.empty()) {
-    const Task task = stack.back();
+    const BuildTask task = stack.back();
     stack.pop_back();
     depth_ = std::max(depth_, task.depth);
-    nodes_[task.node].box = task.box.to_aabb();
-    const std::uint32_t count = task.end - task.begin;
+    Node& node = nodes_[task.node];
+    node.box = task.box.to_aabb();
     const glm::vec3 extent = task.centers.hi - task.centers.lo;
     const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-    auto make_leaf = [&] {
-      nodes_[task.node].first = task.begin;
-      nodes_[task.node].count = count;
-    };
-    if (count <= 2 || !(extent[axis] > 0.0f)) {
-      make_leaf();
+    SahVerdict verdict;
+    if (task.count() > 2 && extent[axis] > 0.0f && task.depth < kMaxSahDepth)
+      verdict = sah_split(prims, task, axis, extent[axis]);
+    if (task.count() <= 2 || !(extent[axis] > 0.0f) || verdict.kind == SahVerdict::Kind::leaf) {
+      node.first = task.begin;
+      node.count = task.count();
       continue;
     }
-
-    std::uint32_t mid = task.begin;
-    Box left_box, left_centers, right_box, right_centers;
-    bool split = false;
-    if (task.depth < kMaxSahDepth) {
-      // Binned SAH along the widest axis of the face centres.
-      std::array<Box, kBins> bin_box, bin_centers;
-      std::array<std::uint32_t, kBins> bin_count{};
-      const float lo = task.centers.lo[axis];
-      const float scale = static_cast<float>(kBins / static_cast<double>(extent[axis]) * (1.0 - 1e-6));
-      auto bin_of = [&](const Prim& p) {
-        return std::clamp(static_cast<int>((p.center(axis) - lo) * scale), 0, kBins - 1);
-      };
-      for (std::uint32_t i = task.begin; i < task.end; ++i) {
-        const int b = bin_of(prims[i]);
-        ++bin_count[b];
-        bin_box[b].grow(prims[i]);
-        bin_centers[b].grow_center(prims[i]);
-      }
-      std::array<double, kBins> right_cost{};
-      Box acc;
-      std::uint32_t acc_count = 0;
-      for (int b = kBins - 1; b > 0; --b) {
-        acc.grow(bin_box[b]);
-        acc_count += bin_count[b];
-        right_cost[b] = acc.half_area() * acc_count;
-      }
-      acc = Box{};
-      acc_count = 0;
-      double best = std::numeric_limits<double>::infinity();
-      int best_bin = -1;
-      for (int b = 1; b < kBins; ++b) {
-        acc.grow(bin_box[b - 1]);
-        acc_count += bin_count[b - 1];
-        if (acc_count == 0 || acc_count == count) continue;
-        const double cost = acc.half_area() * acc_count + right_cost[b];
-        if (cost < best) {
-          best = cost;
-          best_bin = b;
-        }
-      }
-      const double node_area = task.box.half_area();
-      if (best_bin > 0 && count <= kMaxLeafFaces && node_area * count <= kTraversalCost * node_area + best) {
-        make_leaf();
-        continue;
-      }
-      if (best_bin > 0) {
-        mid = static_cast<std::uint32_t>(
-            std::partition(prims.begin() + task.begin, prims.begin() + task.end,
-                           [&](const Prim& p) { return bin_of(p) < best_bin; }) -
-            prims.begin());
-        split = mid != task.begin && mid != task.end;
-        for (int b = 0; b < kBins; ++b) {
-          (b < best_bin ? left_box : right_box).grow(bin_box[b]);
-          (b < best_bin ? left_centers : right_centers).grow(bin_centers[b]);
-        }
-      }
-    }
-    if (!split) {
-      // Median split: always halves, which bounds the depth.
-      mid = task.begin + count / 2;
-      std::nth_element(prims.begin() + task.begin, prims.begin() + mid, prims.begin() + task.end,
-                       [&](const Prim& a, const Prim& b) { return a.center(axis) < b.center(axis); });
-      left_box = left_centers = right_box = right_centers = Box{};
-      for (std::uint32_t i = task.begin; i < task.end; ++i) {
-        (i < mid ? left_box : right_box).grow(prims[i]);
-        (i < mid ? left_centers : right_centers).grow_center(prims[i]);
-      }
-    }
+    const Split split = verdict.kind == SahVerdict::Kind::split ? verdict.split : median_split(prims, task, axis);
     const auto left = static_cast<std::uint32_t>(nodes_.size());
+    node.first = left;
+    node.count = 0;
+    nodes_.push_back({});  // (invalidates `node`)
     nodes_.push_back({});
-    nodes_.push_back({});
-    nodes_[task.node].first = left;
-    nodes_[task.node].count = 0;
-    stack.push_back({left + 1, mid, task.end, task.depth + 1, right_box, right_centers});
-    stack.push_back({left, task.begin, mid, task.depth + 1, left_box, left_centers});
+    stack.push_back({left + 1, split.mid, task.end, task.depth + 1, split.right_box, split.right_centers});
+    stack.push_back({left, task.begin, split.mid, task.depth + 1, split.left_box, split.left_centers});
   }
   face_order_.resize(n);
   for (std::size_t i = 0; i < n; ++i) face_order_[i] = prims[i].face;
