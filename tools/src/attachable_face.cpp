@@ -352,6 +352,138 @@ bool boxes_overlap(const Aabb& a, const Aabb& b) {
   return !glm::any(glm::lessThan(a.max, b.min)) && !glm::any(glm::lessThan(b.max, a.min));
 }
 
+// The bounds of the walk in contact_pair: the slave's region tree seen in the
+// master's frame and units (x the master's scale, R its rotation's inverse),
+// and what may be in contact there. The 1e-9s are rounding room.
+class ContactBounds {
+ public:
+  ContactBounds(const Transform& master_transform, const SnapComponent& slave, const Transform& slave_transform)
+      : slave_tree_(slave.region_tree), seen_(slave.region_tree.nodes.size()) {
+    const Vec3& ms = master_transform.scale;
+    const Vec3& ss = slave_transform.scale;
+    kappa_ = largest(ms) / smallest(ms);
+    spread_ = kappa_ * kappa_ * (1.0 + 1e-9);
+    share_ = 1.5 * (1.0 + 1e-9) * largest(ss) / smallest(ms);
+    slave_units_ = (1.0 + 1e-9) * largest(ss) / smallest(ms);
+    // Slave frame to master frame: x -> a x + b.
+    const glm::dmat3 to_master_rotation = glm::mat3_cast(glm::conjugate(master_transform.rotation));
+    a_ = to_master_rotation * glm::mat3_cast(slave_transform.rotation);
+    for (int col = 0; col < 3; ++col) a_[col] *= ss[col];  // scale first, then rotate
+    for (int col = 0; col < 3; ++col)
+      for (int row = 0; row < 3; ++row) a_[col][row] /= ms[row];
+    b_ = (to_master_rotation * (slave_transform.translation - master_transform.translation)) / ms;
+    for (int col = 0; col < 3; ++col) abs_a_[col] = glm::abs(a_[col]);
+    rounding_ = 1e-9 * (glm::length(b_) + 1.0);
+    // Normals turn with the rotations alone only where both scales are even;
+    // otherwise the normals do not prune (every pair of nodes may face).
+    even_scales_ = kappa_ == 1.0 && largest(ss) == smallest(ss);
+    turn_ = to_master_rotation * glm::mat3_cast(slave_transform.rotation);
+    for (int col = 0; col < 3; ++col) abs_turn_[col] = glm::abs(turn_[col]);
+  }
+
+  // Each slave node in the master's frame, worked out when the walk first
+  // reaches it (parts far apart stop at the roots): where its centroids lie
+  // with their share, and the box of its normals.
+  struct SlaveNodeSeen {
+    Aabb box, normals;
+  };
+  const SlaveNodeSeen& slave_node(std::uint32_t k) {
+    if (seen_[k]) return *seen_[k];
+    const RegionTree::Node& n = slave_tree_.nodes[k];
+    SlaveNodeSeen v;
+    const Vec3 centre = a_ * n.centroids.center() + b_;
+    const Vec3 half = abs_a_ * (0.5 * n.centroids.size()) + Vec3(share_ * n.largest_radius + rounding_);
+    v.box = {centre - half, centre + half};
+    const Vec3 normal_centre = turn_ * n.normals.center(), normal_half = abs_turn_ * (0.5 * n.normals.size());
+    v.normals = {normal_centre - normal_half, normal_centre + normal_half};
+    if (even_scales_) {  // the box of its reaches turned, and what is left of the share
+      const Vec3 most_normal = glm::min(Vec3(1.0), glm::max(glm::abs(v.normals.min), glm::abs(v.normals.max)));
+      const Vec3 reach_centre = a_ * n.reach.center() + b_;
+      const Vec3 reach_half = abs_a_ * (0.5 * n.reach.size()) + across(most_normal, n.largest_radius) + Vec3(rounding_);
+      v.box.min = glm::max(v.box.min, reach_centre - reach_half);
+      v.box.max = glm::min(v.box.max, reach_centre + reach_half);
+    }
+    return *(seen_[k] = v);
+  }
+
+  // Where a master node's centroids may meet a slave's: its reach, times kappa^2.
+  [[nodiscard]] Aabb master_box(const RegionTree::Node& n) const {
+    if (kappa_ == 1.0) return n.reach;
+    const Vec3 more = (spread_ - 1.0) * n.largest_reach;
+    return Aabb{n.reach.min - more, n.reach.max + more};
+  }
+
+  // Whether some normal of the master node faces some of the slave node
+  // within the contact angle: the most that -(m . s) can be over the two
+  // boxes, axis by axis.
+  [[nodiscard]] bool could_face(const Aabb& m, const Aabb& s) const {
+    if (!even_scales_) return true;
+    double most = 0.0;
+    for (int k = 0; k < 3; ++k)
+      most += std::max({-m.min[k] * s.min[k], -m.min[k] * s.max[k], -m.max[k] * s.min[k], -m.max[k] * s.max[k]});
+    return most >= min_cos_;
+  }
+
+  // A slave region in the master's frame: its centroid, and how far from it
+  // (per axis) a master region's reach may end for the two to touch.
+  struct SlaveRegionSeen {
+    Vec3 at, share;
+  };
+  [[nodiscard]] SlaveRegionSeen slave_region(const RegionTree::Entry& se) const {
+    SlaveRegionSeen v{a_ * se.centroid + b_, Vec3(share_ * se.radius + rounding_)};
+    if (even_scales_)
+      v.share = glm::min(v.share, abs_a_ * se.reach + across(glm::abs(turn_ * se.normal), se.radius) + Vec3(rounding_));
+    return v;
+  }
+  // Whether the master region `me` may touch that slave region.
+  [[nodiscard]] bool may_touch(const RegionTree::Entry& me, const SlaveRegionSeen& s) const {
+    return !glm::any(glm::greaterThan(glm::abs(s.at - me.centroid), spread_ * me.reach + s.share));
+  }
+
+  static double largest(const Vec3& v) { return std::max({v.x, v.y, v.z}); }
+
+ private:
+  static double smallest(const Vec3& v) { return std::min({v.x, v.y, v.z}); }
+
+  // With even scales the slave region's share can be told apart too: its own
+  // reach turned into the master's frame, for the part along the plane, and
+  // half its radius across the plane, along its own normal; each of them
+  // plus what the 5 degrees its normal may differ from the master's add
+  // (0.0873 of the radius, the angle in radians).
+  [[nodiscard]] Vec3 across(const Vec3& most_normal, double radius) const {
+    constexpr double kTilt = 0.0873;
+    return slave_units_ * radius * (Vec3(kTilt) + 0.5 * (most_normal + Vec3(kTilt)));
+  }
+
+  const RegionTree& slave_tree_;
+  double kappa_ = 1.0, spread_ = 1.0, share_ = 0.0, slave_units_ = 0.0, rounding_ = 0.0;
+  const double min_cos_ = std::cos(kContactMaxAngleRadians) - 1e-9;
+  glm::dmat3 a_{1.0}, abs_a_{1.0}, turn_{1.0}, abs_turn_{1.0};
+  Vec3 b_{0.0};
+  bool even_scales_ = false;
+  std::vector<std::optional<SlaveNodeSeen>> seen_;  // by slave node
+};
+
+// Regions placed in the world (their outlines measured there) once, when first met.
+class PlacedRegions {
+ public:
+  PlacedRegions(const SnapComponent& self, const Transform& t) : self_(self), t_(t), slot_(self.regions.size(), kUnplaced) {}
+  const PlacedRegion& operator()(PolygonMesh::Index r) {
+    if (slot_[r] == kUnplaced) {
+      slot_[r] = static_cast<std::uint32_t>(placed_.size());
+      placed_.push_back(place_region(self_, t_, r));
+    }
+    return placed_[slot_[r]];
+  }
+
+ private:
+  static constexpr std::uint32_t kUnplaced = ~std::uint32_t(0);
+  const SnapComponent& self_;
+  const Transform& t_;
+  std::vector<std::uint32_t> slot_;
+  std::vector<PlacedRegion> placed_;
+};
+
 // The pair of faces the slave is held against, if any (see the header).
 //
 // Both components' region trees are walked together in the master's frame,
@@ -369,95 +501,8 @@ std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> contact_pair(co
   const RegionTree& mt = master.region_tree;
   const RegionTree& st = slave.region_tree;
   if (mt.nodes.empty() || st.nodes.empty()) return std::nullopt;
-  auto largest = [](const Vec3& v) { return std::max({v.x, v.y, v.z}); };
-  auto smallest = [](const Vec3& v) { return std::min({v.x, v.y, v.z}); };
-  // The bounds below are in the master's frame and units; the 1e-9s are
-  // rounding room.
-  const double kappa = largest(master_transform.scale) / smallest(master_transform.scale);
-  const double spread = kappa * kappa * (1.0 + 1e-9);
-  const double share = 1.5 * (1.0 + 1e-9) * largest(slave_transform.scale) / smallest(master_transform.scale);
-  // With even scales the slave region's share can be told apart too: its own
-  // reach turned into the master's frame, for the part along the plane, and
-  // half its radius across the plane, along its own normal; each of them
-  // plus what the 5 degrees its normal may differ from the master's add
-  // (0.0873 of the radius, the angle in radians).
-  const double slave_units = (1.0 + 1e-9) * largest(slave_transform.scale) / smallest(master_transform.scale);
-  constexpr double kTilt = 0.0873;
-  auto across = [&](const Vec3& most_normal, double radius) {
-    return slave_units * radius * (Vec3(kTilt) + 0.5 * (most_normal + Vec3(kTilt)));
-  };
-  // Slave frame to master frame: x -> a x + b.
-  const glm::dmat3 to_master_rotation = glm::mat3_cast(glm::conjugate(master_transform.rotation));
-  glm::dmat3 a = to_master_rotation * glm::mat3_cast(slave_transform.rotation);
-  for (int col = 0; col < 3; ++col) a[col] *= slave_transform.scale[col];  // scale first, then rotate
-  for (int col = 0; col < 3; ++col)
-    for (int row = 0; row < 3; ++row) a[col][row] /= master_transform.scale[row];
-  const Vec3 b = (to_master_rotation * (slave_transform.translation - master_transform.translation)) / master_transform.scale;
-  glm::dmat3 abs_a;
-  for (int col = 0; col < 3; ++col) abs_a[col] = glm::abs(a[col]);
-  const double rounding = 1e-9 * (glm::length(b) + 1.0);
-
-  // Normals turn with the rotations alone only where both scales are even;
-  // otherwise the normals do not prune (every pair of nodes may face).
-  const bool even_scales = kappa == 1.0 && largest(slave_transform.scale) == smallest(slave_transform.scale);
-  const glm::dmat3 turn = to_master_rotation * glm::mat3_cast(slave_transform.rotation);
-  glm::dmat3 abs_turn;
-  for (int col = 0; col < 3; ++col) abs_turn[col] = glm::abs(turn[col]);
-  // Each slave node in the master's frame, worked out when the walk first
-  // reaches it (parts far apart stop at the roots): where its centroids lie
-  // with their share, and the box of its normals.
-  struct SlaveNodeSeen {
-    Aabb box, normals;
-  };
-  std::vector<std::optional<SlaveNodeSeen>> seen(st.nodes.size());  // by slave node
-  auto slave_node = [&](std::uint32_t k) -> const SlaveNodeSeen& {
-    if (seen[k]) return *seen[k];
-    const RegionTree::Node& n = st.nodes[k];
-    SlaveNodeSeen v;
-    const Vec3 centre = a * n.centroids.center() + b;
-    const Vec3 half = abs_a * (0.5 * n.centroids.size()) + Vec3(share * n.largest_radius + rounding);
-    v.box = {centre - half, centre + half};
-    const Vec3 normal_centre = turn * n.normals.center(), normal_half = abs_turn * (0.5 * n.normals.size());
-    v.normals = {normal_centre - normal_half, normal_centre + normal_half};
-    if (even_scales) {  // the box of its reaches turned, and what is left of the share
-      const Vec3 most_normal = glm::min(Vec3(1.0), glm::max(glm::abs(v.normals.min), glm::abs(v.normals.max)));
-      const Vec3 reach_centre = a * n.reach.center() + b;
-      const Vec3 reach_half = abs_a * (0.5 * n.reach.size()) + across(most_normal, n.largest_radius) + Vec3(rounding);
-      v.box.min = glm::max(v.box.min, reach_centre - reach_half);
-      v.box.max = glm::min(v.box.max, reach_centre + reach_half);
-    }
-    return *(seen[k] = v);
-  };
-  // Whether some normal of the master node faces some of the slave node
-  // within the contact angle: the most that -(m . s) can be over the two
-  // boxes, axis by axis.
-  const double min_cos = std::cos(kContactMaxAngleRadians) - 1e-9;
-  auto could_face = [&](const Aabb& m, const Aabb& s) {
-    if (!even_scales) return true;
-    double most = 0.0;
-    for (int k = 0; k < 3; ++k)
-      most += std::max({-m.min[k] * s.min[k], -m.min[k] * s.max[k], -m.max[k] * s.min[k], -m.max[k] * s.max[k]});
-    return most >= min_cos;
-  };
-  auto master_box = [&](const RegionTree::Node& n) {
-    if (kappa == 1.0) return n.reach;
-    const Vec3 more = (spread - 1.0) * n.largest_reach;
-    return Aabb{n.reach.min - more, n.reach.max + more};
-  };
-
-  // Regions are placed (their outlines measured in the world) once, when first met.
-  constexpr std::uint32_t kUnplaced = ~std::uint32_t(0);
-  std::vector<std::uint32_t> master_slot(master.regions.size(), kUnplaced), slave_slot(slave.regions.size(), kUnplaced);
-  std::vector<PlacedRegion> placed_masters, placed_slaves;
-  auto placed = [](const SnapComponent& self, const Transform& t, PolygonMesh::Index r, std::vector<std::uint32_t>& slot,
-                   std::vector<PlacedRegion>& out) -> const PlacedRegion& {
-    if (slot[r] == kUnplaced) {
-      slot[r] = static_cast<std::uint32_t>(out.size());
-      out.push_back(place_region(self, t, r));
-    }
-    return out[slot[r]];
-  };
-
+  ContactBounds bounds(master_transform, slave, slave_transform);
+  PlacedRegions placed_master(master, master_transform), placed_slave(slave, slave_transform);
   std::vector<ContactCandidate> found;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0u, 0u}};
   while (!stack.empty()) {
@@ -465,11 +510,11 @@ std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> contact_pair(co
     stack.pop_back();
     const RegionTree::Node& m = mt.nodes[mi];
     const RegionTree::Node& s = st.nodes[si];
-    const SlaveNodeSeen& sn = slave_node(si);
-    if (!boxes_overlap(master_box(m), sn.box) || !could_face(m.normals, sn.normals)) continue;
+    const ContactBounds::SlaveNodeSeen& sn = bounds.slave_node(si);
+    if (!boxes_overlap(bounds.master_box(m), sn.box) || !bounds.could_face(m.normals, sn.normals)) continue;
     // Into the larger of the two first.
     const bool m_leaf = m.first_child == 0, s_leaf = s.first_child == 0;
-    if (!m_leaf && (s_leaf || largest(m.reach.size()) >= largest(sn.box.size()))) {
+    if (!m_leaf && (s_leaf || ContactBounds::largest(m.reach.size()) >= ContactBounds::largest(sn.box.size()))) {
       stack.push_back({m.first_child, si});
       stack.push_back({m.first_child + 1, si});
       continue;
@@ -481,15 +526,12 @@ std::optional<std::pair<PolygonMesh::Index, PolygonMesh::Index>> contact_pair(co
     }
     for (std::uint32_t j = s.begin; j < s.end; ++j) {
       const RegionTree::Entry& se = st.entries[j];
-      const Vec3 at = a * se.centroid + b;
-      Vec3 slave_share(share * se.radius + rounding);
-      if (even_scales)
-        slave_share = glm::min(slave_share, abs_a * se.reach + across(glm::abs(turn * se.normal), se.radius) + Vec3(rounding));
+      const ContactBounds::SlaveRegionSeen seen = bounds.slave_region(se);
       for (std::uint32_t i = m.begin; i < m.end; ++i) {
         const RegionTree::Entry& me = mt.entries[i];
-        if (glm::any(glm::greaterThan(glm::abs(at - me.centroid), spread * me.reach + slave_share))) continue;
-        const PlacedRegion& pm = placed(master, master_transform, me.region, master_slot, placed_masters);
-        const PlacedRegion& ps = placed(slave, slave_transform, se.region, slave_slot, placed_slaves);
+        if (!bounds.may_touch(me, seen)) continue;
+        const PlacedRegion& pm = placed_master(me.region);
+        const PlacedRegion& ps = placed_slave(se.region);
         if (const auto c = contact_between(master, master_transform, pm, slave, slave_transform, ps)) found.push_back(*c);
       }
     }
