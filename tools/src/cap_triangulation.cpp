@@ -344,19 +344,24 @@ bool is_simple_loop(const CapLoop& loop, std::pmr::memory_resource* scratch) {
   return false;
 }
 
-// The general case for loops that may touch, cross or nest: one constrained
-// triangulation of all of them, regions by flood fill, winding per region.
-void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint32_t> group, Index& next_id,
-                       CapFaces& out) {
+// A group's loops as constraints of one triangulation: each loop edge a
+// constraint, coincident points of different loops one vertex (the first
+// loop's id). Counts in `out` the points where loops touch.
+struct ConstrainedLoops {
+  explicit ConstrainedLoops(std::size_t points) : loop_of_edge(points) {}
   Cdt cdt;
-  std::size_t group_points = 0;
-  for (std::uint32_t l : group) group_points += loops[l].vertices.size();
-  FlatKeyMap<std::uint32_t> loop_of_edge(group_points);
-  std::vector<std::vector<Cdt::Vertex_handle>> loop_handles(group.size());  // by position in group
+  FlatKeyMap<std::uint32_t> loop_of_edge;                  // edge_key of ids -> loop
+  std::vector<std::vector<Cdt::Vertex_handle>> handles;  // by position in group
+};
+
+void insert_loops(std::span<const CapLoop> loops, std::span<const std::uint32_t> group, ConstrainedLoops& c,
+                  CapFaces& out) {
+  Cdt& cdt = c.cdt;
+  c.handles.resize(group.size());
   for (std::size_t g = 0; g < group.size(); ++g) {
     const std::uint32_t l = group[g];
     const CapLoop& loop = loops[l];
-    std::vector<Cdt::Vertex_handle>& handles = loop_handles[g];
+    std::vector<Cdt::Vertex_handle>& handles = c.handles[g];
     handles.reserve(loop.vertices.size());
     for (std::size_t i = 0; i < loop.vertices.size(); ++i) {
       // Located from the previous point of the loop, its neighbour: a short
@@ -375,29 +380,39 @@ void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint
       const auto& b = handles[(i + 1) % handles.size()];
       if (a == b) continue;
       cdt.insert_constraint(a, b);
-      loop_of_edge.try_emplace(edge_key(a->info().id, b->info().id), l);
+      c.loop_of_edge.try_emplace(edge_key(a->info().id, b->info().id), l);
     }
   }
   // A constraint that is no single edge now passes through another point.
-  for (const auto& handles : loop_handles)
+  for (const auto& handles : c.handles)
     for (std::size_t i = 0; i < handles.size(); ++i) {
       const auto& a = handles[i];
       const auto& b = handles[(i + 1) % handles.size()];
       if (a != b && !cdt.is_edge(a, b)) ++out.touching_points;
     }
-  // Vertices the triangulation made where constraints cross.
+}
+
+// Ids for the vertices the triangulation made where constraints cross.
+void number_crossings(Cdt& cdt, Index& next_id, CapFaces& out) {
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     if (v->info().id == kNoId) {
       v->info().id = next_id++;
       out.new_points.emplace_back(v->point().x(), v->point().y());
     }
+}
 
-  // Areas: faces connected across unconstrained edges. Each gets the winding
-  // number of the oriented loops around it; nonzero means covered. For a
-  // consistently oriented surface that is the even/odd nesting (a hole's loop
-  // runs the other way), and it also caps overlapping parts as their union.
-  std::vector<std::vector<Cdt::Face_handle>> regions;
-  std::vector<int> region_winding;
+// Areas: faces connected across unconstrained edges. Each gets the winding
+// number of the oriented loops around it; nonzero means covered. For a
+// consistently oriented surface that is the even/odd nesting (a hole's loop
+// runs the other way), and it also caps overlapping parts as their union.
+struct CapAreas {
+  std::vector<std::vector<Cdt::Face_handle>> faces;
+  std::vector<int> winding;
+};
+
+CapAreas find_areas(Cdt& cdt, std::span<const CapLoop> loops, std::span<const std::uint32_t> group) {
+  CapAreas areas;
+  auto& regions = areas.faces;
   std::vector<Vec2> loop_lo(group.size(), Vec2(1e300)), loop_hi(group.size(), Vec2(-1e300));
   for (std::size_t g = 0; g < group.size(); ++g)
     for (const Vec2& q : loops[group[g]].points) loop_lo[g] = glm::min(loop_lo[g], q), loop_hi[g] = glm::max(loop_hi[g], q);
@@ -436,51 +451,69 @@ void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint
         if (glm::all(glm::lessThanEqual(loop_lo[g], centre)) && glm::all(glm::lessThanEqual(centre, loop_hi[g])))
           w += winding_number(loops[group[g]].points, centre);
     }
-    region_winding.push_back(w);
+    areas.winding.push_back(w);
   }
+  return areas;
+}
 
-  for (std::size_t r = 0; r < regions.size(); ++r) {
-    if (region_winding[r] == 0) continue;
+// One covered area's cap faces: the loop itself, as one face, where a single
+// simple loop bounds it; else its triangles, wound as the loops around it.
+void add_area_faces(const Cdt& cdt, std::span<const CapLoop> loops, const FlatKeyMap<std::uint32_t>& loop_of_edge,
+                    const std::vector<Cdt::Face_handle>& region, int winding, CapFaces& out) {
+  // Which loops bound this region, seen through its constrained edges.
+  std::vector<std::uint32_t> bounding;
+  for (const auto& f : region)
+    for (int i = 0; i < 3; ++i) {
+      if (!cdt.is_constrained(Cdt::Edge(f, i))) continue;
+      const Index a = f->vertex(Cdt::cw(i))->info().id, b = f->vertex(Cdt::ccw(i))->info().id;
+      const std::uint32_t* found = loop_of_edge.find(edge_key(a, b));
+      const std::uint32_t l = found ? *found : ~0u;
+      if (std::find(bounding.begin(), bounding.end(), l) == bounding.end()) bounding.push_back(l);
+    }
+  const std::uint32_t material_loop = bounding.empty() || bounding[0] == ~0u ? 0u : bounding[0];
+
+  // A simple polygon without holes triangulates into exactly n - 2 triangles
+  // with no added points; then the loop itself is the cap, kept as one face.
+  const bool single_polygon = bounding.size() == 1 && bounding[0] != ~0u &&
+                              region.size() + 2 == loops[bounding[0]].vertices.size() &&
+                              (loops[bounding[0]].distinct_vertices || !has_repeated_vertex(loops[bounding[0]].vertices));
+  if (single_polygon) {
+    const CapLoop& loop = loops[bounding[0]];
+    out.corners.insert(out.corners.end(), loop.vertices.begin(), loop.vertices.end());
+    out.face_start.push_back(static_cast<std::uint32_t>(out.corners.size()));
+    out.face_loop.push_back(material_loop);
+    return;
+  }
+  // Triangles run the way the loops around them do: CGAL's faces are
+  // counter-clockwise, which matches loops winding positively.
+  const bool clockwise = winding < 0;
+  for (const auto& f : region) {
+    const Index a = f->vertex(0)->info().id, b = f->vertex(1)->info().id, c = f->vertex(2)->info().id;
+    if (clockwise)
+      out.corners.insert(out.corners.end(), {a, c, b});
+    else
+      out.corners.insert(out.corners.end(), {a, b, c});
+    out.face_start.push_back(static_cast<std::uint32_t>(out.corners.size()));
+    out.face_loop.push_back(material_loop);
+  }
+}
+
+// The general case for loops that may touch, cross or nest: one constrained
+// triangulation of all of them, regions by flood fill, winding per region.
+void triangulate_group(std::span<const CapLoop> loops, std::span<const std::uint32_t> group, Index& next_id,
+                       CapFaces& out) {
+  std::size_t group_points = 0;
+  for (std::uint32_t l : group) group_points += loops[l].vertices.size();
+  ConstrainedLoops constrained(group_points);
+  insert_loops(loops, group, constrained, out);
+  number_crossings(constrained.cdt, next_id, out);
+  const CapAreas areas = find_areas(constrained.cdt, loops, group);
+  for (std::size_t r = 0; r < areas.faces.size(); ++r) {
+    if (areas.winding[r] == 0) continue;
     ++out.regions;
-    const auto& region = regions[r];
-    // Which loops bound this region, seen through its constrained edges.
-    std::vector<std::uint32_t> bounding;
-    for (const auto& f : region)
-      for (int i = 0; i < 3; ++i) {
-        if (!cdt.is_constrained(Cdt::Edge(f, i))) continue;
-        const Index a = f->vertex(Cdt::cw(i))->info().id, b = f->vertex(Cdt::ccw(i))->info().id;
-        const std::uint32_t* found = loop_of_edge.find(edge_key(a, b));
-        const std::uint32_t l = found ? *found : ~0u;
-        if (std::find(bounding.begin(), bounding.end(), l) == bounding.end()) bounding.push_back(l);
-      }
-    const std::uint32_t material_loop = bounding.empty() || bounding[0] == ~0u ? 0u : bounding[0];
-
-    // A simple polygon without holes triangulates into exactly n - 2 triangles
-    // with no added points; then the loop itself is the cap, kept as one face.
-    const bool single_polygon = bounding.size() == 1 && bounding[0] != ~0u &&
-                                region.size() + 2 == loops[bounding[0]].vertices.size() &&
-                                (loops[bounding[0]].distinct_vertices || !has_repeated_vertex(loops[bounding[0]].vertices));
-    if (single_polygon) {
-      const CapLoop& loop = loops[bounding[0]];
-      out.corners.insert(out.corners.end(), loop.vertices.begin(), loop.vertices.end());
-      out.face_start.push_back(static_cast<std::uint32_t>(out.corners.size()));
-      out.face_loop.push_back(material_loop);
-      continue;
-    }
-    // Triangles run the way the loops around them do: CGAL's faces are
-    // counter-clockwise, which matches loops winding positively.
-    const bool clockwise = region_winding[r] < 0;
-    for (const auto& f : region) {
-      const Index a = f->vertex(0)->info().id, b = f->vertex(1)->info().id, c = f->vertex(2)->info().id;
-      if (clockwise)
-        out.corners.insert(out.corners.end(), {a, c, b});
-      else
-        out.corners.insert(out.corners.end(), {a, b, c});
-      out.face_start.push_back(static_cast<std::uint32_t>(out.corners.size()));
-      out.face_loop.push_back(material_loop);
-    }
+    add_area_faces(constrained.cdt, loops, constrained.loop_of_edge, areas.faces[r], areas.winding[r], out);
   }
-  }
+}
 
 }  // namespace
 
