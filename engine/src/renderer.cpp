@@ -158,20 +158,188 @@ const Pipeline& Renderer::pipeline(std::optional<Pipeline>& slot, int kind) {
   return *slot;
 }
 
-void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAttachments& target, const Scene& scene,
-                      const Camera& camera, const RenderOptions& options) {
-  if (frame_index >= frames_.size()) throw std::out_of_range("engine::Renderer::record: frame slot out of range");
-  const bool darken = options.style == RenderStyle::depth_darkening;
-  const bool back_to_front = options.style == RenderStyle::back_to_front;
-  const bool multisampled = info_.samples != VK_SAMPLE_COUNT_1_BIT;
-  if (darken && !multisampled && !target.depth_image)
-    throw std::invalid_argument("engine::Renderer::record: depth-darkening without MSAA needs FrameAttachments::depth_image");
-  if (darken) check_depth_darkening_settings(options.depth_darkening);  // before anything is recorded
-  FrameData& frame = frames_[frame_index];
-  const float aspect = float(target.extent.width) / float(std::max(target.extent.height, 1u));
-  const DeviceInfo& device = context_.device_info();
+// The draws of one pass, with what is bound: the pipeline, and the pushed
+// descriptors (frame uniforms and a texture), rebound only when they change.
+class Renderer::PassRecorder {
+ public:
+  PassRecorder(Renderer& renderer, VkCommandBuffer cmd, FrameData& frame, const Scene& scene, const Camera& camera,
+               const glm::mat4& view_proj, VkExtent2D extent, uint32_t grid_vertices)
+      : r_(renderer), device_(renderer.context_.device_info()), cmd_(cmd), frame_(frame), scene_(scene),
+        camera_(camera), view_proj_(view_proj), extent_(extent),
+        viewport_{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f},
+        line_width_(device_.wide_lines ? std::clamp(scene.line_width, 1.0f, device_.max_line_width) : 1.0f),
+        grid_count_(grid_vertices), line_count_(scene.lines.size() & ~std::size_t(1)) {}
 
-  // --- per-frame uniforms ---
+  void set_viewport_and_scissor() {
+    const VkRect2D scissor{{0, 0}, extent_};
+    vkCmdSetViewport(cmd_, 0, 1, &viewport_);
+    vkCmdSetScissor(cmd_, 0, 1, &scissor);
+  }
+
+  // Painter's order over whole elements. Before an element is drawn, the
+  // depth under it is reset to the far plane by drawing the element itself at
+  // depth 1 (viewport depth range [1, 1], compare ALWAYS, no colour): its own
+  // triangles then depth-test only against each other, and win over
+  // everything drawn before. It costs one depth-only draw per element (no
+  // shading, no colour traffic), touches only the samples the element covers
+  // (the same as its fill, bit-identical positions: depth_only.vert), and
+  // keeps full depth precision (docs/performance.md has the alternatives
+  // and why they lost). The ground is the farthest layer: grid first, under
+  // everything.
+  void draw_back_to_front() {
+    draw_grid();
+    const VkViewport far_plane_viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 1.0f, 1.0f};
+    bool first = true;
+    for (const ElementDepth& element : elements_back_to_front(scene_, camera_)) {
+      if (!first) {
+        vkCmdSetViewport(cmd_, 0, 1, &far_plane_viewport);
+        for (std::size_t i : element.items) draw_depth_reset(scene_.items[i]);
+        vkCmdSetViewport(cmd_, 0, 1, &viewport_);
+      }
+      first = false;
+      for (std::size_t i : element.items) draw_fill(scene_.items[i]);
+      for (std::size_t i : element.items)
+        if (scene_.items[i].wireframe) draw_wire(scene_.items[i]);
+    }
+    // No depth relates elements any more, so overlays go over all of them.
+    draw_lines_and_points(true);
+  }
+
+  // Opaque fills, then their wireframes, then the blended grid (hidden
+  // behind objects), lines and points.
+  void draw_in_scene_order() {
+    bool any_wire = false;
+    for (const DrawItem& item : scene_.items) {
+      if (!drawable(item)) continue;
+      draw_fill(item);
+      any_wire = any_wire || item.wireframe;
+    }
+    if (any_wire)
+      for (const DrawItem& item : scene_.items)
+        if (item.wireframe && drawable(item)) draw_wire(item);
+    draw_grid();
+    draw_lines_and_points(scene_.lines_on_top);
+  }
+
+ private:
+  void push_descriptors(VkPipelineLayout layout, const Texture* texture) {
+    const Texture* t = texture ? texture : r_.white_.get();
+    VkDescriptorBufferInfo ub{frame_.uniforms.handle(), 0, sizeof(FrameUniforms)};
+    VkDescriptorImageInfo img{t->sampler(), t->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet writes[2]{};
+    writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 0, 0, 1,
+                 VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &ub, nullptr};
+    writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 1, 0, 1,
+                 VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &img, nullptr, nullptr};
+    r_.context_.cmd_push_descriptor_set(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 2, writes);
+    bound_texture_ = t;
+  }
+
+  void bind(const Pipeline& p) {
+    if (bound_pipeline_ == &p) return;
+    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p.handle());
+    bound_pipeline_ = &p;
+    // All pipeline layouts are identical, so the pushed set stays valid across binds.
+    if (!bound_texture_) push_descriptors(p.layout(), nullptr);
+  }
+
+  // The item's transform, colour, and normal matrix with the eye in its own frame.
+  void push_object_constants(const Pipeline& p, const DrawItem& item, const glm::vec4& colour) {
+    ObjectConstants oc;
+    oc.model_view_proj = view_proj_ * item.model;
+    oc.colour = colour;
+    const glm::mat4 inverse_model = glm::inverse(item.model);
+    const glm::vec3 eye = camera_.orthographic ? glm::vec3(inverse_model * glm::vec4(-camera_.forward(), 0.0f))
+                                               : glm::vec3(inverse_model * glm::vec4(camera_.eye(), 1.0f));
+    const glm::mat3 n = glm::transpose(glm::mat3(inverse_model));
+    for (int c = 0; c < 3; ++c) oc.normal[c] = glm::vec4(n[c], eye[c]);
+    vkCmdPushConstants(cmd_, p.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(oc), &oc);
+  }
+
+  void draw_indexed(const DrawItem& item, VkBuffer indices, uint32_t index_count) {
+    const VkBuffer vb = item.mesh->vertex_buffer();
+    vkCmdBindVertexBuffers(cmd_, 0, 1, &vb, &kZeroOffset);
+    vkCmdBindIndexBuffer(cmd_, indices, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd_, index_count, 1, 0, 0, 0);
+  }
+
+  void draw_fill(const DrawItem& item) {
+    const Pipeline& p = item.texture ? r_.pipeline(r_.mesh_textured_, MeshTextured) : r_.pipeline(r_.mesh_, MeshFill);
+    bind(p);
+    const Texture* wanted = item.texture ? item.texture : r_.white_.get();
+    if (wanted != bound_texture_) push_descriptors(p.layout(), item.texture);
+    push_object_constants(p, item, item.colour);
+    draw_indexed(item, item.mesh->index_buffer(), item.mesh->index_count());
+  }
+
+  // Wireframe overlay: the mesh's own edge list where it has one (no
+  // triangulation diagonals), else its triangles in line polygon mode.
+  void draw_wire(const DrawItem& item) {
+    const bool edges = item.mesh->edge_index_count() > 0;
+    if (!edges && !device_.fill_mode_non_solid) return;
+    const Pipeline& p = edges ? r_.pipeline(r_.wire_edges_, WireEdges) : r_.pipeline(r_.wire_triangles_, WireTriangles);
+    bind(p);
+    if (device_.wide_lines) vkCmdSetLineWidth(cmd_, std::min(line_width_, 1.5f));
+    push_object_constants(p, item, item.wireframe_colour);
+    if (edges)
+      draw_indexed(item, item.mesh->edge_buffer(), item.mesh->edge_index_count());
+    else
+      draw_indexed(item, item.mesh->index_buffer(), item.mesh->index_count());
+  }
+
+  void draw_depth_reset(const DrawItem& item) {
+    const Pipeline& p = r_.pipeline(r_.depth_reset_, DepthReset);
+    bind(p);
+    push_object_constants(p, item, item.colour);
+    draw_indexed(item, item.mesh->index_buffer(), item.mesh->index_count());
+  }
+
+  void bind_line_vertices() {
+    const VkBuffer vb = frame_.lines.handle();
+    vkCmdBindVertexBuffers(cmd_, 0, 1, &vb, &kZeroOffset);
+  }
+
+  void draw_grid() {
+    if (grid_count_ == 0) return;
+    bind_line_vertices();
+    bind(r_.pipeline(r_.lines_, Lines));
+    if (device_.wide_lines) vkCmdSetLineWidth(cmd_, 1.0f);
+    vkCmdDraw(cmd_, grid_count_, 1, 0, 0);
+  }
+
+  void draw_lines_and_points(bool on_top) {
+    if (line_count_ == 0 && scene_.points.empty()) return;
+    bind_line_vertices();
+    if (line_count_ > 0) {
+      bind(on_top ? r_.pipeline(r_.lines_on_top_, LinesOnTop) : r_.pipeline(r_.lines_, Lines));
+      if (device_.wide_lines) vkCmdSetLineWidth(cmd_, line_width_);
+      vkCmdDraw(cmd_, uint32_t(line_count_), 1, grid_count_, 0);
+    }
+    if (!scene_.points.empty()) {
+      bind(on_top ? r_.pipeline(r_.points_on_top_, PointsOnTop) : r_.pipeline(r_.points_, Points));
+      vkCmdDraw(cmd_, uint32_t(scene_.points.size()), 1, uint32_t(grid_count_ + line_count_), 0);
+    }
+  }
+
+  static constexpr VkDeviceSize kZeroOffset = 0;
+  Renderer& r_;
+  const DeviceInfo& device_;
+  VkCommandBuffer cmd_;
+  FrameData& frame_;
+  const Scene& scene_;
+  const Camera& camera_;
+  const glm::mat4 view_proj_;
+  const VkExtent2D extent_;
+  const VkViewport viewport_;
+  const float line_width_;
+  const uint32_t grid_count_;  // line vertices: the grid's first, then the lines, then the points
+  const std::size_t line_count_;
+  const Texture* bound_texture_ = nullptr;
+  const Pipeline* bound_pipeline_ = nullptr;
+};
+
+glm::mat4 Renderer::write_frame_uniforms(FrameData& frame, const Scene& scene, const Camera& camera, float aspect) {
+  const DeviceInfo& device = context_.device_info();
   FrameUniforms u{};
   u.view_proj = camera.view_projection(aspect);
   u.eye = glm::vec4(camera.eye(), camera.orthographic ? 1.0f : 0.0f);
@@ -182,10 +350,12 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
   u.ground_colour = glm::vec4(scene.lighting.ground_colour, 1.0f);
   u.params = glm::vec4(camera.distance, std::clamp(scene.point_size, 1.0f, device.max_point_size), 0.0f, 0.0f);
   std::memcpy(frame.uniforms.mapped(), &u, sizeof(u));
+  return u.view_proj;
+}
 
-  // --- grid, line and point vertices, in that order in one buffer ---
+uint32_t Renderer::write_line_vertices(FrameData& frame, const Scene& scene, const Camera& camera, uint32_t height) {
   const std::vector<LineVertex> grid =
-      scene.grid.visible ? make_grid_lines(scene.grid, camera, float(target.extent.height)) : std::vector<LineVertex>{};
+      scene.grid.visible ? make_grid_lines(scene.grid, camera, float(height)) : std::vector<LineVertex>{};
   const std::size_t line_count = scene.lines.size() & ~std::size_t(1);
   const std::size_t vertex_count = grid.size() + line_count + scene.points.size();
   if (vertex_count > 0) {
@@ -199,8 +369,11 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
     dst = std::copy_n(scene.lines.data(), line_count, dst);
     std::copy(scene.points.begin(), scene.points.end(), dst);
   }
+  return uint32_t(grid.size());
+}
 
-  // --- the pass ---
+void Renderer::begin_rendering(VkCommandBuffer cmd, uint32_t frame_index, const FrameAttachments& target,
+                               const Scene& scene, bool darken, bool multisampled) {
   VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   colour.imageView = target.colour;
   colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -231,7 +404,6 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
       depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     }
   }
-
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, target.extent};
   ri.layerCount = 1;
@@ -239,162 +411,28 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAtta
   ri.pColorAttachments = &colour;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
+}
 
-  const VkViewport viewport{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, target.extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+void Renderer::record(VkCommandBuffer cmd, uint32_t frame_index, const FrameAttachments& target, const Scene& scene,
+                      const Camera& camera, const RenderOptions& options) {
+  if (frame_index >= frames_.size()) throw std::out_of_range("engine::Renderer::record: frame slot out of range");
+  const bool darken = options.style == RenderStyle::depth_darkening;
+  const bool multisampled = info_.samples != VK_SAMPLE_COUNT_1_BIT;
+  if (darken && !multisampled && !target.depth_image)
+    throw std::invalid_argument("engine::Renderer::record: depth-darkening without MSAA needs FrameAttachments::depth_image");
+  if (darken) check_depth_darkening_settings(options.depth_darkening);  // before anything is recorded
+  FrameData& frame = frames_[frame_index];
+  const float aspect = float(target.extent.width) / float(std::max(target.extent.height, 1u));
 
-  const Texture* bound_texture = nullptr;
-  auto push_descriptors = [&](VkPipelineLayout layout, const Texture* texture) {
-    const Texture* t = texture ? texture : white_.get();
-    VkDescriptorBufferInfo ub{frame.uniforms.handle(), 0, sizeof(FrameUniforms)};
-    VkDescriptorImageInfo img{t->sampler(), t->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet writes[2]{};
-    writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 0, 0, 1,
-                 VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &ub, nullptr};
-    writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 1, 0, 1,
-                 VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &img, nullptr, nullptr};
-    context_.cmd_push_descriptor_set(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 2, writes);
-    bound_texture = t;
-  };
-  const Pipeline* bound_pipeline = nullptr;
-  auto bind = [&](const Pipeline& p) {
-    if (bound_pipeline == &p) return;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.handle());
-    bound_pipeline = &p;
-    // All pipeline layouts are identical, so the pushed set stays valid across binds.
-    if (!bound_texture) push_descriptors(p.layout(), nullptr);
-  };
-  const glm::mat4 view_proj = u.view_proj;
-  auto object_constants = [&](const DrawItem& item, const glm::vec4& colour) {
-    ObjectConstants oc;
-    oc.model_view_proj = view_proj * item.model;
-    oc.colour = colour;
-    const glm::mat4 inverse_model = glm::inverse(item.model);
-    const glm::vec3 eye = camera.orthographic ? glm::vec3(inverse_model * glm::vec4(-camera.forward(), 0.0f))
-                                              : glm::vec3(inverse_model * glm::vec4(camera.eye(), 1.0f));
-    const glm::mat3 n = glm::transpose(glm::mat3(inverse_model));
-    for (int c = 0; c < 3; ++c) oc.normal[c] = glm::vec4(n[c], eye[c]);
-    return oc;
-  };
-
-  const float line_width = device.wide_lines ? std::clamp(scene.line_width, 1.0f, device.max_line_width) : 1.0f;
-  const VkDeviceSize zero_offset = 0;
-
-  auto draw_fill = [&](const DrawItem& item) {
-    const Pipeline& p = item.texture ? pipeline(mesh_textured_, MeshTextured) : pipeline(mesh_, MeshFill);
-    bind(p);
-    const Texture* wanted = item.texture ? item.texture : white_.get();
-    if (wanted != bound_texture) push_descriptors(p.layout(), item.texture);
-    const ObjectConstants oc = object_constants(item, item.colour);
-    vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(oc), &oc);
-    const VkBuffer vb = item.mesh->vertex_buffer();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero_offset);
-    vkCmdBindIndexBuffer(cmd, item.mesh->index_buffer(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, item.mesh->index_count(), 1, 0, 0, 0);
-  };
-  // Wireframe overlay: the mesh's own edge list where it has one (no triangulation
-  // diagonals), else its triangles in line polygon mode.
-  auto draw_wire = [&](const DrawItem& item) {
-    const bool edges = item.mesh->edge_index_count() > 0;
-    if (!edges && !device.fill_mode_non_solid) return;
-    const Pipeline& p = edges ? pipeline(wire_edges_, WireEdges) : pipeline(wire_triangles_, WireTriangles);
-    bind(p);
-    if (device.wide_lines) vkCmdSetLineWidth(cmd, std::min(line_width, 1.5f));
-    const ObjectConstants oc = object_constants(item, item.wireframe_colour);
-    vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(oc), &oc);
-    const VkBuffer vb = item.mesh->vertex_buffer();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero_offset);
-    if (edges) {
-      vkCmdBindIndexBuffer(cmd, item.mesh->edge_buffer(), 0, VK_INDEX_TYPE_UINT32);
-      vkCmdDrawIndexed(cmd, item.mesh->edge_index_count(), 1, 0, 0, 0);
-    } else {
-      vkCmdBindIndexBuffer(cmd, item.mesh->index_buffer(), 0, VK_INDEX_TYPE_UINT32);
-      vkCmdDrawIndexed(cmd, item.mesh->index_count(), 1, 0, 0, 0);
-    }
-  };
-  auto draw_depth_reset = [&](const DrawItem& item) {
-    const Pipeline& p = pipeline(depth_reset_, DepthReset);
-    bind(p);
-    const ObjectConstants oc = object_constants(item, item.colour);
-    vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(oc), &oc);
-    const VkBuffer vb = item.mesh->vertex_buffer();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero_offset);
-    vkCmdBindIndexBuffer(cmd, item.mesh->index_buffer(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, item.mesh->index_count(), 1, 0, 0, 0);
-  };
-
-  const uint32_t grid_count = uint32_t(grid.size());
-  auto bind_line_vertices = [&] {
-    const VkBuffer vb = frame.lines.handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero_offset);
-  };
-  auto draw_grid = [&] {
-    if (grid.empty()) return;
-    bind_line_vertices();
-    bind(pipeline(lines_, Lines));
-    if (device.wide_lines) vkCmdSetLineWidth(cmd, 1.0f);
-    vkCmdDraw(cmd, grid_count, 1, 0, 0);
-  };
-  auto draw_lines_and_points = [&](bool on_top) {
-    if (line_count == 0 && scene.points.empty()) return;
-    bind_line_vertices();
-    if (line_count > 0) {
-      bind(on_top ? pipeline(lines_on_top_, LinesOnTop) : pipeline(lines_, Lines));
-      if (device.wide_lines) vkCmdSetLineWidth(cmd, line_width);
-      vkCmdDraw(cmd, uint32_t(line_count), 1, grid_count, 0);
-    }
-    if (!scene.points.empty()) {
-      bind(on_top ? pipeline(points_on_top_, PointsOnTop) : pipeline(points_, Points));
-      vkCmdDraw(cmd, uint32_t(scene.points.size()), 1, uint32_t(grid_count + line_count), 0);
-    }
-  };
-
-  if (back_to_front) {
-    // Painter's order over whole elements. Before an element is drawn, the depth under it is
-    // reset to the far plane by drawing the element itself at depth 1 (viewport depth range
-    // [1, 1], compare ALWAYS, no colour): its own triangles then depth-test only against each
-    // other, and win over everything drawn before. Chosen over
-    //  - clearing depth between elements: a full clear per element costs a whole-frame
-    //    memory pass each on a CPU device, and a rectangle clear needs a conservative
-    //    screen box (unbounded for parts crossing the eye plane) and clears more than needed;
-    //  - a depth-range slice per element: free, but divides depth precision by the element
-    //    count, which brings back z-fighting inside detailed parts.
-    // It costs one depth-only draw per element (no shading, no colour traffic), touches only
-    // the samples the element covers (the same as its fill, bit-identical positions: depth_only.vert), and keeps
-    // full precision. The ground is the farthest layer: grid first, under everything.
-    draw_grid();
-    const VkViewport far_plane_viewport{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 1.0f, 1.0f};
-    bool first = true;
-    for (const ElementDepth& element : elements_back_to_front(scene, camera)) {
-      if (!first) {
-        vkCmdSetViewport(cmd, 0, 1, &far_plane_viewport);
-        for (std::size_t i : element.items) draw_depth_reset(scene.items[i]);
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-      }
-      first = false;
-      for (std::size_t i : element.items) draw_fill(scene.items[i]);
-      for (std::size_t i : element.items)
-        if (scene.items[i].wireframe) draw_wire(scene.items[i]);
-    }
-    // No depth relates elements any more, so overlays go over all of them.
-    draw_lines_and_points(true);
-  } else {
-    bool any_wire = false;
-    for (const DrawItem& item : scene.items) {
-      if (!drawable(item)) continue;
-      draw_fill(item);
-      any_wire = any_wire || item.wireframe;
-    }
-    if (any_wire)
-      for (const DrawItem& item : scene.items)
-        if (item.wireframe && drawable(item)) draw_wire(item);
-    // Ground grid after the opaque geometry: blended, hidden behind objects.
-    draw_grid();
-    draw_lines_and_points(scene.lines_on_top);
-  }
-
+  const glm::mat4 view_proj = write_frame_uniforms(frame, scene, camera, aspect);
+  const uint32_t grid_vertices = write_line_vertices(frame, scene, camera, target.extent.height);
+  begin_rendering(cmd, frame_index, target, scene, darken, multisampled);
+  PassRecorder pass(*this, cmd, frame, scene, camera, view_proj, target.extent, grid_vertices);
+  pass.set_viewport_and_scissor();
+  if (options.style == RenderStyle::back_to_front)
+    pass.draw_back_to_front();
+  else
+    pass.draw_in_scene_order();
   vkCmdEndRendering(cmd);
 
   if (darken)

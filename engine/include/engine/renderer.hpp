@@ -63,6 +63,13 @@ class Renderer {
     Buffer lines;  // line + point vertices, grows on demand
   };
   const Pipeline& pipeline(std::optional<Pipeline>& slot, int kind);
+  // record's steps, in order.
+  glm::mat4 write_frame_uniforms(FrameData& frame, const Scene& scene, const Camera& camera, float aspect);
+  /// The grid's, the lines' and the points' vertices, in that order in one buffer; returns the grid's count.
+  uint32_t write_line_vertices(FrameData& frame, const Scene& scene, const Camera& camera, uint32_t height);
+  void begin_rendering(VkCommandBuffer cmd, uint32_t frame_index, const FrameAttachments& target, const Scene& scene,
+                       bool darken, bool multisampled);
+  class PassRecorder;  // the pass's draws (renderer.cpp)
 
   const Context& context_;
   RendererCreateInfo info_;
