@@ -195,139 +195,161 @@ Context::Context(const ContextCreateInfo& info) {
     }
     bool portability = false;
     instance_ = create_instance(info, &portability);
-
-    if (info.enable_validation) {
-      validation_ = std::make_unique<ValidationLog>();
-      validation_->forward = info.on_validation_message;
-      auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-      VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-      mi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-      mi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                       VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-      mi.pfnUserCallback = on_debug_message;
-      mi.pUserData = validation_.get();
-      VK_CHECK(create_messenger(instance_, &mi, nullptr, &messenger_));
-    }
-
-    std::vector<VkPhysicalDevice> devices = enumerate_devices(instance_);
-    if (devices.empty())
-      throw std::runtime_error("no Vulkan device found (install a GPU driver, or mesa-vulkan-drivers for the CPU device lavapipe)");
-
-    std::vector<std::string> names;
-    for (VkPhysicalDevice d : devices) names.push_back(device_name_of(d));
-
-    struct Candidate {
-      VkPhysicalDevice device;
-      uint32_t family;
-      int rank;
-    };
-    std::vector<Candidate> candidates;
-    std::vector<std::string> rejected;
-    const std::string wanted = lower(info.device_name);
-    for (std::size_t i = 0; i < devices.size(); ++i) {
-      if (!wanted.empty() && lower(names[i]).find(wanted) == std::string::npos) continue;
-      uint32_t family = 0;
-      if (auto why = unsuitable_reason(instance_, devices[i], presentation_, family)) {
-        rejected.push_back(names[i] + " " + *why);
-        continue;
-      }
-      VkPhysicalDeviceProperties props;
-      vkGetPhysicalDeviceProperties(devices[i], &props);
-      candidates.push_back({devices[i], family, type_rank(props.deviceType)});
-    }
-    if (candidates.empty()) {
-      std::string message = wanted.empty() ? "no suitable Vulkan device found"
-                                           : "no Vulkan device matches the name \"" + info.device_name + "\"";
-      message += "; available devices: " + join_names(names);
-      for (const std::string& r : rejected) message += "; " + r;
-      throw std::runtime_error(message);
-    }
-    const Candidate chosen = *std::min_element(candidates.begin(), candidates.end(),
-                                               [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });
-    physical_device_ = chosen.device;
-    queue_family_ = chosen.family;
-
-    VkPhysicalDeviceProperties props;
-    vkGetPhysicalDeviceProperties(physical_device_, &props);
-    VkPhysicalDeviceFeatures supported;
-    vkGetPhysicalDeviceFeatures(physical_device_, &supported);
-    vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
-
-    device_info_.name = props.deviceName;
-    device_info_.type = props.deviceType;
-    device_info_.wide_lines = supported.wideLines;
-    device_info_.large_points = supported.largePoints;
-    device_info_.fill_mode_non_solid = supported.fillModeNonSolid;
-    device_info_.max_line_width = supported.wideLines ? props.limits.lineWidthRange[1] : 1.0f;
-    device_info_.max_point_size = supported.largePoints ? props.limits.pointSizeRange[1] : 1.0f;
-    const VkSampleCountFlags counts =
-        props.limits.framebufferColorSampleCounts & props.limits.framebufferDepthSampleCounts;
-    for (VkSampleCountFlagBits s : {VK_SAMPLE_COUNT_8_BIT, VK_SAMPLE_COUNT_4_BIT, VK_SAMPLE_COUNT_2_BIT}) {
-      if (counts & s) {
-        device_info_.max_msaa_samples = s;
-        break;
-      }
-    }
-
-    for (VkFormat f : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D32_SFLOAT_S8_UINT}) {
-      VkFormatProperties fp;
-      vkGetPhysicalDeviceFormatProperties(physical_device_, f, &fp);
-      if (fp.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) {
-        depth_format_ = f;
-        break;
-      }
-    }
-
-    const float priority = 1.0f;
-    VkDeviceQueueCreateInfo qi{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-    qi.queueFamilyIndex = queue_family_;
-    qi.queueCount = 1;
-    qi.pQueuePriorities = &priority;
-
-    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    f13.dynamicRendering = VK_TRUE;
-    f13.synchronization2 = VK_TRUE;
-    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
-    features.features.wideLines = supported.wideLines;
-    features.features.largePoints = supported.largePoints;
-    features.features.fillModeNonSolid = supported.fillModeNonSolid;
-    features.features.samplerAnisotropy = supported.samplerAnisotropy;
-
-    std::vector<const char*> extensions{VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
-    if (presentation_) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-    uint32_t ext_count = 0;
-    vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &ext_count, nullptr);
-    std::vector<VkExtensionProperties> exts(ext_count);
-    vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &ext_count, exts.data());
-    if (has_extension(exts, "VK_KHR_portability_subset")) extensions.push_back("VK_KHR_portability_subset");
-
-    VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
-    di.queueCreateInfoCount = 1;
-    di.pQueueCreateInfos = &qi;
-    di.enabledExtensionCount = uint32_t(extensions.size());
-    di.ppEnabledExtensionNames = extensions.data();
-    VK_CHECK(vkCreateDevice(physical_device_, &di, nullptr, &device_));
-    vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
-    cmd_push_descriptor_set =
-        reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
-    if (!cmd_push_descriptor_set) throw std::runtime_error("vkCmdPushDescriptorSetKHR is missing on " + device_info_.name);
-
-    VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    pi.queueFamilyIndex = queue_family_;
-    VK_CHECK(vkCreateCommandPool(device_, &pi, nullptr, &upload_pool_));
-    VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    ai.commandPool = upload_pool_;
-    ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    ai.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(device_, &ai, &upload_cmd_));
-    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VK_CHECK(vkCreateFence(device_, &fi, nullptr, &upload_fence_));
+    if (info.enable_validation) create_validation_messenger(info);
+    choose_physical_device(info);
+    read_device_info();
+    create_device();
+    create_upload_resources();
   } catch (...) {
     release();
     throw;
   }
+}
+
+void Context::create_validation_messenger(const ContextCreateInfo& info) {
+  validation_ = std::make_unique<ValidationLog>();
+  validation_->forward = info.on_validation_message;
+  auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+  VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  mi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  mi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                   VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  mi.pfnUserCallback = on_debug_message;
+  mi.pUserData = validation_.get();
+  VK_CHECK(create_messenger(instance_, &mi, nullptr, &messenger_));
+}
+
+// The device named (a substring of its name), else the best kind there is
+// (discrete, integrated, virtual, CPU) that can do what the engine needs;
+// the error lists every device and why each was passed over.
+void Context::choose_physical_device(const ContextCreateInfo& info) {
+  std::vector<VkPhysicalDevice> devices = enumerate_devices(instance_);
+  if (devices.empty())
+    throw std::runtime_error("no Vulkan device found (install a GPU driver, or mesa-vulkan-drivers for the CPU device lavapipe)");
+
+  std::vector<std::string> names;
+  for (VkPhysicalDevice d : devices) names.push_back(device_name_of(d));
+
+  struct Candidate {
+    VkPhysicalDevice device;
+    uint32_t family;
+    int rank;
+  };
+  std::vector<Candidate> candidates;
+  std::vector<std::string> rejected;
+  const std::string wanted = lower(info.device_name);
+  for (std::size_t i = 0; i < devices.size(); ++i) {
+    if (!wanted.empty() && lower(names[i]).find(wanted) == std::string::npos) continue;
+    uint32_t family = 0;
+    if (auto why = unsuitable_reason(instance_, devices[i], presentation_, family)) {
+      rejected.push_back(names[i] + " " + *why);
+      continue;
+    }
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(devices[i], &props);
+    candidates.push_back({devices[i], family, type_rank(props.deviceType)});
+  }
+  if (candidates.empty()) {
+    std::string message = wanted.empty() ? "no suitable Vulkan device found"
+                                         : "no Vulkan device matches the name \"" + info.device_name + "\"";
+    message += "; available devices: " + join_names(names);
+    for (const std::string& r : rejected) message += "; " + r;
+    throw std::runtime_error(message);
+  }
+  const Candidate chosen = *std::min_element(candidates.begin(), candidates.end(),
+                                             [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });
+  physical_device_ = chosen.device;
+  queue_family_ = chosen.family;
+}
+
+// What the chosen device can do: its limits, sample counts and depth format.
+void Context::read_device_info() {
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_device_, &props);
+  VkPhysicalDeviceFeatures supported;
+  vkGetPhysicalDeviceFeatures(physical_device_, &supported);
+  vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
+
+  device_info_.name = props.deviceName;
+  device_info_.type = props.deviceType;
+  device_info_.wide_lines = supported.wideLines;
+  device_info_.large_points = supported.largePoints;
+  device_info_.fill_mode_non_solid = supported.fillModeNonSolid;
+  device_info_.max_line_width = supported.wideLines ? props.limits.lineWidthRange[1] : 1.0f;
+  device_info_.max_point_size = supported.largePoints ? props.limits.pointSizeRange[1] : 1.0f;
+  const VkSampleCountFlags counts =
+      props.limits.framebufferColorSampleCounts & props.limits.framebufferDepthSampleCounts;
+  for (VkSampleCountFlagBits s : {VK_SAMPLE_COUNT_8_BIT, VK_SAMPLE_COUNT_4_BIT, VK_SAMPLE_COUNT_2_BIT}) {
+    if (counts & s) {
+      device_info_.max_msaa_samples = s;
+      break;
+    }
+  }
+
+  for (VkFormat f : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D32_SFLOAT_S8_UINT}) {
+    VkFormatProperties fp;
+    vkGetPhysicalDeviceFormatProperties(physical_device_, f, &fp);
+    if (fp.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) {
+      depth_format_ = f;
+      break;
+    }
+  }
+}
+
+// One queue; Vulkan 1.3 dynamic rendering and synchronization2, push
+// descriptors, and the optional features the device has.
+void Context::create_device() {
+  VkPhysicalDeviceFeatures supported;
+  vkGetPhysicalDeviceFeatures(physical_device_, &supported);
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo qi{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  qi.queueFamilyIndex = queue_family_;
+  qi.queueCount = 1;
+  qi.pQueuePriorities = &priority;
+
+  VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  f13.dynamicRendering = VK_TRUE;
+  f13.synchronization2 = VK_TRUE;
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+  features.features.wideLines = supported.wideLines;
+  features.features.largePoints = supported.largePoints;
+  features.features.fillModeNonSolid = supported.fillModeNonSolid;
+  features.features.samplerAnisotropy = supported.samplerAnisotropy;
+
+  std::vector<const char*> extensions{VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+  if (presentation_) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  uint32_t ext_count = 0;
+  vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &ext_count, nullptr);
+  std::vector<VkExtensionProperties> exts(ext_count);
+  vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &ext_count, exts.data());
+  if (has_extension(exts, "VK_KHR_portability_subset")) extensions.push_back("VK_KHR_portability_subset");
+
+  VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
+  di.queueCreateInfoCount = 1;
+  di.pQueueCreateInfos = &qi;
+  di.enabledExtensionCount = uint32_t(extensions.size());
+  di.ppEnabledExtensionNames = extensions.data();
+  VK_CHECK(vkCreateDevice(physical_device_, &di, nullptr, &device_));
+  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+  cmd_push_descriptor_set =
+      reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+  if (!cmd_push_descriptor_set) throw std::runtime_error("vkCmdPushDescriptorSetKHR is missing on " + device_info_.name);
+}
+
+// The command pool, buffer and fence uploads are recorded and waited on with.
+void Context::create_upload_resources() {
+  VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pi.queueFamilyIndex = queue_family_;
+  VK_CHECK(vkCreateCommandPool(device_, &pi, nullptr, &upload_pool_));
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = upload_pool_;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VK_CHECK(vkAllocateCommandBuffers(device_, &ai, &upload_cmd_));
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VK_CHECK(vkCreateFence(device_, &fi, nullptr, &upload_fence_));
 }
 
 Context::~Context() { release(); }

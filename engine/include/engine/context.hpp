@@ -91,6 +91,12 @@ class Context {
   PFN_vkCmdPushDescriptorSetKHR cmd_push_descriptor_set = nullptr;
 
  private:
+  // The constructor's steps, in order.
+  void create_validation_messenger(const ContextCreateInfo& info);
+  void choose_physical_device(const ContextCreateInfo& info);
+  void read_device_info();
+  void create_device();
+  void create_upload_resources();
   void release();
  public:
   struct ValidationLog;  ///< internal: the messenger callback's sink
