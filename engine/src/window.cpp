@@ -163,7 +163,17 @@ bool Window::render(const Scene& scene, const Camera& camera) {
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  record_frame(cmd, frame, image_index, scene, camera);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+  submit_and_present(frame, cmd, image_index);
+  ++frames_presented_;
+  return true;
+}
 
+// The scene, the overlay and (when asked for) the capture's copy, into the
+// acquired image, which is left ready to present.
+void Window::record_frame(VkCommandBuffer cmd, Frame& frame, uint32_t image_index, const Scene& scene,
+                          const Camera& camera) {
   const VkImage image = swapchain_->images()[image_index];
   const ImageTransition swap_to_colour{.image = image,
                                        .new_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -194,7 +204,6 @@ bool Window::render(const Scene& scene, const Camera& camera) {
   attachments.depth = attachments_.depth.view();
   attachments.depth_image = attachments_.depth.handle();
   renderer_->record(cmd, frame_index_, attachments, scene, camera, render_options);
-
   if (overlay) {
     transition_images(cmd, {{.image = image,
                              .old_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -237,8 +246,12 @@ bool Window::render(const Scene& scene, const Camera& camera) {
                            .src_access = last_access,
                            .dst_stage = VK_PIPELINE_STAGE_2_NONE,
                            .dst_access = VK_ACCESS_2_NONE}});
-  VK_CHECK(vkEndCommandBuffer(cmd));
+}
 
+// Submits the frame (waiting for its image, signalling the image's
+// semaphore) and presents it; an out-of-date or resized swapchain is made
+// again.
+void Window::submit_and_present(Frame& frame, VkCommandBuffer cmd, uint32_t image_index) {
   VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
   wait.semaphore = frame.image_available;
   wait.stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -270,8 +283,6 @@ bool Window::render(const Scene& scene, const Camera& camera) {
   } else {
     VK_CHECK(presented);
   }
-  ++frames_presented_;
-  return true;
 }
 
 void Window::request_capture() { capture_requested_ = true; }

@@ -116,6 +116,9 @@ class Window final : public RenderTarget {
   void recreate_swapchain();
   void create_attachments();
   void finish_capture(Frame& frame);
+  // render's steps, after the image is acquired.
+  void record_frame(VkCommandBuffer cmd, Frame& frame, uint32_t image_index, const Scene& scene, const Camera& camera);
+  void submit_and_present(Frame& frame, VkCommandBuffer cmd, uint32_t image_index);
   static void on_mouse_button_event(GLFWwindow* w, int button, int action, int mods);
   static void on_cursor_event(GLFWwindow* w, double x, double y);
   static void on_scroll_event(GLFWwindow* w, double dx, double dy);
