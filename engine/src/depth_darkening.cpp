@@ -56,6 +56,78 @@ void begin_fullscreen(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent, 
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
+// The shaders' constants: depth scaled to the scene's own range, so strength
+// means the same for a chair and a city; the blur radius in pixels of a frame
+// `height` pixels high.
+DarkeningConstants darkening_constants(const Camera& camera, const Bounds& scene_bounds,
+                                       const DepthDarkeningSettings& settings, uint32_t height) {
+  const glm::vec3 eye = camera.eye(), forward = camera.forward();
+  float nearest = std::numeric_limits<float>::max(), farthest = std::numeric_limits<float>::lowest();
+  if (scene_bounds.valid()) {
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 c{(i & 1) ? scene_bounds.max.x : scene_bounds.min.x, (i & 2) ? scene_bounds.max.y : scene_bounds.min.y,
+                        (i & 4) ? scene_bounds.max.z : scene_bounds.min.z};
+      const float z = glm::dot(c - eye, forward);
+      nearest = std::min(nearest, z);
+      farthest = std::max(farthest, z);
+    }
+  } else {
+    nearest = camera.near_plane();
+    farthest = camera.far_plane();
+  }
+  const int radius =
+      std::clamp(int(std::lround(settings.radius * float(height))), 1, max_radius_px);
+  DarkeningConstants pc{};
+  pc.near_plane = camera.near_plane();
+  pc.far_plane = camera.far_plane();
+  pc.orthographic = camera.orthographic ? 1.0f : 0.0f;
+  pc.depth_min = nearest;
+  pc.inv_depth_extent = 1.0f / std::max(farthest - nearest, 1e-6f);
+  pc.sigma = std::max(float(radius) / 3.0f, 0.5f);
+  pc.strength = settings.strength;
+  pc.max_darkening = settings.max_darkening;
+  pc.radius = radius;
+  pc.darken_background = settings.darken_background ? 1.0f : 0.0f;
+  return pc;
+}
+
+// Depth becomes readable; the scene pass's colour (and its resolve) must land before the
+// darkening pass blends into it. One barrier for all three.
+void barrier_before_blur(VkCommandBuffer cmd, VkImage depth_image, VkImage blurred_rows) {
+  VkImageMemoryBarrier2 images[2]{};
+  images[0] = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  images[0].srcStageMask = fragment_tests;
+  images[0].srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  images[0].dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+  images[0].dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+  images[0].oldLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  images[0].newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+  images[0].srcQueueFamilyIndex = images[0].dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  images[0].image = depth_image;
+  images[0].subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+  images[1] = images[0];
+  images[1].srcStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;  // this slot's last frame read it
+  images[1].srcAccessMask = VK_ACCESS_2_NONE;
+  images[1].dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  images[1].dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  images[1].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  images[1].newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  images[1].image = blurred_rows;
+  images[1].subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  VkMemoryBarrier2 colour_written{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  colour_written.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  colour_written.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  colour_written.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  colour_written.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &colour_written;
+  dep.imageMemoryBarrierCount = 2;
+  dep.pImageMemoryBarriers = images;
+  vkCmdPipelineBarrier2(cmd, &dep);
+
+}
+
 }  // namespace
 
 void check_depth_darkening_settings(const DepthDarkeningSettings& s) {
@@ -122,6 +194,24 @@ VkImageView DepthDarkeningPass::begin_frame(VkCommandBuffer cmd, uint32_t frame,
   return f.depth_resolve.view();
 }
 
+// The blur and darken pipelines, made on the first depth-darkened frame.
+void DepthDarkeningPass::make_pipelines() {
+  if (blur_ && darken_) return;
+  PipelineCreateInfo pi;
+  pi.vertex_spirv = spirv(spirv_fullscreen_vert);
+  pi.depth_format = VK_FORMAT_UNDEFINED;
+  pi.depth_test = pi.depth_write = false;
+  pi.set_layouts = {set_layout_};
+  pi.push_constants = {{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(DarkeningConstants)}};
+  pi.fragment_spirv = spirv(spirv_depth_blur_frag);
+  pi.colour_format = blurred_format;
+  blur_.emplace(context_, pi, cache_);
+  pi.fragment_spirv = spirv(spirv_depth_darken_frag);
+  pi.colour_format = colour_format_;
+  pi.multiply_blend = true;
+  darken_.emplace(context_, pi, cache_);
+}
+
 void DepthDarkeningPass::record(VkCommandBuffer cmd, uint32_t frame, VkImage depth_image, VkImageView depth_view,
                                 VkImageView colour, const Camera& camera, const Bounds& scene_bounds,
                                 const DepthDarkeningSettings& settings) {
@@ -134,84 +224,11 @@ void DepthDarkeningPass::record(VkCommandBuffer cmd, uint32_t frame, VkImage dep
   if (!depth_image || !f.blurred_rows)
     throw std::logic_error("engine::DepthDarkeningPass::record: no depth image (call begin_frame first)");
 
-  if (!blur_ || !darken_) {
-    PipelineCreateInfo pi;
-    pi.vertex_spirv = spirv(spirv_fullscreen_vert);
-    pi.depth_format = VK_FORMAT_UNDEFINED;
-    pi.depth_test = pi.depth_write = false;
-    pi.set_layouts = {set_layout_};
-    pi.push_constants = {{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(DarkeningConstants)}};
-    pi.fragment_spirv = spirv(spirv_depth_blur_frag);
-    pi.colour_format = blurred_format;
-    blur_.emplace(context_, pi, cache_);
-    pi.fragment_spirv = spirv(spirv_depth_darken_frag);
-    pi.colour_format = colour_format_;
-    pi.multiply_blend = true;
-    darken_.emplace(context_, pi, cache_);
-  }
+  make_pipelines();
 
-  // Scale depth to the scene's own range, so strength means the same for a chair and a city.
-  const glm::vec3 eye = camera.eye(), forward = camera.forward();
-  float nearest = std::numeric_limits<float>::max(), farthest = std::numeric_limits<float>::lowest();
-  if (scene_bounds.valid()) {
-    for (int i = 0; i < 8; ++i) {
-      const glm::vec3 c{(i & 1) ? scene_bounds.max.x : scene_bounds.min.x, (i & 2) ? scene_bounds.max.y : scene_bounds.min.y,
-                        (i & 4) ? scene_bounds.max.z : scene_bounds.min.z};
-      const float z = glm::dot(c - eye, forward);
-      nearest = std::min(nearest, z);
-      farthest = std::max(farthest, z);
-    }
-  } else {
-    nearest = camera.near_plane();
-    farthest = camera.far_plane();
-  }
-  const int radius =
-      std::clamp(int(std::lround(settings.radius * float(f.extent.height))), 1, max_radius_px);
-  DarkeningConstants pc{};
-  pc.near_plane = camera.near_plane();
-  pc.far_plane = camera.far_plane();
-  pc.orthographic = camera.orthographic ? 1.0f : 0.0f;
-  pc.depth_min = nearest;
-  pc.inv_depth_extent = 1.0f / std::max(farthest - nearest, 1e-6f);
-  pc.sigma = std::max(float(radius) / 3.0f, 0.5f);
-  pc.strength = settings.strength;
-  pc.max_darkening = settings.max_darkening;
-  pc.radius = radius;
-  pc.darken_background = settings.darken_background ? 1.0f : 0.0f;
+  const DarkeningConstants pc = darkening_constants(camera, scene_bounds, settings, f.extent.height);
 
-  // Depth becomes readable; the scene pass's colour (and its resolve) must land before the
-  // darkening pass blends into it. One barrier for all three.
-  VkImageMemoryBarrier2 images[2]{};
-  images[0] = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  images[0].srcStageMask = fragment_tests;
-  images[0].srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  images[0].dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-  images[0].dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
-  images[0].oldLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  images[0].newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-  images[0].srcQueueFamilyIndex = images[0].dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  images[0].image = depth_image;
-  images[0].subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-  images[1] = images[0];
-  images[1].srcStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;  // this slot's last frame read it
-  images[1].srcAccessMask = VK_ACCESS_2_NONE;
-  images[1].dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  images[1].dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  images[1].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  images[1].newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  images[1].image = f.blurred_rows.handle();
-  images[1].subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  VkMemoryBarrier2 colour_written{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  colour_written.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  colour_written.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  colour_written.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  colour_written.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &colour_written;
-  dep.imageMemoryBarrierCount = 2;
-  dep.pImageMemoryBarriers = images;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  barrier_before_blur(cmd, depth_image, f.blurred_rows.handle());
 
   VkDescriptorImageInfo depth_info{sampler_, depth_view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkDescriptorImageInfo rows_info{sampler_, f.blurred_rows.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};

@@ -36,6 +36,7 @@ class DepthDarkeningPass {
               const Camera& camera, const Bounds& scene_bounds, const DepthDarkeningSettings& settings);
 
  private:
+  void make_pipelines();
   struct FrameImages {
     VkExtent2D extent{};
     GpuImage blurred_rows;   // R32F, horizontal blur of linearised depth
