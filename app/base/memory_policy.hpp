@@ -8,10 +8,9 @@ namespace app {
 /// components allocate and free megabytes per operation; with glibc's
 /// defaults (a threshold that moves with the history of the process) those
 /// arrays are often unmapped when freed and faulted in again, page by page,
-/// on the next operation. On the virtual machines this project is built and
-/// measured on a page fault costs about 14 microseconds, which made repeated
-/// metadata of a 30k-face model three to five times slower than its
-/// arithmetic. Call once, first thing in main(). No-op without glibc.
+/// on the next operation, where a page fault can cost more than the
+/// arithmetic (docs/performance.md). Call once, first thing in main().
+/// No-op without glibc.
 void keep_freed_memory_for_reuse();
 
 }  // namespace app

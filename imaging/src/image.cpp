@@ -12,8 +12,8 @@
 namespace imaging {
 namespace {
 
-// stb's default tries all five row filters at zlib level 8: three times slower than one
-// filter at level 2, for files of about the same size on rendered images.
+// One row filter at zlib level 2 instead of stb's default (all five filters at level 8):
+// about the same size on rendered images, in a fraction of the time (docs/performance.md).
 void use_fast_png_settings() {
   stbi_write_png_compression_level = 2;
   stbi_write_force_png_filter = 1;

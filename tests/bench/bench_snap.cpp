@@ -3,8 +3,9 @@
 //
 // The components are boxes whose six faces are each an n x n grid of quads
 // (n = 129: 99,846 faces), so the attachable faces are large planar regions
-// of ~16.6k quads: the region growing, not the ray casts, is the heavy part,
-// which is what a finely tessellated real model looks like too.
+// of ~16.6k quads, as on a finely tessellated real model. The regions, their
+// outlines and their tree are found once per component (make_snap_component);
+// a snap reads them.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -71,8 +72,9 @@ void BM_EdgeTopologyBuild(benchmark::State& state) {
   }
 }
 
-// Everything a component needs before its first snap: BVH, edge topology,
-// planar regions and their outlines (once per component, not per snap).
+// Everything a component needs before its first snap (make_snap_component):
+// BVH, edge topology, planar regions, their outlines and their region tree
+// (once per component, not per snap).
 void BM_MakeSnapComponent(benchmark::State& state) {
   const PolygonMesh& mesh = big_box();
   for (auto _ : state) {
@@ -233,9 +235,9 @@ void BM_SnapRealModelOntoBigBox(benchmark::State& state) {
 // the top put back where it was cut from: the town hall (its central section
 // is the hall's roofs and its tower; 831 planar regions in the two) and the
 // castle village (hundreds of houses: 37k regions, thousands of caps in the
-// one plane). Finding the faces there (the search for faces held against
-// each other, then the faces) beside the centroid line alone (the paper's
-// rule: two ray casts).
+// one plane). Finding the faces there (find_attachable_faces: the search
+// for faces held against each other) beside the centroid line alone (the
+// paper's rule: find_attachable_face from each side, a ray cast each).
 struct RealPieces {
   PolygonMesh central, top;
   tools::SnapComponent central_component, top_component;

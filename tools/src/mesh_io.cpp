@@ -301,9 +301,8 @@ std::uint64_t key_bits(double d) { return std::bit_cast<std::uint64_t>(d == 0.0 
 
 // Returns for each input position the index of its representative in `out`.
 // An open-addressing table of indices into `out` (load factor <= 1/2): one
-// flat allocation, no node per vertex; three times faster than
-// std::unordered_map on the 100k-face benchmark, where welding is the
-// largest cost outside Assimp.
+// flat allocation, no node per vertex (welding is the largest cost of an
+// import outside Assimp; see docs/performance.md).
 std::vector<Index> weld_exact(const std::vector<Vec3>& in, std::vector<Vec3>& out) {
   std::vector<Index> map(in.size());
   std::size_t capacity = 16;

@@ -69,10 +69,9 @@ NormalTable::NormalTable(const PolygonMesh& mesh, double tolerance_radians) : to
   // Unit vectors within the tolerance are at most `chord` apart. An entry is
   // listed in every cell its ball of radius chord reaches; with cells six
   // chords wide that is 1 to 8 cells (2.4 on average), paid once per entry,
-  // while each of the far more numerous queries reads one cell. (Four chords
-  // make shorter lists but more listings: on a sphere of 25k distinct
-  // normals the table took 3.0 ms against 2.65, eight chords 2.6 but slower
-  // on real models.) The slack covers rounding. The floor on the cell size
+  // while each of the far more numerous queries reads one cell (the width
+  // was measured against four and eight chords: docs/performance.md). The
+  // slack covers rounding. The floor on the cell size
   // keeps cell coordinates within kAxisBits (entries reach to 1 + chord < 1.77
   // from the origin); below it, for tolerances under 0.04 degrees, cells are
   // wider than needed, which lengthens the lists but loses nothing.

@@ -39,7 +39,7 @@
 // nearer along the plane, then the lowest region numbers. The pairs are
 // found by walking both components' region trees (RegionTree, built once)
 // together, so only regions near each other and facing each other are
-// measured: tens of microseconds for parts of a thousand regions. So a
+// measured (docs/performance.md has what that costs). So a
 // part put back where it was cut from snaps onto the cap it was cut from
 // and stays put, and a part held just over a face snaps onto that face.
 #pragma once
