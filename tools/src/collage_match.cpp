@@ -221,9 +221,12 @@ Candidate score_placement(const CollageTarget& target, const CollageElement& ele
   return c;
 }
 
-CollageMatches match_target(const CollageTarget& target, const CollageLibrary& library, const MatchOptions& options,
-                            const CollageControl& control) {
-  const auto t0 = std::chrono::steady_clock::now();
+namespace {
+
+// Which library elements may be placed (MatchOptions::elements, else all);
+// the options checked.
+std::vector<std::uint8_t> check_match_request(const CollageTarget& target, const CollageLibrary& library,
+                                              const MatchOptions& options) {
   if (library.elements.empty()) throw CollageError("match_target: the library has no elements");
   if (target.coverage_samples.empty() || !(target.area > 0.0)) throw CollageError("match_target: the target has no surface");
   if (options.neighbours < 1 || options.neighbours > 256) throw CollageError("match_target: neighbours must be in [1, 256]");
@@ -234,38 +237,40 @@ CollageMatches match_target(const CollageTarget& target, const CollageLibrary& l
     if (e >= library.elements.size()) throw CollageError("match_target: element index out of range");
     allowed[e] = 1;
   }
-  poll(control, "match", 0.0);
+  return allowed;
+}
 
-  CollageMatches out;
-  out.target = &target;
-  out.library = &library;
-  out.options = options;
-  out.words = (target.coverage_samples.size() + 63) / 64;
-  out.per_origin.resize(target.patch_centres.size());
-  const FrameMode mode = options.mode;
-
-  // Queries: every target patch in each frame its ambiguity allows.
+// Queries: every target patch in each frame its ambiguity allows, with its
+// weighted descriptor.
+struct MatchQueries {
   struct Query {
     PatchFrame frame;
     std::uint32_t origin;
   };
   std::vector<Query> queries;
   std::vector<Descriptor> descriptors;
+};
+
+MatchQueries match_queries(const CollageTarget& target, const CollageLibrary& library, FrameMode mode) {
+  MatchQueries q;
   for (const PatchRecord& p : target.patches.of(mode)) {
     for (const PatchFrame& f : frame_variants(p.frame, mode)) {
       Descriptor d = variant_moments(p.moments, p.frame, f);
       apply_weighting(d, library.options.weighting);
-      descriptors.push_back(d);
-      queries.push_back({f, p.centre});
+      q.descriptors.push_back(d);
+      q.queries.push_back({f, p.centre});
     }
   }
-  out.queries = queries.size();
-  const std::size_t k = options.neighbours;
-  std::vector<Neighbour> hits;
-  library.index(mode).search(descriptors, k, hits);
-  poll(control, "match", 0.3);
+  return q;
+}
 
-  const Scorer scorer{target, options.coverage_distance * target.diagonal};
+// The candidates the nearest descriptors give, one per element pose.
+void gather_candidates(const CollageTarget& target, const CollageLibrary& library, const MatchOptions& options,
+                       const std::vector<std::uint8_t>& allowed, const MatchQueries& queries_and_descriptors,
+                       const std::vector<Neighbour>& hits, const CollageControl& control, CollageMatches& out) {
+  const FrameMode mode = options.mode;
+  const std::size_t k = options.neighbours;
+  const auto& queries = queries_and_descriptors.queries;
   const auto& entries = library.entries(mode);
   // Candidates that land on the same element pose (centre within a coverage
   // distance, scale within 3%, turn within 5 degrees) are one candidate.
@@ -303,47 +308,83 @@ CollageMatches match_target(const CollageTarget& target, const CollageLibrary& l
       out.per_origin[c.origin].push_back(std::uint32_t(id));
     }
   }
+}
+
+// body(i) for i in [0, count), in fixed slices over up to `threads` threads
+// (fewer for small counts), so the threads change nothing but the time.
+template <class Body>
+void parallel_for(unsigned threads, std::size_t count, const Body& body) {
+  const unsigned n = unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(count / 64, 1)));
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < n; ++w)
+    pool.emplace_back([&, w] {
+      for (std::size_t i = count * w / n; i < count * (w + 1) / n; ++i) body(i);
+    });
+  for (std::size_t i = 0; i < count / n; ++i) body(i);
+  for (auto& th : pool) th.join();
+}
+
+// The best few candidates of each target patch centre (by the refine score),
+// fitted to the target's surface and scored again.
+void refine_best_candidates(const CollageTarget& target, const CollageLibrary& library, const MatchOptions& options,
+                            const Scorer& scorer, unsigned threads, CollageMatches& out) {
+  const FrameMode mode = options.mode;
+  const double reach = 3.0 * options.coverage_distance * target.diagonal;
+  const Cloud cloud{&target.surface_points};
+  const CloudTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  std::vector<std::uint32_t> chosen;
+  for (std::size_t o = 0; o < out.per_origin.size(); ++o) {
+    std::vector<std::uint32_t> ids = out.per_origin[o];
+    std::stable_sort(ids.begin(), ids.end(), [&](std::uint32_t x, std::uint32_t y) {
+      return out.candidates[x].score(options.refine_alpha) > out.candidates[y].score(options.refine_alpha);
+    });
+    for (std::size_t j = 0; j < std::min(ids.size(), options.refine_per_origin); ++j)
+      if (out.candidates[ids[j]].covered_count > 0) chosen.push_back(ids[j]);
+  }
+  parallel_for(threads, chosen.size(), [&](std::size_t j) {
+    Candidate& c = out.candidates[chosen[j]];
+    const CollageElement& e = library.elements[c.element];
+    c.transform = refine(e, c.transform, tree, target.surface_points, reach, options.refine_iterations, mode);
+    std::uint64_t* bits = out.coverage.data() + std::size_t(chosen[j]) * out.words;
+    std::fill(bits, bits + out.words, 0);
+    scorer.score(e, c, bits);
+  });
+  out.refined = chosen.size();
+}
+
+}  // namespace
+
+CollageMatches match_target(const CollageTarget& target, const CollageLibrary& library, const MatchOptions& options,
+                            const CollageControl& control) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<std::uint8_t> allowed = check_match_request(target, library, options);
+  poll(control, "match", 0.0);
+
+  CollageMatches out;
+  out.target = &target;
+  out.library = &library;
+  out.options = options;
+  out.words = (target.coverage_samples.size() + 63) / 64;
+  out.per_origin.resize(target.patch_centres.size());
+
+  const MatchQueries queries = match_queries(target, library, options.mode);
+  out.queries = queries.queries.size();
+  std::vector<Neighbour> hits;
+  library.index(options.mode).search(queries.descriptors, options.neighbours, hits);
+  poll(control, "match", 0.3);
+
+  gather_candidates(target, library, options, allowed, queries, hits, control, out);
+  const Scorer scorer{target, options.coverage_distance * target.diagonal};
   out.coverage.assign(out.candidates.size() * out.words, 0);
-  // Candidates are independent: scored in fixed slices, so the threads change nothing but the time.
+  // Candidates are independent: scored in fixed slices.
   const unsigned threads = std::max(1u, options.threads ? options.threads : std::thread::hardware_concurrency());
-  const auto parallel = [&](std::size_t count, const auto& body) {
-    const unsigned n = unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(count / 64, 1)));
-    std::vector<std::thread> pool;
-    for (unsigned w = 1; w < n; ++w)
-      pool.emplace_back([&, w] {
-        for (std::size_t i = count * w / n; i < count * (w + 1) / n; ++i) body(i);
-      });
-    for (std::size_t i = 0; i < count / n; ++i) body(i);
-    for (auto& th : pool) th.join();
-  };
-  parallel(out.candidates.size(), [&](std::size_t id) {
+  parallel_for(threads, out.candidates.size(), [&](std::size_t id) {
     Candidate& c = out.candidates[id];
     scorer.score(library.elements[c.element], c, out.coverage.data() + id * out.words);
   });
   poll(control, "match", 0.7);
-  if (options.refine_per_origin > 0 && !target.surface_points.empty()) {
-    const double reach = 3.0 * options.coverage_distance * target.diagonal;
-    const Cloud cloud{&target.surface_points};
-    const CloudTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-    std::vector<std::uint32_t> chosen;
-    for (std::size_t o = 0; o < out.per_origin.size(); ++o) {
-      std::vector<std::uint32_t> ids = out.per_origin[o];
-      std::stable_sort(ids.begin(), ids.end(), [&](std::uint32_t x, std::uint32_t y) {
-        return out.candidates[x].score(options.refine_alpha) > out.candidates[y].score(options.refine_alpha);
-      });
-      for (std::size_t j = 0; j < std::min(ids.size(), options.refine_per_origin); ++j)
-        if (out.candidates[ids[j]].covered_count > 0) chosen.push_back(ids[j]);
-    }
-    parallel(chosen.size(), [&](std::size_t j) {
-      Candidate& c = out.candidates[chosen[j]];
-      const CollageElement& e = library.elements[c.element];
-      c.transform = refine(e, c.transform, tree, target.surface_points, reach, options.refine_iterations, mode);
-      std::uint64_t* bits = out.coverage.data() + std::size_t(chosen[j]) * out.words;
-      std::fill(bits, bits + out.words, 0);
-      scorer.score(e, c, bits);
-    });
-    out.refined = chosen.size();
-  }
+  if (options.refine_per_origin > 0 && !target.surface_points.empty())
+    refine_best_candidates(target, library, options, scorer, threads, out);
   out.seconds = seconds_since(t0);
   poll(control, "match", 1.0);
   return out;
