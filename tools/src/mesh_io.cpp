@@ -642,19 +642,129 @@ aiMaterial* make_material(const Material& m, const std::string& unique_name, con
 
 // Assimp meshes carry one material and per-vertex uvs: one aiMesh per
 // material, with a vertex per distinct (vertex, uv) pair.
-std::unique_ptr<aiScene> build_scene(const PolygonMesh& mesh, const ExportFormat& format, const fs::path& out_dir) {
-  // Faces to write, as corner lists: either the face itself or its triangles.
-  bool need_triangles = format.triangles_only;
-  for (Index f = 0; f < mesh.face_count() && !need_triangles; ++f) need_triangles = mesh.valence(f) > format.max_valence;
+// The faces as written: each face itself, or its triangles where the format
+// takes no polygons of its valence.
+struct ExportFaces {
+  bool need_triangles = false;
   Triangulation tri;
   std::vector<std::uint32_t> first_triangle;  // per face, into tri.triangles
-  if (need_triangles) {
-    tri = triangulate(mesh);
-    first_triangle.assign(mesh.face_count() + 1, 0);
-    for (std::uint32_t face : tri.triangle_face) ++first_triangle[face + 1];
-    for (std::size_t f = 0; f < mesh.face_count(); ++f) first_triangle[f + 1] += first_triangle[f];
-  }
+};
 
+ExportFaces export_faces(const PolygonMesh& mesh, const ExportFormat& format) {
+  ExportFaces out;
+  out.need_triangles = format.triangles_only;
+  for (Index f = 0; f < mesh.face_count() && !out.need_triangles; ++f)
+    out.need_triangles = mesh.valence(f) > format.max_valence;
+  if (out.need_triangles) {
+    out.tri = triangulate(mesh);
+    out.first_triangle.assign(mesh.face_count() + 1, 0);
+    for (std::uint32_t face : out.tri.triangle_face) ++out.first_triangle[face + 1];
+    for (std::size_t f = 0; f < mesh.face_count(); ++f) out.first_triangle[f + 1] += out.first_triangle[f];
+  }
+  return out;
+}
+
+// (vertex, uv) -> aiMesh vertex.
+struct CornerKey {
+  Index v;
+  std::uint64_t u, w;
+  bool operator==(const CornerKey&) const = default;
+};
+struct CornerKeyHash {
+  std::size_t operator()(const CornerKey& k) const {
+    return std::hash<std::uint64_t>()((std::uint64_t(k.v) * 0x9E3779B97F4A7C15ull) ^ (k.u * 31 + k.w));
+  }
+};
+
+// One material's faces as an aiMesh's rows: a vertex per distinct (vertex,
+// uv) pair, faces as indices into them.
+struct MaterialFaces {
+  std::vector<Index> src_vertex;
+  std::vector<Vec2> src_uv;
+  std::vector<std::vector<unsigned>> out_faces;
+  bool has_polygons = false, has_triangles = false;
+};
+
+MaterialFaces material_faces(const PolygonMesh& mesh, const ExportFormat& format, const ExportFaces& faces,
+                             const std::vector<Index>& of_material) {
+  MaterialFaces out;
+  auto& src_vertex = out.src_vertex;
+  auto& src_uv = out.src_uv;
+  auto& out_faces = out.out_faces;
+  const bool need_triangles = faces.need_triangles;
+  const Triangulation& tri = faces.tri;
+  const std::vector<std::uint32_t>& first_triangle = faces.first_triangle;
+  std::unordered_map<CornerKey, unsigned, CornerKeyHash> vertex_of;
+  auto corner_vertex = [&](std::size_t corner) {
+    const Index v = mesh.corner_vertices()[corner];
+    const Vec2 uv = mesh.has_uvs() ? mesh.corner_uvs()[corner] : Vec2(0.0);
+    auto [it, inserted] = vertex_of.try_emplace(CornerKey{v, key_bits(uv.x), key_bits(uv.y)}, unsigned(src_vertex.size()));
+    if (inserted) {
+      src_vertex.push_back(v);
+      src_uv.push_back(uv);
+    }
+    return it->second;
+  };
+  // Corner index of vertex v in face f (triangles name vertices, uvs live on
+  // corners). A face that lists a vertex twice gets the first corner's uv
+  // at both; such faces are degenerate anyway.
+  auto corner_of = [&](Index f, Index v) {
+    const std::size_t first = mesh.first_corner(f);
+    const auto verts = mesh.face(f);
+    for (std::size_t k = 0; k < verts.size(); ++k)
+      if (verts[k] == v) return first + k;
+    return first;
+  };
+  for (Index f : of_material) {
+    if (need_triangles && (format.triangles_only || mesh.valence(f) > format.max_valence)) {
+      for (std::uint32_t t = first_triangle[f]; t < first_triangle[f + 1]; ++t) {
+        std::vector<unsigned> face;
+        for (Index v : tri.triangles[t]) face.push_back(corner_vertex(corner_of(f, v)));
+        out_faces.push_back(std::move(face));
+        out.has_triangles = true;
+      }
+    } else {
+      std::vector<unsigned> face;
+      for (std::size_t c = mesh.first_corner(f); c < mesh.first_corner(f) + mesh.valence(f); ++c)
+        face.push_back(corner_vertex(c));
+      (face.size() == 3 ? out.has_triangles : out.has_polygons) = true;
+      out_faces.push_back(std::move(face));
+    }
+  }
+  return out;
+}
+
+// The aiMesh of one material's faces (the scene owns it as soon as it is made).
+void fill_ai_mesh(aiMesh* am, const PolygonMesh& mesh, const MaterialFaces& faces) {
+  const auto& src_vertex = faces.src_vertex;
+  const auto& src_uv = faces.src_uv;
+  const auto& out_faces = faces.out_faces;
+  am->mVertices = new aiVector3D[src_vertex.size()];
+  am->mNumVertices = static_cast<unsigned>(src_vertex.size());
+  for (std::size_t i = 0; i < src_vertex.size(); ++i) {
+    const Vec3& p = mesh.position(src_vertex[i]);
+    am->mVertices[i] = aiVector3D(float(p.x), float(p.y), float(p.z));
+  }
+  if (mesh.has_uvs()) {
+    am->mTextureCoords[0] = new aiVector3D[src_vertex.size()];
+    am->mNumUVComponents[0] = 2;
+    for (std::size_t i = 0; i < src_vertex.size(); ++i)
+      am->mTextureCoords[0][i] = aiVector3D(float(src_uv[i].x), float(src_uv[i].y), 0.0f);
+  }
+  am->mFaces = new aiFace[out_faces.size()];
+  am->mNumFaces = static_cast<unsigned>(out_faces.size());
+  for (std::size_t i = 0; i < out_faces.size(); ++i) {
+    aiFace& face = am->mFaces[i];
+    face.mNumIndices = static_cast<unsigned>(out_faces[i].size());
+    face.mIndices = new unsigned[out_faces[i].size()];
+    std::copy(out_faces[i].begin(), out_faces[i].end(), face.mIndices);
+  }
+  am->mPrimitiveTypes = (faces.has_triangles ? unsigned(aiPrimitiveType_TRIANGLE) : 0u) |
+                       (faces.has_polygons ? unsigned(aiPrimitiveType_POLYGON) : 0u);
+}
+
+std::unique_ptr<aiScene> build_scene(const PolygonMesh& mesh, const ExportFormat& format, const fs::path& out_dir) {
+  const ExportFaces faces = export_faces(mesh, format);
   auto scene = std::make_unique<aiScene>();
   scene->mRootNode = new aiNode("root");
   const std::size_t material_count = mesh.materials().size();
@@ -685,80 +795,7 @@ std::unique_ptr<aiScene> build_scene(const PolygonMesh& mesh, const ExportFormat
     scene->mMeshes[next_mesh++] = am;
     am->mMaterialIndex = static_cast<unsigned>(m);
     am->mName = aiString(mesh.materials()[m].name);
-
-    // (vertex, uv) -> aiMesh vertex.
-    struct Key {
-      Index v;
-      std::uint64_t u, w;
-      bool operator==(const Key&) const = default;
-    };
-    struct KeyHash {
-      std::size_t operator()(const Key& k) const {
-        return std::hash<std::uint64_t>()((std::uint64_t(k.v) * 0x9E3779B97F4A7C15ull) ^ (k.u * 31 + k.w));
-      }
-    };
-    std::unordered_map<Key, unsigned, KeyHash> vertex_of;
-    std::vector<Index> src_vertex;
-    std::vector<Vec2> src_uv;
-    std::vector<std::vector<unsigned>> out_faces;
-    auto corner_vertex = [&](std::size_t corner) {
-      const Index v = mesh.corner_vertices()[corner];
-      const Vec2 uv = mesh.has_uvs() ? mesh.corner_uvs()[corner] : Vec2(0.0);
-      auto [it, inserted] = vertex_of.try_emplace(Key{v, key_bits(uv.x), key_bits(uv.y)}, unsigned(src_vertex.size()));
-      if (inserted) {
-        src_vertex.push_back(v);
-        src_uv.push_back(uv);
-      }
-      return it->second;
-    };
-    // Corner index of vertex v in face f (triangles name vertices, uvs live on
-    // corners). A face that lists a vertex twice gets the first corner's uv
-    // at both; such faces are degenerate anyway.
-    auto corner_of = [&](Index f, Index v) {
-      const std::size_t first = mesh.first_corner(f);
-      const auto verts = mesh.face(f);
-      for (std::size_t k = 0; k < verts.size(); ++k)
-        if (verts[k] == v) return first + k;
-      return first;
-    };
-    bool has_polygons = false, has_triangles = false;
-    for (Index f : faces_of_material[m]) {
-      if (need_triangles && (format.triangles_only || mesh.valence(f) > format.max_valence)) {
-        for (std::uint32_t t = first_triangle[f]; t < first_triangle[f + 1]; ++t) {
-          std::vector<unsigned> face;
-          for (Index v : tri.triangles[t]) face.push_back(corner_vertex(corner_of(f, v)));
-          out_faces.push_back(std::move(face));
-          has_triangles = true;
-        }
-      } else {
-        std::vector<unsigned> face;
-        for (std::size_t c = mesh.first_corner(f); c < mesh.first_corner(f) + mesh.valence(f); ++c)
-          face.push_back(corner_vertex(c));
-        (face.size() == 3 ? has_triangles : has_polygons) = true;
-        out_faces.push_back(std::move(face));
-      }
-    }
-    am->mVertices = new aiVector3D[src_vertex.size()];
-    am->mNumVertices = static_cast<unsigned>(src_vertex.size());
-    for (std::size_t i = 0; i < src_vertex.size(); ++i) {
-      const Vec3& p = mesh.position(src_vertex[i]);
-      am->mVertices[i] = aiVector3D(float(p.x), float(p.y), float(p.z));
-    }
-    if (mesh.has_uvs()) {
-      am->mTextureCoords[0] = new aiVector3D[src_vertex.size()];
-      am->mNumUVComponents[0] = 2;
-      for (std::size_t i = 0; i < src_vertex.size(); ++i)
-        am->mTextureCoords[0][i] = aiVector3D(float(src_uv[i].x), float(src_uv[i].y), 0.0f);
-    }
-    am->mFaces = new aiFace[out_faces.size()];
-    am->mNumFaces = static_cast<unsigned>(out_faces.size());
-    for (std::size_t i = 0; i < out_faces.size(); ++i) {
-      aiFace& face = am->mFaces[i];
-      face.mNumIndices = static_cast<unsigned>(out_faces[i].size());
-      face.mIndices = new unsigned[out_faces[i].size()];
-      std::copy(out_faces[i].begin(), out_faces[i].end(), face.mIndices);
-    }
-    am->mPrimitiveTypes = (has_triangles ? unsigned(aiPrimitiveType_TRIANGLE) : 0u) | (has_polygons ? unsigned(aiPrimitiveType_POLYGON) : 0u);
+    fill_ai_mesh(am, mesh, material_faces(mesh, format, faces, faces_of_material[m]));
   }
   scene->mRootNode->mMeshes = new unsigned[scene->mNumMeshes];
   scene->mRootNode->mNumMeshes = scene->mNumMeshes;
