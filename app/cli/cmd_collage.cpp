@@ -125,6 +125,249 @@ double surface_area(const tools::PolygonMesh& mesh) {
 
 nlohmann::json ms(double seconds) { return std::round(seconds * 1e4) / 10.0; }
 
+// What the command line asks for, every parameter checked before anything slow runs.
+struct CollageRequest {
+  tools::AssemblyParams params;
+  std::optional<double> proportion;  ///< each element's, when given
+  tools::MatchOptions match_options;
+  std::string finish;  ///< "snap" or "none"
+  tools::TargetOptions target_options;
+};
+
+CollageRequest parse_collage_request(const ParsedArgs& args) {
+  CollageRequest r;
+  tools::AssemblyParams& params = r.params;
+  if (const auto a = args.value("alpha")) {
+    params.alpha = parse_number("--alpha", *a);
+    if (!(params.alpha >= 0.0)) throw UsageError("--alpha " + *a + ": must be 0 or more");
+  }
+  params.min_size = parse_share(args, "min-size", params.min_size);
+  params.visibility = parse_share(args, "visibility", params.visibility);
+  params.overlap = parse_share(args, "overlap", params.overlap);
+  if (const auto p = args.value("proportion")) {
+    r.proportion = parse_number("--proportion", *p);
+    if (!(*r.proportion > 0.0)) throw UsageError("--proportion " + *p + ": must be more than 0");
+  }
+  if (const auto e = args.value("tolerance")) {
+    if (!r.proportion) throw UsageError("--tolerance is the tolerance of --proportion, which is not given");
+    params.proportion_tolerance = parse_number("--tolerance", *e);
+    if (!(params.proportion_tolerance >= 0.0)) throw UsageError("--tolerance " + *e + ": must be 0 or more");
+  }
+  if (const auto n = args.value("max-elements"))
+    params.max_elements = std::size_t(parse_int("--max-elements", *n, 1, 100000));
+  if (args.flag("upright") && args.flag("free")) throw UsageError("--upright and --free exclude each other");
+  r.match_options.mode = args.flag("free") ? tools::FrameMode::free : tools::FrameMode::upright;
+  r.finish = args.value("finish").value_or("none");
+  if (r.finish != "snap" && r.finish != "none") throw UsageError("--finish " + r.finish + ": use snap or none");
+  if (const auto s = args.value("seed"))
+    r.target_options.seed = std::uint64_t(parse_int("--seed", *s, 0, std::numeric_limits<int>::max()));
+  return r;
+}
+
+// The chosen components pre-processed (from the library's cache, computed
+// where missing); those without a surface are left out, with a note.
+struct CollageElements {
+  std::vector<tools::CollageElement> elements;
+  std::vector<ComponentSummary> used;  // parallel to elements
+  CollageCacheStats cache;
+};
+
+CollageElements preprocess_elements(ComponentLibrary& library, const std::vector<ComponentSummary>& chosen,
+                                    StderrProgress& progress) {
+  CollageElements out;
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    const std::string stage =
+        "pre-processing element " + std::to_string(i + 1) + " of " + std::to_string(chosen.size()) + ",";
+    progress.report(stage, 0.0);
+    try {
+      out.elements.push_back(collage_element_for(library, chosen[i].id, library_preprocess_options(),
+                                                 progress.control(stage + " "), &out.cache));
+      out.used.push_back(chosen[i]);
+    } catch (const tools::CollageError& e) {
+      std::cerr << "note: component " << chosen[i].id << " (" << chosen[i].name << ") is left out: " << e.what() << "\n";
+    }
+  }
+  const CollageCacheStats& cache = out.cache;
+  if (!cache.damaged.empty())
+    std::cerr << "note: the library's collage cache was damaged for " << cache.damaged.size()
+              << (cache.damaged.size() == 1 ? " component" : " components") << " and recomputed (first: "
+              << cache.damaged.front() << ")\n";
+  if (!cache.store_error.empty())
+    std::cerr << "note: the collage pre-processing could not be kept in the library (" << cache.store_error << ")\n";
+  if (out.elements.empty()) throw UsageError("no elements to make the collage of: no chosen component has a surface");
+  return out;
+}
+
+// Every used element's mesh, read from the library once, when first asked for.
+class ElementMeshes {
+ public:
+  ElementMeshes(ComponentLibrary& library, const std::vector<ComponentSummary>& used) : library_(library), used_(used) {}
+  const tools::PolygonMesh& operator()(std::uint32_t element) {
+    auto it = meshes_.find(element);
+    if (it == meshes_.end()) it = meshes_.emplace(element, library_.mesh(used_[element].id)).first;
+    return it->second;
+  }
+
+ private:
+  ComponentLibrary& library_;
+  const std::vector<ComponentSummary>& used_;
+  std::map<std::uint32_t, tools::PolygonMesh> meshes_;
+};
+
+// The made collage, and what is reported of it. The matches point into the
+// library and the target, so it stays where it was made.
+struct Collage {
+  Collage() = default;
+  Collage(const Collage&) = delete;
+  Collage& operator=(const Collage&) = delete;
+  tools::CollageLibrary library;
+  tools::CollageTarget target;
+  tools::CollageMatches matches;
+  tools::CollageResult result;
+  tools::FinishReport finished;
+  std::map<std::size_t, const tools::FinishMove*> moved;  // by placed index, for the snapped ones
+  tools::CollageTimes times;
+};
+
+// Target, matching, assembly and (with --finish snap) the finish, each timed.
+void make_collage(Collage& c, const Target& target, const std::string& reference, const CollageRequest& request,
+                  CollageElements& prepared, ElementMeshes& meshes, StderrProgress& progress) {
+  auto t0 = Clock::now();
+  c.library = tools::build_library(std::move(prepared.elements));
+  c.times.library = seconds_since(t0);
+
+  t0 = Clock::now();
+  try {
+    c.target = tools::prepare_target(target.mesh, request.target_options, progress.control());
+  } catch (const tools::CollageCancelled&) {
+    throw;
+  } catch (const tools::CollageError& e) {
+    throw UsageError("target " + reference + ": " + e.what());
+  }
+  c.times.target = seconds_since(t0);
+
+  t0 = Clock::now();
+  c.matches = tools::match_target(c.target, c.library, request.match_options, progress.control());
+  c.times.match = seconds_since(t0);
+
+  tools::AssemblyParams params = request.params;
+  if (request.proportion) params.proportions.assign(prepared.used.size(), *request.proportion);
+  t0 = Clock::now();
+  c.result = tools::assemble_collage(c.matches, params, progress.control());
+  c.times.assemble = seconds_since(t0);
+
+  if (request.finish == "snap") {
+    // Every element's mesh: it snaps onto any of them.
+    std::vector<tools::PolygonMesh> all;
+    for (std::uint32_t e = 0; e < prepared.used.size(); ++e) all.push_back(meshes(e));
+    t0 = Clock::now();
+    c.finished = tools::finish_architectural(c.result, c.matches, all);
+    c.times.finish = seconds_since(t0);
+    for (const tools::FinishMove& m : c.finished.moves) c.moved[m.placed] = &m;
+  }
+}
+
+// The composition: one instance per placed element, in placement order, so
+// a snapped element's master (placed before it) comes first.
+Composition collage_composition(const Collage& collage, const std::vector<ComponentSummary>& used,
+                                ComponentLibrary& library, ElementMeshes& meshes) {
+  Composition doc;
+  CompositionState state;
+  std::map<std::int64_t, std::string> asset_of;
+  std::map<std::int64_t, std::vector<tools::EmbeddedTexture>> textures_of;
+  for (std::size_t k = 0; k < collage.result.placed.size(); ++k) {
+    const tools::PlacedElement& p = collage.result.placed[k];
+    const ComponentSummary& c = used[p.element];
+    if (!asset_of.count(c.id)) {
+      if (!textures_of.count(c.model_id)) textures_of[c.model_id] = library.textures(c.model_id);
+      asset_of[c.id] = doc.add_asset(make_component_asset(c.name, c.label, c.id, meshes(p.element), textures_of[c.model_id]));
+    }
+    Instance inst;
+    inst.id = state.next_id++;
+    inst.component = asset_of[c.id];
+    inst.name = c.name;
+    inst.transform = p.transform;
+    if (auto m = collage.moved.find(k); m != collage.moved.end() && m->second->onto >= 0)
+      inst.master = state.instances[std::size_t(m->second->onto)].id;
+    state.instances.push_back(std::move(inst));
+  }
+  doc.replace_state(std::move(state));
+  return doc;
+}
+
+nlohmann::json placed_elements_json(const Collage& collage, const Composition& doc,
+                                    const std::vector<ComponentSummary>& used, double alpha) {
+  nlohmann::json placed = nlohmann::json::array();
+  for (std::size_t k = 0; k < collage.result.placed.size(); ++k) {
+    const tools::PlacedElement& p = collage.result.placed[k];
+    const ComponentSummary& c = used[p.element];
+    nlohmann::json best = nlohmann::json::array();
+    for (std::size_t a = 0; a < p.alternatives.size() && a < 5; ++a)
+      best.push_back(collage.matches.candidates[p.alternatives[a]].score(alpha));
+    nlohmann::json element = {{"instance", doc.instances()[k].id},
+                              {"component", c.id},
+                              {"name", c.name},
+                              {"label", c.label},
+                              {"transform", transform_to_json(doc.instances()[k].transform)},
+                              {"score", p.score},
+                              {"share", p.share},
+                              {"new_share", p.new_share},
+                              {"candidates", {{"count", p.alternatives.size()}, {"best_scores", best}}}};
+    if (auto m = collage.moved.find(k); m != collage.moved.end())
+      element["snapped"] = {{"onto", m->second->onto >= 0 ? nlohmann::json(doc.instances()[std::size_t(m->second->onto)].id)
+                                                           : nlohmann::json("ground")},
+                            {"distance", m->second->distance},
+                            {"angle_degrees", m->second->angle * 180.0 / 3.14159265358979323846}};
+    placed.push_back(element);
+  }
+  return placed;
+}
+
+void print_collage_json(const Collage& collage, const Composition& doc, const CollageElements& prepared,
+                        const std::string& reference, double alpha, Clock::time_point start) {
+  const tools::CollageResult& result = collage.result;
+  const tools::CollageTimes& times = collage.times;
+  const CollageCacheStats& cache = prepared.cache;
+  std::cout << nlohmann::json{{"target", {{"source", reference},
+                                          {"diagonal", collage.target.diagonal},
+                                          {"area", collage.target.area}}},
+                              {"elements", placed_elements_json(collage, doc, prepared.used, alpha)},
+                              {"element_count", result.placed.size()},
+                              {"coverage", result.coverage},
+                              {"protrusion", result.protrusion},
+                              {"candidates", collage.matches.candidates.size()},
+                              {"library_elements", prepared.used.size()},
+                              {"snapped", collage.finished.snapped},
+                              {"cache", {{"hits", cache.hits}, {"computed", cache.computed},
+                                         {"damaged", cache.damaged.size()}}},
+                              {"time_ms", {{"preprocess", ms(times.preprocess)},
+                                           {"library", ms(times.library)},
+                                           {"target", ms(times.target)},
+                                           {"match", ms(times.match)},
+                                           {"assemble", ms(times.assemble)},
+                                           {"finish", ms(times.finish)},
+                                           {"total", ms(seconds_since(start))}}}}
+                       .dump(2)
+            << "\n";
+}
+
+void print_collage_summary(const Collage& collage, const Composition& doc, const std::vector<ComponentSummary>& used,
+                           bool snapped, const Target& target, const std::string& out, bool composition) {
+  const tools::CollageResult& result = collage.result;
+  std::cout << "placed " << result.placed.size() << " elements from " << used.size() << " components, covering "
+            << std::lround(100.0 * result.coverage) << "% of the target (" << std::lround(100.0 * result.protrusion)
+            << "% of their surface protrudes)";
+  if (snapped) std::cout << "; " << collage.finished.snapped << " snapped";
+  std::cout << "\n";
+  for (std::size_t k = 0; k < result.placed.size(); ++k) {
+    const ComponentSummary& c = used[result.placed[k].element];
+    std::cout << "  " << doc.instances()[k].id << "  lib:" << c.id << "  " << c.name << "  covers "
+              << std::lround(100.0 * result.placed[k].share) << "%\n";
+  }
+  if (!target.units_note.empty()) std::cout << "note: the target is in metres, " << target.units_note << "\n";
+  std::cout << (composition ? "saved to " : "exported to ") << out << "\n";
+}
+
 }  // namespace
 
 const CommandSpec& collage_spec() {
@@ -171,203 +414,36 @@ int run_collage(const ParsedArgs& args) {
   const auto out = args.value("out");
   if (!out) throw UsageError("--out FILE.archcollage is required");
   const std::string reference = args.positionals()[0];
-
-  // Every parameter is checked before anything slow runs.
-  tools::AssemblyParams params;
-  if (const auto a = args.value("alpha")) {
-    params.alpha = parse_number("--alpha", *a);
-    if (!(params.alpha >= 0.0)) throw UsageError("--alpha " + *a + ": must be 0 or more");
-  }
-  params.min_size = parse_share(args, "min-size", params.min_size);
-  params.visibility = parse_share(args, "visibility", params.visibility);
-  params.overlap = parse_share(args, "overlap", params.overlap);
-  std::optional<double> proportion;
-  if (const auto p = args.value("proportion")) {
-    proportion = parse_number("--proportion", *p);
-    if (!(*proportion > 0.0)) throw UsageError("--proportion " + *p + ": must be more than 0");
-  }
-  if (const auto e = args.value("tolerance")) {
-    if (!proportion) throw UsageError("--tolerance is the tolerance of --proportion, which is not given");
-    params.proportion_tolerance = parse_number("--tolerance", *e);
-    if (!(params.proportion_tolerance >= 0.0)) throw UsageError("--tolerance " + *e + ": must be 0 or more");
-  }
-  if (const auto n = args.value("max-elements"))
-    params.max_elements = std::size_t(parse_int("--max-elements", *n, 1, 100000));
-  if (args.flag("upright") && args.flag("free")) throw UsageError("--upright and --free exclude each other");
-  tools::MatchOptions match_options;
-  match_options.mode = args.flag("free") ? tools::FrameMode::free : tools::FrameMode::upright;
-  const std::string finish = args.value("finish").value_or("none");
-  if (finish != "snap" && finish != "none") throw UsageError("--finish " + finish + ": use snap or none");
-  tools::TargetOptions target_options;
-  if (const auto s = args.value("seed")) target_options.seed = std::uint64_t(parse_int("--seed", *s, 0, std::numeric_limits<int>::max()));
+  const CollageRequest request = parse_collage_request(args);
 
   ComponentLibrary library = open_library(args.value("library") ? std::optional<std::filesystem::path>(*args.value("library"))
                                                                 : std::nullopt);
-  Target target = load_target(reference, library);
+  const Target target = load_target(reference, library);
   if (target.mesh.face_count() == 0) throw UsageError("target " + reference + " is empty (it has no faces)");
   if (!(surface_area(target.mesh) > 0.0))
     throw UsageError("target " + reference + " has no surface (all its faces have zero area)");
   const std::vector<ComponentSummary> chosen = choose_elements(library, args, target.library_id);
 
   StderrProgress progress("collage");
-  tools::CollageTimes times;
+  const auto t0 = Clock::now();
+  CollageElements prepared = preprocess_elements(library, chosen, progress);
+  const double preprocess_seconds = seconds_since(t0);
+  ElementMeshes meshes(library, prepared.used);
+  Collage collage;
+  make_collage(collage, target, reference, request, prepared, meshes, progress);
+  collage.times.preprocess = preprocess_seconds;
 
-  // Pre-processing: from the library's cache, computed where missing.
-  auto t0 = Clock::now();
-  CollageCacheStats cache;
-  std::vector<tools::CollageElement> elements;
-  std::vector<ComponentSummary> used;  // parallel to elements
-  for (std::size_t i = 0; i < chosen.size(); ++i) {
-    const std::string stage =
-        "pre-processing element " + std::to_string(i + 1) + " of " + std::to_string(chosen.size()) + ",";
-    progress.report(stage, 0.0);
-    try {
-      elements.push_back(
-          collage_element_for(library, chosen[i].id, library_preprocess_options(), progress.control(stage + " "), &cache));
-      used.push_back(chosen[i]);
-    } catch (const tools::CollageError& e) {
-      std::cerr << "note: component " << chosen[i].id << " (" << chosen[i].name << ") is left out: " << e.what() << "\n";
-    }
-  }
-  if (!cache.damaged.empty())
-    std::cerr << "note: the library's collage cache was damaged for " << cache.damaged.size()
-              << (cache.damaged.size() == 1 ? " component" : " components") << " and recomputed (first: "
-              << cache.damaged.front() << ")\n";
-  if (!cache.store_error.empty())
-    std::cerr << "note: the collage pre-processing could not be kept in the library (" << cache.store_error << ")\n";
-  if (elements.empty()) throw UsageError("no elements to make the collage of: no chosen component has a surface");
-  times.preprocess = seconds_since(t0);
-
-  t0 = Clock::now();
-  tools::CollageLibrary collage_library = tools::build_library(std::move(elements));
-  times.library = seconds_since(t0);
-
-  t0 = Clock::now();
-  tools::CollageTarget prepared;
-  try {
-    prepared = tools::prepare_target(target.mesh, target_options, progress.control());
-  } catch (const tools::CollageCancelled&) {
-    throw;
-  } catch (const tools::CollageError& e) {
-    throw UsageError("target " + reference + ": " + e.what());
-  }
-  times.target = seconds_since(t0);
-
-  t0 = Clock::now();
-  const tools::CollageMatches matches = tools::match_target(prepared, collage_library, match_options, progress.control());
-  times.match = seconds_since(t0);
-
-  if (proportion) params.proportions.assign(used.size(), *proportion);
-  t0 = Clock::now();
-  tools::CollageResult result = tools::assemble_collage(matches, params, progress.control());
-  times.assemble = seconds_since(t0);
-
-  // Meshes: every element's for the finish (it snaps onto any of them), the placed ones' for the document.
-  std::map<std::uint32_t, tools::PolygonMesh> meshes;
-  auto mesh_of = [&](std::uint32_t e) -> const tools::PolygonMesh& {
-    auto it = meshes.find(e);
-    if (it == meshes.end()) it = meshes.emplace(e, library.mesh(used[e].id)).first;
-    return it->second;
-  };
-  tools::FinishReport finished;
-  std::map<std::size_t, const tools::FinishMove*> moved;
-  if (finish == "snap") {
-    std::vector<tools::PolygonMesh> all;
-    for (std::uint32_t e = 0; e < used.size(); ++e) all.push_back(mesh_of(e));
-    t0 = Clock::now();
-    finished = tools::finish_architectural(result, matches, all);
-    times.finish = seconds_since(t0);
-    for (const tools::FinishMove& m : finished.moves) moved[m.placed] = &m;
-  }
-
-  // The composition: one instance per placed element, in placement order, so
-  // a snapped element's master (placed before it) comes first.
-  Composition doc;
-  CompositionState state;
-  std::map<std::int64_t, std::string> asset_of;
-  std::map<std::int64_t, std::vector<tools::EmbeddedTexture>> textures_of;
-  for (std::size_t k = 0; k < result.placed.size(); ++k) {
-    const tools::PlacedElement& p = result.placed[k];
-    const ComponentSummary& c = used[p.element];
-    if (!asset_of.count(c.id)) {
-      if (!textures_of.count(c.model_id)) textures_of[c.model_id] = library.textures(c.model_id);
-      asset_of[c.id] = doc.add_asset(make_component_asset(c.name, c.label, c.id, mesh_of(p.element), textures_of[c.model_id]));
-    }
-    Instance inst;
-    inst.id = state.next_id++;
-    inst.component = asset_of[c.id];
-    inst.name = c.name;
-    inst.transform = p.transform;
-    if (auto m = moved.find(k); m != moved.end() && m->second->onto >= 0)
-      inst.master = state.instances[std::size_t(m->second->onto)].id;
-    state.instances.push_back(std::move(inst));
-  }
-  doc.replace_state(std::move(state));
+  const Composition doc = collage_composition(collage, prepared.used, library, meshes);
   const bool composition = is_composition_file(*out);
   if (composition)
     save_composition(doc, *out);
   else
     export_composition(doc, *out);
 
-  if (args.flag("json")) {
-    nlohmann::json placed = nlohmann::json::array();
-    for (std::size_t k = 0; k < result.placed.size(); ++k) {
-      const tools::PlacedElement& p = result.placed[k];
-      const ComponentSummary& c = used[p.element];
-      nlohmann::json best = nlohmann::json::array();
-      for (std::size_t a = 0; a < p.alternatives.size() && a < 5; ++a)
-        best.push_back(matches.candidates[p.alternatives[a]].score(params.alpha));
-      nlohmann::json element = {{"instance", doc.instances()[k].id},
-                                {"component", c.id},
-                                {"name", c.name},
-                                {"label", c.label},
-                                {"transform", transform_to_json(doc.instances()[k].transform)},
-                                {"score", p.score},
-                                {"share", p.share},
-                                {"new_share", p.new_share},
-                                {"candidates", {{"count", p.alternatives.size()}, {"best_scores", best}}}};
-      if (auto m = moved.find(k); m != moved.end())
-        element["snapped"] = {{"onto", m->second->onto >= 0 ? nlohmann::json(doc.instances()[std::size_t(m->second->onto)].id)
-                                                             : nlohmann::json("ground")},
-                              {"distance", m->second->distance},
-                              {"angle_degrees", m->second->angle * 180.0 / 3.14159265358979323846}};
-      placed.push_back(element);
-    }
-    std::cout << nlohmann::json{{"target", {{"source", reference},
-                                            {"diagonal", prepared.diagonal},
-                                            {"area", prepared.area}}},
-                                {"elements", placed},
-                                {"element_count", result.placed.size()},
-                                {"coverage", result.coverage},
-                                {"protrusion", result.protrusion},
-                                {"candidates", matches.candidates.size()},
-                                {"library_elements", used.size()},
-                                {"snapped", finished.snapped},
-                                {"cache", {{"hits", cache.hits}, {"computed", cache.computed},
-                                           {"damaged", cache.damaged.size()}}},
-                                {"time_ms", {{"preprocess", ms(times.preprocess)},
-                                             {"library", ms(times.library)},
-                                             {"target", ms(times.target)},
-                                             {"match", ms(times.match)},
-                                             {"assemble", ms(times.assemble)},
-                                             {"finish", ms(times.finish)},
-                                             {"total", ms(seconds_since(start))}}}}
-                         .dump(2)
-              << "\n";
-  } else {
-    std::cout << "placed " << result.placed.size() << " elements from " << used.size() << " components, covering "
-              << std::lround(100.0 * result.coverage) << "% of the target (" << std::lround(100.0 * result.protrusion)
-              << "% of their surface protrudes)";
-    if (finish == "snap") std::cout << "; " << finished.snapped << " snapped";
-    std::cout << "\n";
-    for (std::size_t k = 0; k < result.placed.size(); ++k) {
-      const ComponentSummary& c = used[result.placed[k].element];
-      std::cout << "  " << doc.instances()[k].id << "  lib:" << c.id << "  " << c.name << "  covers "
-                << std::lround(100.0 * result.placed[k].share) << "%\n";
-    }
-    if (!target.units_note.empty()) std::cout << "note: the target is in metres, " << target.units_note << "\n";
-    std::cout << (composition ? "saved to " : "exported to ") << *out << "\n";
-  }
+  if (args.flag("json"))
+    print_collage_json(collage, doc, prepared, reference, request.params.alpha, start);
+  else
+    print_collage_summary(collage, doc, prepared.used, request.finish == "snap", target, *out, composition);
   return 0;
 }
 
