@@ -7,11 +7,10 @@
 #include <map>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/quaternion.hpp>
-#include <glm/trigonometric.hpp>
 
 #include "cli_args.hpp"
 #include "engine/png.hpp"
+#include "tools/box_cut.hpp"
 #include "tools/plane_outline.hpp"
 #include "tools/transform.hpp"
 
@@ -29,38 +28,6 @@ glm::vec4 label_colour(const std::string& label) {
   return {0.30f, 0.55f, 0.90f, 1.0f};
 }
 constexpr glm::vec4 kPlaneColour{1.0f, 0.9f, 0.1f, 1.0f};
-
-// The two axes a cut across `axis` is measured along, in x, y, z order.
-std::array<int, 2> other_axes(int axis) {
-  if (axis == 0) return {1, 2};
-  if (axis == 1) return {0, 2};
-  return {0, 1};
-}
-
-tools::Vec3 unit(int axis) {
-  tools::Vec3 v(0.0);
-  v[axis] = 1.0;
-  return v;
-}
-
-tools::CutPlane plane_of(const SegmentCut& cut, const tools::Aabb& box) {
-  const tools::Vec3 size = box.size();
-  const std::array<int, 2> uv = other_axes(cut.axis);
-  tools::CutPlane p;
-  p.normal = unit(cut.axis);
-  p.point = box.center();
-  p.point[cut.axis] = box.min[cut.axis] + double(cut.position) * size[cut.axis];
-  // The lean turns the normal, and the rectangle's height direction, about the first other axis.
-  const tools::Quat lean = glm::angleAxis(glm::radians(double(cut.tilt)), unit(uv[0]));
-  p.normal = lean * p.normal;
-  if (cut.bounded) {
-    for (int k = 0; k < 2; ++k) p.point[uv[k]] = box.min[uv[k]] + double(cut.centre[k]) * size[uv[k]];
-    // Height along the second of the other axes (y for an upright cut, z for a horizontal one).
-    p.rectangle = tools::CutRectangle{lean * unit(uv[1]), double(cut.half_extent[0]) * size[uv[0]],
-                                      double(cut.half_extent[1]) * size[uv[1]]};
-  }
-  return p;
-}
 
 }  // namespace
 
@@ -108,7 +75,9 @@ std::vector<tools::CutPlane> SegmentPanel::planes() const {
   std::vector<tools::CutPlane> out;
   if (!model_) return out;
   const tools::Aabb box = model_->imported.mesh.bounding_box();
-  for (const SegmentCut& c : cuts_) out.push_back(plane_of(c, box));
+  for (const SegmentCut& c : cuts_)
+    out.push_back(tools::box_cut_plane(box, {c.axis, c.position, c.bounded, {c.centre[0], c.centre[1]},
+                                             {c.half_extent[0], c.half_extent[1]}, c.tilt}));
   return out;
 }
 
