@@ -7,7 +7,7 @@
 
 namespace tools {
 
-/// The point of segment ab nearest to p (a when a == b).
+/// The point of segment ab nearest to p (a when a == b). \pre finite coordinates.
 [[nodiscard]] Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b);
 
 /// The point of triangle abc (its interior and edges) nearest to p, by the

@@ -38,14 +38,16 @@ struct LandingOptions {
 /// triangle nearest the region's centroid. Nothing when no such region is
 /// among the options.faces_tried largest looking that way. O(faces +
 /// corners + faces_tried * vertices).
-/// \pre `direction` non-zero and finite (its length does not matter).
+/// \pre `direction` non-zero and finite (its length does not matter);
+///      options.max_tilt_degrees in [0, 90), depth_fraction >= 0.
 /// \throw std::invalid_argument on a zero or non-finite direction.
 [[nodiscard]] std::optional<Landing> find_landing(const PolygonMesh& mesh, const Vec3& direction,
                                                   const LandingOptions& options = {});
 
 /// As find_landing, for the largest region looking sideways: its normal
 /// within options.max_tilt_degrees of level (of the xz plane), at the
-/// mesh's extreme along its own normal.
+/// mesh's extreme along its own normal. Nothing for a mesh without such a
+/// region (or without faces); it throws nothing of its own.
 [[nodiscard]] std::optional<Landing> find_side_landing(const PolygonMesh& mesh, const LandingOptions& options = {});
 
 }  // namespace tools
