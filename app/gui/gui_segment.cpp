@@ -7,11 +7,11 @@
 #include <map>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/quaternion.hpp>
-#include <glm/trigonometric.hpp>
 
 #include "cli_args.hpp"
 #include "engine/png.hpp"
+#include "tools/box_cut.hpp"
+#include "tools/plane_outline.hpp"
 #include "tools/transform.hpp"
 
 namespace app {
@@ -28,83 +28,6 @@ glm::vec4 label_colour(const std::string& label) {
   return {0.30f, 0.55f, 0.90f, 1.0f};
 }
 constexpr glm::vec4 kPlaneColour{1.0f, 0.9f, 0.1f, 1.0f};
-
-// The two axes a cut across `axis` is measured along, in x, y, z order.
-std::array<int, 2> other_axes(int axis) {
-  if (axis == 0) return {1, 2};
-  if (axis == 1) return {0, 2};
-  return {0, 1};
-}
-
-tools::Vec3 unit(int axis) {
-  tools::Vec3 v(0.0);
-  v[axis] = 1.0;
-  return v;
-}
-
-tools::CutPlane plane_of(const SegmentCut& cut, const tools::Aabb& box) {
-  const tools::Vec3 size = box.size();
-  const std::array<int, 2> uv = other_axes(cut.axis);
-  tools::CutPlane p;
-  p.normal = unit(cut.axis);
-  p.point = box.center();
-  p.point[cut.axis] = box.min[cut.axis] + double(cut.position) * size[cut.axis];
-  // The lean turns the normal, and the rectangle's height direction, about the first other axis.
-  const tools::Quat lean = glm::angleAxis(glm::radians(double(cut.tilt)), unit(uv[0]));
-  p.normal = lean * p.normal;
-  if (cut.bounded) {
-    for (int k = 0; k < 2; ++k) p.point[uv[k]] = box.min[uv[k]] + double(cut.centre[k]) * size[uv[k]];
-    // Height along the second of the other axes (y for an upright cut, z for a horizontal one).
-    p.rectangle = tools::CutRectangle{lean * unit(uv[1]), double(cut.half_extent[0]) * size[uv[0]],
-                                      double(cut.half_extent[1]) * size[uv[1]]};
-  }
-  return p;
-}
-
-// A thin box from a to b, for drawing a plane's outline.
-void add_bar(tools::PolygonMesh& mesh, const tools::Vec3& a, const tools::Vec3& b, const tools::Vec3& across,
-             double thickness) {
-  const tools::Vec3 d = glm::normalize(b - a);
-  const tools::Vec3 u = glm::normalize(across) * thickness, w = glm::normalize(glm::cross(d, across)) * thickness;
-  const auto base = static_cast<tools::PolygonMesh::Index>(mesh.vertex_count());
-  for (const tools::Vec3& end : {a - d * thickness, b + d * thickness})
-    for (const tools::Vec3& corner : {-u - w, u - w, u + w, -u + w}) mesh.add_vertex(end + corner);
-  const tools::Vec3 centre = 0.5 * (a + b);
-  auto quad = [&](std::array<tools::PolygonMesh::Index, 4> q) {
-    for (auto& i : q) i += base;
-    const tools::Vec3 n = glm::cross(mesh.position(q[1]) - mesh.position(q[0]), mesh.position(q[2]) - mesh.position(q[0]));
-    if (glm::dot(n, mesh.position(q[0]) - centre) < 0) std::swap(q[1], q[3]);
-    mesh.add_face(q);
-  };
-  quad({0, 1, 2, 3});
-  quad({4, 5, 6, 7});
-  for (tools::PolygonMesh::Index k = 0; k < 4; ++k) quad({k, (k + 1) % 4, 4 + (k + 1) % 4, 4 + k});
-}
-
-// The rectangle a plane cuts in (its own, or one a little larger than the model).
-void add_plane_outline(tools::PolygonMesh& mesh, const tools::CutPlane& plane, const tools::Aabb& box) {
-  tools::Vec3 up = plane.rectangle ? plane.rectangle->up : (std::abs(plane.normal.y) > 0.9 ? unit(2) : unit(1));
-  const tools::Vec3 right = glm::normalize(glm::cross(up, plane.normal));
-  up = glm::normalize(glm::cross(plane.normal, right));
-  double hw = 0.0, hh = 0.0;
-  if (plane.rectangle) {
-    hw = plane.rectangle->half_width, hh = plane.rectangle->half_height;
-  } else {
-    const tools::Vec3 size = box.size() * 0.55;
-    hw = std::abs(right.x) * size.x + std::abs(right.y) * size.y + std::abs(right.z) * size.z;
-    hh = std::abs(up.x) * size.x + std::abs(up.y) * size.y + std::abs(up.z) * size.z;
-  }
-  tools::Vec3 c = plane.point;
-  if (!plane.rectangle) {
-    // Centred on the model within the plane.
-    const tools::Vec3 to_centre = box.center() - plane.point;
-    c += to_centre - glm::dot(to_centre, plane.normal) * plane.normal;
-  }
-  const std::array<tools::Vec3, 4> corner{c - right * hw - up * hh, c + right * hw - up * hh, c + right * hw + up * hh,
-                                          c - right * hw + up * hh};
-  const double thickness = 0.006 * box.diagonal();
-  for (int k = 0; k < 4; ++k) add_bar(mesh, corner[k], corner[(k + 1) % 4], plane.normal, thickness);
-}
 
 }  // namespace
 
@@ -152,7 +75,9 @@ std::vector<tools::CutPlane> SegmentPanel::planes() const {
   std::vector<tools::CutPlane> out;
   if (!model_) return out;
   const tools::Aabb box = model_->imported.mesh.bounding_box();
-  for (const SegmentCut& c : cuts_) out.push_back(plane_of(c, box));
+  for (const SegmentCut& c : cuts_)
+    out.push_back(tools::box_cut_plane(box, {c.axis, c.position, c.bounded, {c.centre[0], c.centre[1]},
+                                             {c.half_extent[0], c.half_extent[1]}, c.tilt}));
   return out;
 }
 
@@ -208,7 +133,7 @@ void SegmentPanel::update_preview() {
         scaled.rectangle->half_width *= units_.metres_per_unit;
         scaled.rectangle->half_height *= units_.metres_per_unit;
       }
-      add_plane_outline(outlines, scaled, box);
+      outlines.append(tools::plane_outline_mesh(scaled, box, 0.006 * box.diagonal(), plane_material));
     }
     shown.append(outlines);
     if (!preview_maker_) preview_maker_ = std::make_unique<ThumbnailMaker>(context_, kPreviewWidth, kPreviewHeight);
