@@ -2,10 +2,14 @@
 
 #include <imgui.h>
 
+#include "gui_imgui_scope.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
+#include "composition_geometry.hpp"
 #include "tools/model_units.hpp"
 
 namespace app {
@@ -162,14 +166,9 @@ CollageOutcome CollagePanel::swap(std::size_t part, std::size_t alternative) {
 CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> selected_part, ComponentLibrary& library) {
   Asked asked;
   ImGui::SetNextWindowPos({290, 40}, ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Automatic collage", open, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::End();
-    return asked;
-  }
   // End() runs however the body leaves (an exception from the library included).
-  struct EndWindow {
-    ~EndWindow() { ImGui::End(); }
-  } end_window;
+  const auto window = gui_scope::window("Automatic collage", open, ImGuiWindowFlags_AlwaysAutoResize);
+  if (!window) return asked;
 
   ImGui::TextUnformatted("Target");
   int kind = int(target_kind_);
@@ -259,6 +258,194 @@ CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> s
     }
   }
   return asked;
+}
+
+// --- the collage in the composer -----------------------------------------------
+
+CollagePanel& CollageTool::panel() {
+  if (!panel_) panel_ = std::make_unique<CollagePanel>(tools_.library.path());
+  open_ = true;
+  return *panel_;
+}
+
+void CollageTool::run() {
+  CollagePanel& p = panel();
+  tools::PolygonMesh mesh;
+  const std::vector<InstanceId> previous_parts = parts();
+  const std::set<InstanceId> previous(previous_parts.begin(), previous_parts.end());
+  for (const Instance& i : tools_.doc.instances())
+    if (!previous.count(i.id) || kept_.count(i.id)) mesh.append(instance_world_mesh(tools_.doc, i.id));
+  p.run(std::move(mesh), tools_.library);
+  tools_.report("Computing the collage...", false);
+}
+
+bool CollageTool::collect() {
+  if (!panel_) return false;
+  auto finished = panel_->take_finished();
+  if (!finished) return false;
+  if (!finished->outcome) {
+    tools_.report("Collage: " + finished->error, finished->error != "cancelled");
+    return true;
+  }
+  try {
+    apply(*finished->outcome);
+  } catch (const std::exception& e) {
+    tools_.report(std::string("Collage: ") + e.what(), true);
+  }
+  return true;
+}
+
+std::vector<InstanceId> CollageTool::parts() const {
+  std::vector<InstanceId> out;
+  for (const auto* list : {&parts_, &earlier_})
+    for (InstanceId id : *list)
+      if (tools_.doc.find(id)) out.push_back(id);
+  return out;
+}
+
+// Its index in the collage session's result (a part kept from an earlier run has none).
+std::optional<std::size_t> CollageTool::part_index(InstanceId id) const {
+  for (std::size_t k = 0; k < parts_.size(); ++k)
+    if (parts_[k] == id && tools_.doc.find(id)) return k;
+  return std::nullopt;
+}
+
+void CollageTool::keep(InstanceId id) {
+  const auto& all = parts();
+  if (std::find(all.begin(), all.end(), id) == all.end())
+    throw std::runtime_error("instance " + std::to_string(id) + " is not a part of the collage");
+  kept_.insert(id);
+}
+
+void CollageTool::adjust_region(InstanceId id, bool disregard) {
+  const auto index = part_index(id);
+  if (!index || !panel_) throw std::runtime_error("instance " + std::to_string(id) + " is not a part of the last collage");
+  std::vector<std::size_t> keep, dropped;
+  for (InstanceId k : kept_)
+    if (const auto i = part_index(k)) keep.push_back(*i);
+  if (disregard) dropped.push_back(*index);
+  const CollageOutcome outcome = panel_->adjust_region({*index}, keep, dropped, tools_.library);
+  apply(outcome, true, disregard ? "Disregard collage part" : "Adjust collage region");
+}
+
+void CollageTool::apply(const CollageOutcome& outcome, bool whole, const std::string& name) {
+  // Register each component once (assets live outside the undo state).
+  std::map<std::int64_t, std::pair<std::string, std::string>> asset_of;  // component -> (hash, name)
+  for (const CollagePart& p : outcome.parts) {
+    if (asset_of.count(p.component)) continue;
+    const ComponentSummary summary = tools_.library.summary(p.component);
+    ComponentAsset asset = make_component_asset(summary.name, summary.label, p.component,
+                                                tools_.library.mesh(p.component),
+                                                tools_.library.textures(summary.model_id));
+    asset_of[p.component] = {tools_.doc.add_asset(std::move(asset)), summary.name};
+  }
+  // A run replaces every part not kept; a region edit the session's result,
+  // which it holds whole (its kept parts included, marked).
+  std::set<InstanceId> replaced;
+  if (whole) {
+    for (InstanceId id : parts_) replaced.insert(id);
+  } else {
+    for (InstanceId id : parts())
+      if (!kept_.count(id)) replaced.insert(id);
+  }
+  const InstanceId first = tools_.doc.state().next_id;
+  Command command;
+  command.name = name.empty() ? "Automatic collage (" + std::to_string(outcome.parts.size()) + " parts)" : name;
+  command.edit = [outcome, asset_of, replaced, first](CompositionState& state) {
+    std::erase_if(state.instances, [&](const Instance& i) { return replaced.count(i.id) > 0; });
+    for (Instance& i : state.instances)
+      if (i.master && replaced.count(*i.master)) i.master.reset();
+    if (state.active_master && replaced.count(*state.active_master)) state.active_master.reset();
+    for (std::size_t k = 0; k < outcome.parts.size(); ++k) {
+      const CollagePart& p = outcome.parts[k];
+      Instance i;
+      i.id = first + InstanceId(k);
+      i.component = asset_of.at(p.component).first;
+      i.name = asset_of.at(p.component).second;
+      i.transform = p.transform;
+      if (p.onto) i.master = first + InstanceId(*p.onto);
+      state.instances.push_back(std::move(i));
+    }
+    state.next_id = first + InstanceId(outcome.parts.size());
+  };
+  tools_.apply(command);
+  if (whole) {
+    for (InstanceId id : parts_) kept_.erase(id);
+  } else {
+    // What a run kept stays where it was, outside its result.
+    earlier_.clear();
+    for (InstanceId id : kept_)
+      if (tools_.doc.find(id)) earlier_.push_back(id);
+  }
+  parts_.clear();
+  for (std::size_t k = 0; k < outcome.parts.size(); ++k) {
+    parts_.push_back(first + InstanceId(k));
+    if (outcome.parts[k].kept) kept_.insert(first + InstanceId(k));
+  }
+  tools_.reframe();
+  tools_.report(command.name + ": " + std::to_string(int(std::round(outcome.coverage * 100))) +
+                    "% of the target covered" +
+                    (outcome.snapped ? ", " + std::to_string(outcome.snapped) + " snapped" : std::string()) +
+                    (outcome.reassembled_only ? " (re-assembled)" : ""),
+                false);
+}
+
+void CollageTool::swap(InstanceId id, std::size_t alternative) {
+  const auto index = part_index(id);
+  if (!index || !panel_) throw std::runtime_error("instance " + std::to_string(id) + " is not a part of the last collage");
+  const CollageOutcome outcome = panel_->swap(*index, alternative);
+  const CollagePart& p = outcome.parts.at(*index);
+  const ComponentSummary summary = tools_.library.summary(p.component);
+  const std::string hash = tools_.doc.add_asset(make_component_asset(summary.name, summary.label, p.component,
+                                                                     tools_.library.mesh(p.component),
+                                                                     tools_.library.textures(summary.model_id)));
+  Command command;
+  command.name = "Swap collage part for " + summary.name;
+  command.edit = [id, hash, name = summary.name, t = p.transform](CompositionState& state) {
+    for (Instance& i : state.instances)
+      if (i.id == id) {
+        i.component = hash;
+        i.name = name;
+        i.transform = t;
+      }
+  };
+  tools_.apply(command);
+}
+
+void CollageTool::build(std::optional<InstanceId> selected) {
+  if (!open_ || !panel_) return;
+  std::optional<std::size_t> part;
+  if (selected) part = part_index(*selected);
+  const CollagePanel::Asked asked = panel_->build(&open_, part, tools_.library);
+  if (asked.run) run();
+  if (!selected) return;
+  if (asked.swap_alternative) swap(*selected, *asked.swap_alternative);
+  if (asked.keep) keep(*selected);
+  if (asked.adjust || asked.disregard) adjust_region(*selected, asked.disregard);
+}
+
+void CollageTool::add_ghost(engine::Scene& scene, tools::Aabb& all) const {
+  const tools::PolygonMesh* ghost = panel_ ? panel_->ghost() : nullptr;
+  if (!ghost) return;
+  const glm::vec4 colour{1.0f, 0.55f, 0.1f, 1.0f};
+  if (ghost->face_count() <= 5000) {
+    for (tools::PolygonMesh::Index f = 0; f < ghost->face_count(); ++f) {
+      const auto corners = ghost->face(f);
+      for (std::size_t k = 0; k < corners.size(); ++k) {
+        scene.lines.push_back({glm::vec3(ghost->position(corners[k])), colour});
+        scene.lines.push_back({glm::vec3(ghost->position(corners[(k + 1) % corners.size()])), colour});
+      }
+    }
+  } else {
+    const tools::Aabb b = ghost->bounding_box();
+    auto corner = [&](int c) {
+      return glm::vec3(tools::Vec3{c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y, c & 4 ? b.max.z : b.min.z});
+    };
+    for (int c = 0; c < 8; ++c)
+      for (int bit : {1, 2, 4})
+        if (!(c & bit)) scene.lines.push_back({corner(c), colour}), scene.lines.push_back({corner(c | bit), colour});
+  }
+  all.extend(ghost->bounding_box());
 }
 
 }  // namespace app

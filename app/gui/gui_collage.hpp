@@ -20,12 +20,14 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "collage_session.hpp"
 #include "component_library.hpp"
+#include "gui_tool_context.hpp"
 #include "massing.hpp"
 
 namespace app {
@@ -115,6 +117,53 @@ class CollagePanel {
   std::optional<tools::PolygonMesh> ghost_;
   bool show_ghost_ = true;
   std::string message_;
+};
+
+/// The Collage window in the composer: the panel (made on first use) and
+/// which parts of the document its runs placed — the last run's result in
+/// its order, parts kept from earlier runs, the ones marked to keep — so a
+/// run replaces exactly the parts not kept, and a region edit or a swap
+/// finds the part's spot in the result.
+class CollageTool {
+ public:
+  explicit CollageTool(ToolContext& tools) : tools_(tools) {}
+
+  /// The window, opened.
+  CollagePanel& panel();
+  [[nodiscard]] bool running() const { return panel_ && panel_->running(); }
+  /// Starts a run with the window's settings; the composition as target is
+  /// what is on screen less the last run's parts not kept.
+  /// \throw std::runtime_error when a run is going or there is no target or element.
+  void run();
+  /// Per frame: puts a finished run's parts into the document (one undo
+  /// step) or reports its error. Returns true when a run ended this frame.
+  bool collect();
+  /// The instances of the runs' parts still in the document: the last run's, in its order, then kept earlier ones.
+  [[nodiscard]] std::vector<InstanceId> parts() const;
+  /// Keeps `id` (a part of a run) when the collage is run again.
+  void keep(InstanceId id);
+  /// The paper's region control: "adjust" assembles the target part `id`
+  /// covers again, "disregard" removes it and assembles its region without it.
+  void adjust_region(InstanceId id, bool disregard);
+  /// Replaces part `id` by alternative `alternative` of its spot (one undo step).
+  void swap(InstanceId id, std::size_t alternative);
+  /// The window, when open; what its buttons ask for the selected part is done after it is drawn.
+  void build(std::optional<InstanceId> selected);
+  /// The target as a ghost: its polygons' edges (a large target, its box); extends `all` by it.
+  void add_ghost(engine::Scene& scene, tools::Aabb& all) const;
+
+ private:
+  /// Puts an outcome's parts in the document: a run's replace the last
+  /// run's parts not kept; a region edit's (`whole`) replace all of them.
+  void apply(const CollageOutcome& outcome, bool whole = false, const std::string& name = {});
+  [[nodiscard]] std::optional<std::size_t> part_index(InstanceId id) const;
+
+  ToolContext& tools_;
+  std::unique_ptr<CollagePanel> panel_;
+  bool open_ = false;
+  std::vector<InstanceId> parts_;    // the parts of the collage session's result, in its order
+  std::vector<InstanceId> earlier_;  // parts kept from runs before it (not in that result)
+  std::set<InstanceId> kept_;
 };
 
 }  // namespace app

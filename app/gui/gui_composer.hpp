@@ -1,21 +1,26 @@
 // The interactive composer (paper section 3.3): palettes, placing and
 // snapping components, texture mode and face deformation, in one window.
 //
+// The composer keeps the document, the undo stack and the frame loop; each
+// thing the user works with is its own class with its own state, handed
+// what it needs (ToolContext, gui_tool_context.hpp): the palette
+// (gui_palette), the inspector (gui_inspector), the drag-and-snap tool
+// (gui_drag_tool), the deform tool (gui_deform_tool), the paint tool
+// (gui_paint_tool), the Segment window (gui_segment), the file panel
+// (gui_file_browser) and the Collage window (gui_collage).
+//
 // Every edit goes through the UndoStack as a Command. Interaction state that
 // is not yet an edit (a drag in progress, a deformation being shaped) lives
-// here and is drawn as an override of the document, then committed as ONE
-// command on release, so undo steps match what the user did.
+// in its tool and is drawn as an override of the document, then committed as
+// ONE command on release, so undo steps match what the user did.
 //
 // The same actions drive the mouse/ImGui interface and the --script lines,
 // so a scripted test exercises the code paths a user does.
 #pragma once
 
 #include <filesystem>
-#include <array>
-#include <map>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -24,21 +29,21 @@
 #include "composition.hpp"
 #include "engine/engine.hpp"
 #include "gui_collage.hpp"
+#include "gui_composer_scene.hpp"
+#include "gui_deform_tool.hpp"
+#include "gui_drag_tool.hpp"
 #include "gui_file_browser.hpp"
+#include "gui_geometry.hpp"
+#include "gui_inspector.hpp"
+#include "gui_paint_tool.hpp"
+#include "gui_palette.hpp"
 #include "gui_segment.hpp"
-#include "gui_thumbnail.hpp"
-#include "paints.hpp"
-#include "render_bridge.hpp"
-#include "thumbnail_maker.hpp"
-#include "tools/attachable_face.hpp"
-#include "tools/bezier_patch.hpp"
-#include "tools/snap_faces.hpp"
+#include "gui_tool_context.hpp"
 #include "undo_stack.hpp"
 
 namespace app {
 
 enum class ComposerMode { normal, texture };
-enum class ComposerTool { move, deform };
 
 class Composer {
  public:
@@ -50,16 +55,16 @@ class Composer {
   // --- actions (UI and script) ; each throws with a message on failure ----
   void new_document();
   /// File > New as the menu does it: asks first when there are unsaved changes.
-  void request_new_document();
+  void request_new_document() { request(FilePanel::Pending::new_document); }
   /// Answers the "discard unsaved changes?" question (as its buttons do).
-  void answer_discard(bool discard);
-  [[nodiscard]] bool asking_to_discard() const { return pending_ != Pending::none; }
+  void answer_discard(bool discard) { run(files_.answer_discard(discard)); }
+  [[nodiscard]] bool asking_to_discard() const { return files_.asking_to_discard(); }
   void open(const std::filesystem::path& path);
   /// The file panel (gui_file_browser.hpp) as File > Open, Save as and
   /// Export bring it up: `purpose` is "open", "save" or "export".
   void ask_for_path(const std::string& purpose);
   /// The file panel while it is up (for scripts: a click on an entry), else null.
-  [[nodiscard]] FileBrowser* file_browser() { return path_purpose_.empty() ? nullptr : &file_browser_; }
+  [[nodiscard]] FileBrowser* file_browser() { return files_.browser(); }
   /// The file panel's OK: opens, saves or exports the path it names, and
   /// closes it when that worked (else says why, and stays up).
   void confirm_path();
@@ -72,42 +77,39 @@ class Composer {
   /// Shows below the palette where the component sits in its source model
   /// (paper Figure 6): the model's components, this one highlighted. The
   /// palette does this for the component last hovered or added.
-  void preview_source(std::int64_t component_id) { previewed_ = component_id; }
+  void preview_source(std::int64_t component_id) { palette_.preview_source(component_id); }
   /// The Collage window (gui_collage.hpp), opened.
-  CollagePanel& collage_panel();
+  CollagePanel& collage_panel() { return collage_.panel(); }
   /// Starts the collage with the window's settings (on its worker thread).
   /// \throw std::runtime_error when a run is going or there is no target or element.
-  void run_collage();
-  [[nodiscard]] bool collage_running() const { return collage_ && collage_->running(); }
+  void run_collage() { collage_.run(); }
+  [[nodiscard]] bool collage_running() const { return collage_.running(); }
   /// Per frame: puts a finished run's parts into the document (one undo
   /// step, replacing the previous run's parts not kept) or reports its error.
   /// Returns true when a run ended this frame.
-  bool collect_collage();
+  bool collect_collage() { return collage_.collect(); }
   /// The instances of the last run's parts, in its order (removed ones are skipped).
-  [[nodiscard]] std::vector<InstanceId> collage_parts() const;
+  [[nodiscard]] std::vector<InstanceId> collage_parts() const { return collage_.parts(); }
   /// Keeps `id` (a part of the last run) when the collage is run again.
-  void keep_collage_part(InstanceId id);
-  /// The paper's region control on collage part `id`: "adjust" assembles
-  /// the target it covers again (the window's parameters and labels),
-  /// "disregard" removes it and assembles its region without it; kept parts
-  /// stay. One undo step.
-  void adjust_collage_region(InstanceId id, bool disregard);
+  void keep_collage_part(InstanceId id) { collage_.keep(id); }
+  /// The paper's region control on collage part `id` (CollageTool::adjust_region). One undo step.
+  void adjust_collage_region(InstanceId id, bool disregard) { collage_.adjust_region(id, disregard); }
   /// Replaces the collage part `id` by alternative `alternative` of its spot (one undo step).
-  void swap_collage_part(InstanceId id, std::size_t alternative);
+  void swap_collage_part(InstanceId id, std::size_t alternative) { collage_.swap(id, alternative); }
   /// The Segment window (gui_segment.hpp), opened: cut a model file into library components.
   SegmentPanel& segment_panel();
   /// The Segment window if it is open, else null (opens nothing).
   [[nodiscard]] SegmentPanel* open_segment_panel() { return segment_open_ ? segment_.get() : nullptr; }
   /// After components were added to the library: the palettes show them,
   /// and the source preview the model's first one.
-  void library_changed(std::optional<std::int64_t> model_id = std::nullopt);
+  void library_changed(std::optional<std::int64_t> model_id = std::nullopt) { palette_.library_changed(model_id); }
   /// What the palette's find box holds (palette_filter.hpp); the pages show only matches.
-  void set_palette_filter(const std::string& text);
+  void set_palette_filter(const std::string& text) { palette_.set_filter(text); }
   void select(std::optional<InstanceId> id);
   void make_master(InstanceId id);
   void swap_with_master(InstanceId id);
   /// Snaps `id` onto its master (snap_instances), one move_with_slaves.
-  void snap_to_master(InstanceId id);
+  void snap_to_master(InstanceId id) { drag_.snap_to_master(id); }
   /// Turns `id` (and what it carries) by `degrees` about the vertical through its centroid.
   void turn(InstanceId id, double degrees);
   /// Scales `id` (and what it carries) by `factor` about the centre of its bottom.
@@ -115,26 +117,26 @@ class Composer {
   void remove(InstanceId id);
   void undo();
   void redo();
-  void set_mode(ComposerMode mode) { mode_ = mode; }
-  void paint(InstanceId id, const std::string& paint_name);
+  void set_mode(ComposerMode mode) { paint_.set_texture_mode(mode == ComposerMode::texture); }
+  void paint(InstanceId id, const std::string& paint_name) { paint_.paint(id, paint_name); }
 
   /// Starts moving the selected instance (no edit yet).
   void begin_drag();
   /// Tentative translation offset from where the drag began; snaps onto the master when close.
   void drag_to(const tools::Vec3& offset);
   /// Commits the drag (snapped pose when it snapped) as one move_with_slaves.
-  void end_drag();
-  [[nodiscard]] bool dragging() const { return drag_.has_value(); }
-  [[nodiscard]] bool drag_snapped() const { return drag_ && drag_->snap.has_value(); }
+  void end_drag() { drag_.end(); }
+  [[nodiscard]] bool dragging() const { return drag_.dragging(); }
+  [[nodiscard]] bool drag_snapped() const { return drag_.snapped(); }
 
   /// Starts shaping a Bezier deformation of `face` of the instance's current local mesh.
   void begin_deform(InstanceId id, tools::PolygonMesh::Index face);
   /// Sets the offset (along the face normal, component units) of the selected central control points.
-  void deform_to(double height);
+  void deform_to(double height) { deform_.deform_to(height); }
   /// Commits the current offsets (appending the deformation, or replacing the one this session appended).
-  void commit_deform();
-  void end_deform();
-  void set_deform_resolution(int n);
+  void commit_deform() { deform_.commit(); }
+  void end_deform() { deform_.end(); }
+  void set_deform_resolution(int n) { deform_.set_resolution(n); }
 
   /// Work a session that did not end left (autosave.hpp): offered in a
   /// dialog until recovered or declined.
@@ -150,12 +152,15 @@ class Composer {
   /// View > the drawing style: standard, back to front or depth darkening.
   void set_render_style(engine::RenderStyle style) { window_.render_options.style = style; }
 
-  [[nodiscard]] const Composition& document() const { return *doc_; }
+  [[nodiscard]] const Composition& document() const { return doc_; }
   [[nodiscard]] UndoStack& undo_stack() { return *undo_; }
   [[nodiscard]] std::optional<InstanceId> selected() const { return selected_; }
-  [[nodiscard]] engine::Scene& scene() { return scene_; }
+  [[nodiscard]] engine::Scene& scene() { return view_.scene(); }
   [[nodiscard]] const std::optional<std::filesystem::path>& path() const { return path_; }
-  tools::SnapOptions& snap_options() { return snap_options_; }
+  tools::SnapOptions& snap_options() { return drag_.options(); }
+  /// The status line: the last message, and whether it is an error.
+  [[nodiscard]] const std::string& status() const { return status_; }
+  [[nodiscard]] bool status_is_error() const { return status_error_; }
 
   /// Per frame, before rendering: rebuilds changed GPU meshes and the scene.
   void update_scene();
@@ -166,135 +171,49 @@ class Composer {
   void mouse_moved(glm::vec2 cursor);
   void key(int key, int action, int mods);
   /// Frames the whole composition, or one instance, in the viewport between the panels.
-  void frame_all();
-  void frame_instance(InstanceId id);
+  void frame_all() { view_.frame_all(); }
+  void frame_instance(InstanceId id) { view_.frame_instance(id); }
   /// True when the window may close now (asks first when there are unsaved changes).
   bool confirm_close();
 
  private:
-  /// Where the instance is drawn now: during a drag, the dragged one at its
-  /// tentative (or snapped) pose and its slaves carried along with it.
-  [[nodiscard]] tools::Transform shown_pose(const Instance& inst) const;
-  struct Geometry;  // per instance: local mesh, snap component (BVH), GPU batches
-  struct Drag {
-    InstanceId id;
-    tools::Transform start;
-    tools::Transform tentative;
-    std::optional<tools::DragSnap> snap;
-    // mouse dragging: plane through the grab point
-    bool by_mouse = false;
-    bool vertical = false;
-    tools::Vec3 grab_point{0.0};
-    tools::Vec3 plane_normal{0.0, 1.0, 0.0};
-    std::vector<InstanceId> followers;  // its slaves, all the way down: they move with it
-  };
-  struct Deform {
-    InstanceId id;
-    tools::PolygonMesh base;  // the instance's local mesh before this deformation
-    tools::BezierDeformation deformation;
-    std::unique_ptr<tools::PreparedBezierDeformation> prepared;
-    tools::Vec3 normal{0.0};  // seed face normal, local frame
-    double scale = 1.0;       // component units per pixel of vertical mouse motion
-    std::array<bool, 4> picked{true, true, true, true};  // central points moved together
-    double height = 0.0;
-    std::optional<std::size_t> committed_index;  // where this session's deformation sits
-    std::unique_ptr<engine::GpuMesh> preview;
-    const engine::Texture* preview_texture = nullptr;  // the part's paint, if it is shown painted
-    bool dragging = false;
-    float drag_start_y = 0.0f;
-    double drag_start_height = 0.0;
-  };
-  enum class Pending { none, new_document, open, close };
-
-  Geometry& geometry(InstanceId id);
-  /// The paint the instance is drawn in now: its own, cement in texture mode when it has none, else none.
-  [[nodiscard]] const Paint* shown_paint(const Instance& inst) const;
-  void drop_stale_geometry();
-  [[nodiscard]] tools::Aabb world_box(InstanceId id);
-  [[nodiscard]] std::optional<std::pair<InstanceId, tools::RayHit>> pick(glm::vec2 cursor);
-  [[nodiscard]] glm::vec2 viewport() const;
-  void frame(const engine::Bounds& bounds);
-  void replace_document(std::unique_ptr<Composition> doc, std::optional<std::filesystem::path> path);
-  void update_deform_preview();
+  void replace_document(Composition doc, std::optional<std::filesystem::path> path);
   void apply(const Command& command);
   void retire(std::unique_ptr<engine::GpuMesh> mesh);
-  void retire(Geometry& g);
   void release_retired();
-  void drop_deform();
+  void mouse_pressed(glm::vec2 cursor, int mods);
+  void carry_out(const Inspector::Edit& edit);
   void build_menu();
-  void build_palette();
-  const ThumbnailCells* thumbnail(const ComponentSummary& c);
-  void build_inspector();
-  void build_popups();
+  void answer_recovery(bool recover_it);
   /// Where file panels start: the document's folder, else where one was last used, else here.
   [[nodiscard]] std::filesystem::path start_folder() const;
-  void request(Pending what);
-  void run_pending();
+  void request(FilePanel::Pending what);
+  void run(FilePanel::Pending what);
   void report(const std::string& message, bool error = false);
 
   engine::Context& context_;
   engine::Window& window_;
   ComponentLibrary library_;
-  std::unique_ptr<Composition> doc_;
+  Composition doc_;  // one object for the composer's life: the tools hold a reference
   std::unique_ptr<UndoStack> undo_;
   std::optional<std::filesystem::path> path_;
-  std::map<InstanceId, std::unique_ptr<Geometry>> geometry_;
   std::vector<std::unique_ptr<engine::GpuMesh>> retired_;  // freed when the next frame begins
-  // The components' own texture files by path, loaded on first use and kept
-  // (never changed, so never retired); null where a file cannot be read.
-  std::map<std::string, std::unique_ptr<engine::Texture>> source_textures_;
-  const engine::Texture* source_texture(const ComponentAsset& asset, const std::string& path);
-  // Texture mode's paints, uploaded (with mipmaps: they tile many times) on first use.
-  std::map<std::string, std::unique_ptr<engine::Texture>> paint_textures_;
-  const engine::Texture& paint_texture(const Paint& paint);
-  std::map<std::string, ThumbnailCells> paint_swatches_;  // the palette's samples of each paint
-  const ThumbnailCells& paint_swatch(const Paint& paint);
-  engine::Scene scene_;
-  std::optional<InstanceId> selected_;
-  std::optional<Drag> drag_;
-  std::optional<Deform> deform_;
-  ComposerMode mode_ = ComposerMode::normal;
-  ComposerTool tool_ = ComposerTool::move;
-  std::string current_paint_ = "cement";
-  tools::SnapOptions snap_options_;
-  glm::vec2 cursor_{0.0f};
-  bool framed_once_ = false;
-
-  // palette
-  std::map<std::string, std::vector<ComponentSummary>> palette_;
-  std::map<std::string, int> palette_page_;
-  std::array<char, 64> palette_filter_{};  // the find box, as ImGui edits it
-  std::map<std::int64_t, std::optional<ThumbnailCells>> thumbnails_;  // decoded on first show
-  std::optional<std::int64_t> previewed_;  // the component whose source model the palette shows
-  struct SourcePreview {
-    std::string model_name;
-    std::optional<ThumbnailCells> cells;  // none when it could not be drawn
-  };
-  std::map<std::int64_t, std::optional<SourcePreview>> source_previews_;  // made on first show; none: not in the library
-  std::unique_ptr<ThumbnailMaker> preview_maker_;
-  const SourcePreview* source_preview(std::int64_t component_id);
-
+  InstanceGeometry geometry_;
+  ToolContext tools_;
+  PalettePanel palette_;
+  PaintTool paint_;
+  DragTool drag_;
+  DeformTool deform_;
+  Inspector inspector_;
+  FilePanel files_;
+  CollageTool collage_;
+  ComposerScene view_;
   std::unique_ptr<SegmentPanel> segment_;
   bool segment_open_ = false;
-  std::unique_ptr<CollagePanel> collage_;
-  bool collage_open_ = false;
-  std::vector<InstanceId> collage_parts_;  // the parts of the collage session's result, in its order
-  std::vector<InstanceId> collage_earlier_;  // parts kept from runs before it (not in that result)
-  std::set<InstanceId> collage_kept_;
-  /// Puts an outcome's parts in the document: a run's replace the last
-  /// run's parts not kept; a region edit's (`whole`) replace all of them.
-  void apply_collage(const CollageOutcome& outcome, bool whole = false, const std::string& name = {});
-  [[nodiscard]] std::optional<std::size_t> collage_part_index(InstanceId id) const;
 
-  // file dialogs and messages
-  Pending pending_ = Pending::none;
-  bool ask_discard_ = false;
-  bool close_discard_popup_ = false;
-  bool ask_path_ = false;         // open the file panel at the next frame
-  bool close_path_popup_ = false;  // the file panel's choice was carried out
-  std::string path_purpose_;       // "open", "save", "export"; empty while no file panel is up
-  FileBrowser file_browser_;
-  std::optional<std::filesystem::path> last_folder_;  // where the file panel was last used
+  std::optional<InstanceId> selected_;
+  ComposerTool tool_ = ComposerTool::move;
+  glm::vec2 cursor_{0.0f};
   bool close_confirmed_ = false;
   Autosave autosave_{autosave_policy_from_environment()};
   std::vector<RecoverableWork> recoverable_;

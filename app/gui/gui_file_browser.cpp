@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "gui_imgui_scope.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
@@ -98,7 +100,7 @@ bool FileBrowser::build(float width, float listing_height) {
   if (ImGui::Button("Up")) pick("..");
   ImGui::SameLine();
   ImGui::TextUnformatted(folder_.string().c_str());
-  if (ImGui::BeginChild("##listing", {width, listing_height}, true)) {
+  if (const auto listing = gui_scope::child("##listing", {width, listing_height}, true)) {
     if (!error_.empty()) ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", error_.c_str());
     else if (entries_.empty()) ImGui::TextDisabled("(no matching files here)");
     // As in any file dialog: a click marks an entry (a file's name goes into
@@ -123,7 +125,6 @@ bool FileBrowser::build(float width, float listing_height) {
       chose = double_clicked;
     }
   }
-  ImGui::EndChild();
   ImGui::SetNextItemWidth(width);
   if (ImGui::InputText("##path", field_.data(), field_.size(), ImGuiInputTextFlags_EnterReturnsTrue)) {
     // A folder typed in is entered; anything else is the choice.
@@ -137,6 +138,98 @@ bool FileBrowser::build(float width, float listing_height) {
     }
   }
   return chose;
+}
+
+// --- the file panel ------------------------------------------------------------
+
+void FilePanel::show(const std::string& purpose, const std::filesystem::path& folder,
+                     const std::optional<std::filesystem::path>& document) {
+  if (purpose != "open" && purpose != "save" && purpose != "export")
+    throw std::invalid_argument("no file panel for '" + purpose + "' (open, save or export)");
+  purpose_ = purpose;
+  open_popup_ = true;
+  std::string name;
+  if (purpose == "save") name = document ? document->filename().string() : "untitled.archcollage";
+  if (purpose == "export") name = (document ? document->stem().string() : std::string("untitled")) + ".glb";
+  browser_.show(folder, name,
+                purpose == "export" ? std::vector<std::string>{".glb", ".obj"} : std::vector<std::string>{".archcollage"});
+}
+
+void FilePanel::confirm(const CarryOut& carry_out, const Report& report) {
+  try {
+    const std::filesystem::path p = browser_.chosen();
+    if (p.empty()) throw std::runtime_error("no file named: pick one in the list or type its name");
+    carry_out(purpose_, p);
+    close_popup_ = true;
+  } catch (const std::exception& e) {
+    report(e.what(), true);
+  }
+}
+
+FilePanel::Pending FilePanel::answer_discard(bool discard) {
+  close_discard_popup_ = true;
+  const Pending what = take_pending();
+  return discard ? what : Pending::none;
+}
+
+namespace {
+
+std::optional<bool> build_recovery_question(const RecoverableWork* offered) {
+  std::optional<bool> recover;
+  if (offered && !ImGui::IsPopupOpen("Recover unsaved work")) ImGui::OpenPopup("Recover unsaved work");
+  const auto popup = gui_scope::popup_modal("Recover unsaved work");
+  if (!popup) return recover;
+  if (!offered) {
+    ImGui::CloseCurrentPopup();
+    return recover;
+  }
+  ImGui::Text("The composer did not close normally last time. Unsaved work was kept:");
+  ImGui::Text("%zu parts%s%s", offered->instances, offered->document ? ", of " : "",
+              offered->document ? offered->document->filename().string().c_str() : "");
+  if (ImGui::Button("Recover")) recover = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Discard it")) recover = false;
+  return recover;
+}
+
+}  // namespace
+
+FilePanel::Asked FilePanel::build(const std::string& status, bool status_error, const RecoverableWork* offered) {
+  Asked asked;
+  asked.recover = build_recovery_question(offered);
+  if (ask_discard_) {
+    ImGui::OpenPopup("Unsaved changes");
+    ask_discard_ = false;
+  }
+  if (const auto popup = gui_scope::popup_modal("Unsaved changes")) {
+    ImGui::TextUnformatted("The composition has unsaved changes. Discard them?");
+    if (ImGui::Button("Discard")) asked.discard = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) asked.discard = false;
+    if (close_discard_popup_) ImGui::CloseCurrentPopup();
+    close_discard_popup_ = false;
+  }
+  if (open_popup_) {
+    ImGui::OpenPopup("File");
+    open_popup_ = false;
+  }
+  if (const auto popup = gui_scope::popup_modal("File")) {
+    const char* what = purpose_ == "open"     ? "Open composition (.archcollage)"
+                       : purpose_ == "export" ? "Export as (.glb or .obj)"
+                                              : "Save composition as (.archcollage)";
+    ImGui::TextUnformatted(what);
+    if (browser_.build(480.0f, 240.0f) | ImGui::Button("OK")) asked.confirm = true;  // |: the button is drawn either way
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) close_popup_ = true;
+    if (status_error) ImGui::TextColored({1, 0.3f, 0.2f, 1}, "%s", status.c_str());
+    if (close_popup_) {
+      ImGui::CloseCurrentPopup();
+      last_folder_ = browser_.folder();
+      purpose_.clear();
+      close_popup_ = false;
+    }
+  }
+  return asked;
 }
 
 }  // namespace app

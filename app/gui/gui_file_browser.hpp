@@ -6,9 +6,14 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
+#include <optional>
+#include <utility>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "autosave.hpp"
 
 namespace app {
 
@@ -51,6 +56,64 @@ class FileBrowser {
   std::string marked_folder_;  // clicked once; a double click enters it
   std::vector<std::string> extensions_;
   std::array<char, 1024> field_{};
+};
+
+/// The composer's file panel: File > Open, Save as and Export bring up a
+/// FileBrowser in a popup for one purpose ("open", "save" or "export"), and
+/// OK carries it out; also the questions about documents: "discard unsaved
+/// changes?" that New, Open and closing the window ask first, and "recover
+/// unsaved work?" after a session that did not end (autosave.hpp). The composer carries out what is
+/// asked (it owns the document) once every panel is drawn.
+class FilePanel {
+ public:
+  /// What waits on the "discard unsaved changes?" question.
+  enum class Pending { none, new_document, open, close };
+  using CarryOut = std::function<void(const std::string& purpose, const std::filesystem::path& path)>;
+  using Report = std::function<void(const std::string& message, bool error)>;
+
+  /// Brings up the panel for `purpose` in `folder`, the field holding a
+  /// name made from the document's (`document`, when it has a file).
+  /// \throw std::invalid_argument for another purpose.
+  void show(const std::string& purpose, const std::filesystem::path& folder,
+            const std::optional<std::filesystem::path>& document);
+  /// The file panel while it is up, else null.
+  [[nodiscard]] FileBrowser* browser() { return purpose_.empty() ? nullptr : &browser_; }
+  /// OK: `carry_out(purpose, chosen path)`; the panel closes when that
+  /// worked, else `report` says why and it stays up.
+  void confirm(const CarryOut& carry_out, const Report& report);
+  /// Where a file panel was last used.
+  [[nodiscard]] const std::optional<std::filesystem::path>& last_folder() const { return last_folder_; }
+
+  /// Asks "discard unsaved changes?" before `what`.
+  void ask_discard(Pending what) {
+    pending_ = what;
+    ask_discard_ = what != Pending::none;
+  }
+  /// Sets what waits without asking (nothing is unsaved); take it with take_pending.
+  void set_pending(Pending what) { pending_ = what; }
+  [[nodiscard]] Pending take_pending() { return std::exchange(pending_, Pending::none); }
+  [[nodiscard]] bool asking_to_discard() const { return pending_ != Pending::none; }
+  /// The answer: what to carry out now (none when not discarding).
+  [[nodiscard]] Pending answer_discard(bool discard);
+
+  struct Asked {
+    bool confirm = false;          ///< OK was pressed (or a file double-clicked)
+    std::optional<bool> discard;   ///< the question was answered
+    std::optional<bool> recover;   ///< recover (true) or discard (false) the offered work
+  };
+  /// The popups; `status` is shown in the file panel when it is an error;
+  /// `offered`: the unsaved work to offer, if any.
+  [[nodiscard]] Asked build(const std::string& status, bool status_error, const RecoverableWork* offered);
+
+ private:
+  FileBrowser browser_;
+  std::string purpose_;        // "open", "save", "export"; empty while no file panel is up
+  bool open_popup_ = false;    // open the file panel at the next frame
+  bool close_popup_ = false;   // the file panel's choice was carried out
+  std::optional<std::filesystem::path> last_folder_;
+  Pending pending_ = Pending::none;
+  bool ask_discard_ = false;
+  bool close_discard_popup_ = false;
 };
 
 }  // namespace app

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "gui_imgui_scope.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <map>
@@ -226,10 +228,8 @@ std::optional<std::int64_t> SegmentPanel::build(bool* open) {
   // Over the view, beside the palette; as tall as what it holds.
   ImGui::SetNextWindowPos({280.0f, 40.0f}, ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(1.0f);
-  if (!ImGui::Begin("Segment a model", open, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::End();
-    return added;
-  }
+  const auto window = gui_scope::window("Segment a model", open, ImGuiWindowFlags_AlwaysAutoResize);
+  if (!window) return added;
   try {
     ImGui::TextWrapped("Cut a model file into components for the palettes.");
     if (choosing_) {
@@ -247,7 +247,7 @@ std::optional<std::int64_t> SegmentPanel::build(bool* open) {
       int remove = -1;
       for (std::size_t k = 0; k < cuts_.size(); ++k) {
         SegmentCut& c = cuts_[k];
-        ImGui::PushID(int(k));
+        const auto id = gui_scope::id(int(k));
         ImGui::Text("Cut %zu", k + 1);
         ImGui::SameLine();
         bool changed = ImGui::RadioButton("horizontal", &c.axis, 1);
@@ -266,7 +266,6 @@ std::optional<std::int64_t> SegmentPanel::build(bool* open) {
           changed |= ImGui::SliderFloat2("half size", c.half_extent.data(), 0.01f, 1.0f, "%.3f");
         }
         preview_dirty_ |= changed;
-        ImGui::PopID();
       }
       if (remove >= 0) {
         cuts_.erase(cuts_.begin() + remove);
@@ -291,15 +290,13 @@ std::optional<std::int64_t> SegmentPanel::build(bool* open) {
       }
     }
     if (!message_.empty()) {
-      if (message_error_) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.3f, 0.2f, 1));
+      const auto colour = gui_scope::text_colour(ImVec4(1, 0.3f, 0.2f, 1), message_error_);
       ImGui::TextWrapped("%s", message_.c_str());
-      if (message_error_) ImGui::PopStyleColor();
     }
   } catch (const std::exception& e) {
     message_ = e.what();
     message_error_ = true;
   }
-  ImGui::End();
   return added;
 }
 
