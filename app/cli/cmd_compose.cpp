@@ -149,9 +149,7 @@ class Composer {
       const tools::Vec3 local_offset = inst.transform.apply_inverse_vector(world_normal * h);
       tools::offset_control_points(d, tools::kCentralControlPoints, local_offset);
       (void)tools::apply_bezier_deformation(local, d);  // refuse bad faces before the document changes
-      nlohmann::json list = inst.deformations;
-      list.push_back(deformation_to_json(d));
-      undo_.apply(set_deformations(id, list));
+      undo_.apply(set_deformations(id, inst.deformations.with(inst.deformations.size(), d)));
     } else if (verb == "remove") {
       undo_.apply(remove_instance(instance(1)));
     } else if (verb == "undo") {

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "base64.hpp"
+#include "composition_geometry.hpp"
 #include "texture_images.hpp"
 #include "tools/atomic_file.hpp"
 #include "tools/image_probe.hpp"
@@ -253,7 +254,7 @@ nlohmann::json composition_to_json(const Composition& doc) {
                          {"scale", vec(i.transform.scale)},
                          {"master", i.master ? nlohmann::json(*i.master) : nlohmann::json()},
                          {"texture", i.texture},
-                         {"deformations", i.deformations}});
+                         {"deformations", deformations_to_json(i.deformations)}});
   }
   const auto& s = doc.state();
   return {{"format", "archcollage-composition"},
@@ -344,7 +345,13 @@ Composition composition_from_json(const nlohmann::json& j) {
     i.transform.scale = get_vec3(ji, "scale", where);
     if (!ji.at("master").is_null()) i.master = get<InstanceId>(ji, "master", where);
     i.texture = get<std::string>(ji, "texture", where);
-    i.deformations = ji.value("deformations", nlohmann::json::array());
+    if (ji.contains("deformations")) {
+      try {
+        i.deformations = deformations_from_json(ji.at("deformations"));
+      } catch (const CompositionError& e) {
+        throw CompositionError(where + ": " + e.what());
+      }
+    }
     state.instances.push_back(std::move(i));
   }
   if (!j.at("active_master").is_null()) state.active_master = get<InstanceId>(j, "active_master", "composition");

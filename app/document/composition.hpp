@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "deformations.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/polygon_mesh.hpp"
 #include "tools/transform.hpp"
@@ -56,7 +57,7 @@ struct Instance {
   tools::Transform transform;
   std::optional<InstanceId> master;  ///< the instance this one is a slave of
   std::string texture;               ///< texture-mode assignment; empty for the source colours
-  nlohmann::json deformations = nlohmann::json::array();  ///< parametric face deformations, applied in order
+  Deformations deformations;  ///< parametric face deformations, applied in order
 
   bool operator==(const Instance&) const = default;
 };

@@ -20,55 +20,10 @@
 
 namespace app {
 
-namespace {
-
-nlohmann::json vec(const tools::Vec3& v) { return {v.x, v.y, v.z}; }
-
-template <typename T>
-T field(const nlohmann::json& j, const char* key) {
-  if (!j.is_object() || !j.contains(key)) throw CompositionError(std::string("deformation: missing \"") + key + "\"");
-  try {
-    return j.at(key).get<T>();
-  } catch (const nlohmann::json::exception&) {
-    throw CompositionError(std::string("deformation: \"") + key + "\" has the wrong type");
-  }
-}
-
-}  // namespace
-
-nlohmann::json deformation_to_json(const tools::BezierDeformation& d) {
-  nlohmann::json offsets = nlohmann::json::array();
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) offsets.push_back(vec(d.offsets[i][j]));
-  return {{"type", "bezier"},
-          {"seed_face", d.seed_face},
-          {"region_faces", d.region_faces},
-          {"corners", d.corners},
-          {"offsets", offsets},
-          {"resolution", {d.resolution_u, d.resolution_v}}};
-}
-
-tools::BezierDeformation deformation_from_json(const nlohmann::json& j) {
-  if (field<std::string>(j, "type") != "bezier")
-    throw CompositionError("deformation: unknown type '" + j.value("type", "") + "' (this build knows \"bezier\")");
-  tools::BezierDeformation d;
-  d.seed_face = field<tools::PolygonMesh::Index>(j, "seed_face");
-  d.region_faces = field<std::vector<tools::PolygonMesh::Index>>(j, "region_faces");
-  d.corners = field<std::array<tools::PolygonMesh::Index, 4>>(j, "corners");
-  const auto offsets = field<std::vector<std::array<double, 3>>>(j, "offsets");
-  if (offsets.size() != 16) throw CompositionError("deformation: \"offsets\" must hold the 16 control-point offsets");
-  for (int k = 0; k < 16; ++k) d.offsets[k / 4][k % 4] = {offsets[k][0], offsets[k][1], offsets[k][2]};
-  const auto resolution = field<std::array<int, 2>>(j, "resolution");
-  d.resolution_u = resolution[0];
-  d.resolution_v = resolution[1];
-  return d;
-}
-
 tools::PolygonMesh instance_local_mesh(const Composition& doc, InstanceId id) {
   const Instance& instance = doc.instance(id);
   tools::PolygonMesh mesh = *doc.asset(instance.component).mesh;
-  for (const nlohmann::json& j : instance.deformations)
-    mesh = tools::apply_bezier_deformation(mesh, deformation_from_json(j)).mesh;
+  for (const tools::BezierDeformation& d : instance.deformations) mesh = tools::apply_bezier_deformation(mesh, d).mesh;
   return mesh;
 }
 

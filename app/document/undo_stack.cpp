@@ -117,7 +117,7 @@ Command set_texture(InstanceId id, const std::string& texture) {
   return {"Paint instance " + std::to_string(id), [=](CompositionState& s) { find_in(s, id).texture = texture; }};
 }
 
-Command set_deformations(InstanceId id, const nlohmann::json& deformations) {
+Command set_deformations(InstanceId id, const Deformations& deformations) {
   return {"Deform instance " + std::to_string(id),
           [=](CompositionState& s) { find_in(s, id).deformations = deformations; }};
 }

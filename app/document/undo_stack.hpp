@@ -74,7 +74,7 @@ Command set_master(InstanceId slave, std::optional<InstanceId> master);
 /// place in the hierarchy and the old master becomes its slave.
 Command swap_roles(InstanceId slave);
 Command set_texture(InstanceId id, const std::string& texture);
-Command set_deformations(InstanceId id, const nlohmann::json& deformations);
+Command set_deformations(InstanceId id, const Deformations& deformations);
 Command rename_instance(InstanceId id, const std::string& name);
 
 }  // namespace app

@@ -55,14 +55,9 @@ void DeformTool::update_preview() {
 void DeformTool::commit() {
   if (!deform_) return;
   Deform& d = *deform_;
-  nlohmann::json list = tools_.doc.instance(d.id).deformations;
-  if (d.committed_index && *d.committed_index < list.size())
-    list[*d.committed_index] = deformation_to_json(d.deformation);
-  else {
-    d.committed_index = list.size();
-    list.push_back(deformation_to_json(d.deformation));
-  }
-  Command c = set_deformations(d.id, list);
+  const Deformations& list = tools_.doc.instance(d.id).deformations;
+  if (!d.committed_index || *d.committed_index >= list.size()) d.committed_index = list.size();
+  Command c = set_deformations(d.id, list.with(*d.committed_index, d.deformation));
   c.name = "Deform a face of " + tools_.doc.instance(d.id).name;
   tools_.apply(c);
 }

@@ -12,7 +12,7 @@ InstanceGeometry::Meshes& InstanceGeometry::get(InstanceId id, const Paint* pain
   auto& slot = meshes_[id];
   if (!slot) slot = std::make_unique<Meshes>();
   Meshes& g = *slot;
-  if (!g.local || g.component != inst.component || g.deformations != inst.deformations) {
+  if (!g.local || g.component != inst.component || g.deformations_version != inst.deformations.version()) {
     rebuild_local(g, inst);
     g.colour_key = "\x01";  // force the GPU upload
   }
@@ -36,7 +36,7 @@ void InstanceGeometry::rebuild_local(Meshes& g, const Instance& inst) {
     if (g.error.empty()) g.error = inst.name + ": " + e.what();
   }
   g.component = inst.component;
-  g.deformations = inst.deformations;
+  g.deformations_version = inst.deformations.version();
 }
 
 void InstanceGeometry::upload(Meshes& g, const Instance& inst, const Paint* paint) {

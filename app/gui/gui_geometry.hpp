@@ -26,7 +26,7 @@ class InstanceGeometry {
  public:
   struct Meshes {
     std::string component;    // what the mesh was built from: the component
-    nlohmann::json deformations;  //   and its deformations
+    std::uint64_t deformations_version = 0;  //   and its deformations (Deformations::version)
     std::string colour_key;   // paint name or "" for the source colours
     std::unique_ptr<tools::PolygonMesh> local;  // stable address: the snap component points at it
     tools::SnapComponent snap;

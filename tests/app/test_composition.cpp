@@ -86,7 +86,7 @@ TEST(Composition, EveryCommandUndoesAndRedoesExactly) {
       add_instance(house, "wing", at(12, 0, 0)), move_with_slaves(2, tilted),
       make_master(1),                       set_master(3, 1),
       swap_roles(3),                        set_texture(2, "brick"),
-      set_deformations(1, nlohmann::json::array({{{"face", 3}, {"offset", {0, 1, 0}}}})),
+      set_deformations(1, Deformations({tools::BezierDeformation{.seed_face = 3}})),
       rename_instance(2, "spire"),          remove_instance(3),
   };
   std::vector<CompositionState> states = {doc.state()};
