@@ -45,7 +45,8 @@ Composer::Composer(engine::Context& context, engine::Window& window, ComponentLi
       collage_(tools_),
       view_(tools_, paint_, drag_, deform_, collage_) {}
 
-Composer::~Composer() { vkDeviceWaitIdle(context_.device()); }
+// Teardown: the meshes and textures the tools own go now, so nothing may still draw them.
+Composer::~Composer() { context_.wait_idle(); }
 
 SegmentPanel& Composer::segment_panel() {
   if (!segment_) segment_ = std::make_unique<SegmentPanel>(context_, library_, start_folder());
@@ -54,17 +55,10 @@ SegmentPanel& Composer::segment_panel() {
 }
 
 // Panel buttons run while the frame's commands are being recorded, so a GPU
-// mesh that an edit replaces may already be bound: it is kept until the next
-// frame begins and the device is idle.
-void Composer::retire(std::unique_ptr<engine::GpuMesh> mesh) {
-  if (mesh) retired_.push_back(std::move(mesh));
-}
-
-void Composer::release_retired() {
-  if (retired_.empty()) return;
-  vkDeviceWaitIdle(context_.device());
-  retired_.clear();
-}
+// mesh that an edit replaces may already be bound, and the frame before may
+// still be drawing it: the window's deletion queue destroys it once the
+// frames that may use it are done.
+void Composer::retire(std::unique_ptr<engine::GpuMesh> mesh) { window_.retire(std::move(mesh)); }
 
 void Composer::report(const std::string& message, bool error) {
   status_ = message;
@@ -237,7 +231,6 @@ void Composer::carry_out(const Inspector::Edit& edit) {
 void Composer::update_scene() {
   if (const auto failed = autosave_.tick(doc_, undo_->revision(), path_)) report(*failed, true);
   (void)collect_collage();
-  release_retired();
   view_.update(selected_);
 }
 

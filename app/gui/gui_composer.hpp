@@ -180,7 +180,6 @@ class Composer {
   void replace_document(Composition doc, std::optional<std::filesystem::path> path);
   void apply(const Command& command);
   void retire(std::unique_ptr<engine::GpuMesh> mesh);
-  void release_retired();
   void mouse_pressed(glm::vec2 cursor, int mods);
   void carry_out(const Inspector::Edit& edit);
   void build_menu();
@@ -197,7 +196,6 @@ class Composer {
   Composition doc_;  // one object for the composer's life: the tools hold a reference
   std::unique_ptr<UndoStack> undo_;
   std::optional<std::filesystem::path> path_;
-  std::vector<std::unique_ptr<engine::GpuMesh>> retired_;  // freed when the next frame begins
   InstanceGeometry geometry_;
   ToolContext tools_;
   PalettePanel palette_;

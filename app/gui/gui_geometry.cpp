@@ -14,9 +14,9 @@ InstanceGeometry::Meshes& InstanceGeometry::get(InstanceId id, const Paint* pain
   Meshes& g = *slot;
   if (!g.local || g.component != inst.component || g.deformations_version != inst.deformations.version()) {
     rebuild_local(g, inst);
-    g.colour_key = "\x01";  // force the GPU upload
+    g.gpu_stale = true;
   }
-  if (g.colour_key != colour_key) upload(g, inst, paint);
+  if (g.gpu_stale || g.colour_key != colour_key) upload(g, inst, paint);
   return g;
 }
 
@@ -56,6 +56,7 @@ void InstanceGeometry::upload(Meshes& g, const Instance& inst, const Paint* pain
     }
   }
   g.colour_key = paint ? paint->name : std::string();
+  g.gpu_stale = false;
 }
 
 const InstanceGeometry::Meshes* InstanceGeometry::built(InstanceId id) const {

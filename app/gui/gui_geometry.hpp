@@ -28,6 +28,7 @@ class InstanceGeometry {
     std::string component;    // what the mesh was built from: the component
     std::uint64_t deformations_version = 0;  //   and its deformations (Deformations::version)
     std::string colour_key;   // paint name or "" for the source colours
+    bool gpu_stale = true;    // the local mesh changed since the GPU meshes were made
     std::unique_ptr<tools::PolygonMesh> local;  // stable address: the snap component points at it
     tools::SnapComponent snap;
     std::vector<std::unique_ptr<engine::GpuMesh>> gpu;

@@ -332,6 +332,11 @@ Context::Context(const ContextCreateInfo& info) {
 
 Context::~Context() { release(); }
 
+void Context::wait_idle() const {
+  ++idle_waits_;
+  VK_CHECK(vkDeviceWaitIdle(device_));
+}
+
 void Context::release() {
   if (device_) {
     vkDeviceWaitIdle(device_);

@@ -102,7 +102,7 @@ ImGuiOverlay::ImGuiOverlay(const Context& context, Window& window) : context_(co
 ImGuiOverlay::~ImGuiOverlay() { release(); }
 
 void ImGuiOverlay::release() {
-  vkDeviceWaitIdle(context_.device());
+  context_.wait_idle();
   window_.overlay = nullptr;
   window_.on_swapchain_recreated = nullptr;
   window_.mouse_captured = nullptr;
@@ -143,6 +143,7 @@ void ImGuiOverlay::destroy_framebuffers() {
 void ImGuiOverlay::draw(const OverlayFrame& frame) {
   ImGui_ImplVulkan_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  if (input) input();
   ImGui::NewFrame();
   if (build) build();
   ImGui::Render();

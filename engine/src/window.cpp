@@ -64,7 +64,8 @@ Window::~Window() { destroy(); }
 
 void Window::destroy() {
   VkDevice device = context_.device();
-  vkDeviceWaitIdle(device);
+  context_.wait_idle();
+  retired_.release_all();
   for (VkSemaphore s : render_finished_) vkDestroySemaphore(device, s, nullptr);
   render_finished_.clear();
   for (Frame& f : frames_) {
@@ -101,7 +102,7 @@ void Window::recreate_swapchain() {
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
   if (w == 0 || h == 0) return;  // minimised: keep the old one until there is something to show
-  vkDeviceWaitIdle(context_.device());
+  context_.wait_idle();
   std::unique_ptr<Swapchain> old = std::move(swapchain_);
   swapchain_ = std::make_unique<Swapchain>(
       context_, SwapchainCreateInfo{.surface = surface_,
@@ -145,6 +146,8 @@ bool Window::render(const Scene& scene, const Camera& camera) {
 
   Frame& frame = frames_[frame_index_];
   VK_CHECK(vkWaitForFences(context_.device(), 1, &frame.in_flight, VK_TRUE, UINT64_MAX));
+  frames_completed_ = std::max(frames_completed_, frame.serial);
+  retired_.release(frames_completed_);
   finish_capture(frame);
 
   uint32_t image_index = 0;
@@ -157,6 +160,7 @@ bool Window::render(const Scene& scene, const Camera& camera) {
   if (acquired != VK_SUBOPTIMAL_KHR) VK_CHECK(acquired);
   // Only now is a submission certain, so only now may the fence be reset.
   VK_CHECK(vkResetFences(context_.device(), 1, &frame.in_flight));
+  frame.serial = ++frames_begun_;
 
   VkCommandBuffer cmd = frame.cmd;
   VK_CHECK(vkResetCommandBuffer(cmd, 0));
@@ -292,6 +296,7 @@ std::optional<RgbaImage> Window::take_capture() {
   for (Frame& f : frames_) {
     if (!f.capture_pending) continue;
     VK_CHECK(vkWaitForFences(context_.device(), 1, &f.in_flight, VK_TRUE, UINT64_MAX));
+    frames_completed_ = std::max(frames_completed_, f.serial);
     finish_capture(f);
   }
   return std::exchange(capture_, std::nullopt);
@@ -317,7 +322,9 @@ void Window::run(Scene& scene, const std::function<void(Window&)>& per_frame) {
     }
   }
   running_scene_ = nullptr;
-  vkDeviceWaitIdle(context_.device());
+  context_.wait_idle();
+  frames_completed_ = frames_begun_;
+  retired_.release_all();
 }
 
 void Window::on_mouse_button_event(GLFWwindow* w, int button, int action, int mods) {

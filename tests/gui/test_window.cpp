@@ -10,6 +10,7 @@
 #include <GLFW/glfw3.h>
 
 #include <chrono>
+#include <functional>
 #include <cstdlib>
 #include <thread>
 
@@ -192,6 +193,51 @@ TEST_F(WindowTest, ImGuiOverlayDrawsOverTheScene) {
   EXPECT_GE(builds, 5);
   EXPECT_FALSE(window.overlay) << "the overlay unhooks itself";
   EXPECT_TRUE(window.render(scene));
+}
+
+}  // namespace
+
+namespace {
+
+// A mesh handed to the window's deletion queue while the frame that drew it
+// may still be in flight: with two frames in flight, the frame after next
+// waits for that frame's fence and only then destroys it. The validation
+// layers fail the test if a buffer is destroyed while a command buffer that
+// uses it is pending.
+struct RetiredMesh {
+  std::unique_ptr<GpuMesh> mesh;
+  std::function<void()> on_destroy;
+  ~RetiredMesh() {
+    mesh.reset();
+    on_destroy();
+  }
+};
+
+TEST_F(WindowTest, ARetiredMeshIsDestroyedOnlyAfterTheFenceOfTheLastFrameThatDrewIt) {
+  Window window(context(), {.width = 320, .height = 240});
+  auto cube = std::make_unique<GpuMesh>(context(), make_box(glm::vec3(-1), glm::vec3(1)));
+  Scene scene = red_cube_scene(*cube);
+  window.camera().frame(scene.bounds(), window.aspect());
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(window.render(scene));
+  const std::uint64_t waits = context().idle_waits();
+  const std::uint64_t drawn_by = window.frames_begun();  // the last frame that drew the cube
+  bool destroyed = false;
+  std::uint64_t completed_then = 0, begun_then = 0;
+  window.retire(std::unique_ptr<RetiredMesh>(new RetiredMesh{std::move(cube), [&] {
+    destroyed = true;
+    completed_then = window.frames_completed();
+    begun_then = window.frames_begun();
+  }}));
+  scene.items.clear();
+  EXPECT_EQ(window.retired_count(), 1u);
+  ASSERT_TRUE(window.render(scene));  // waits for the frame before the cube's last
+  EXPECT_FALSE(destroyed) << "destroyed while the frame that drew it may still run";
+  ASSERT_TRUE(window.render(scene));  // waits for the cube's last frame
+  EXPECT_TRUE(destroyed);
+  EXPECT_GE(completed_then, drawn_by);
+  EXPECT_EQ(begun_then, drawn_by + 1) << "destroyed as soon as its frame was done, before the next began";
+  EXPECT_EQ(window.retired_count(), 0u);
+  EXPECT_EQ(context().idle_waits(), waits) << "retiring waited for the whole device";
 }
 
 }  // namespace

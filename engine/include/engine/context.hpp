@@ -3,7 +3,9 @@
 
 #include <vulkan/vulkan.h>
 
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -71,6 +73,13 @@ class Context {
   bool presentation_enabled() const { return presentation_; }
   bool validation_enabled() const { return validation_ != nullptr; }
 
+  /// Waits until the device is idle (vkDeviceWaitIdle), counted: for
+  /// swapchain changes and teardown, never per frame or per edit (retire
+  /// replaced objects through a DeletionQueue instead).
+  void wait_idle() const;
+  /// How many times wait_idle ran.
+  std::uint64_t idle_waits() const { return idle_waits_; }
+
   /// Warnings and errors reported by the validation layer (and the loader) so far.
   std::size_t validation_message_count() const;
   std::vector<std::string> validation_messages() const;
@@ -110,6 +119,7 @@ class Context {
   bool presentation_ = false;
   bool glfw_ref_ = false;
   std::unique_ptr<ValidationLog> validation_;
+  mutable std::atomic<std::uint64_t> idle_waits_{0};
 };
 
 }  // namespace engine

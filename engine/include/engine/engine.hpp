@@ -4,6 +4,7 @@
 #include "engine/buffer.hpp"
 #include "engine/camera.hpp"
 #include "engine/context.hpp"
+#include "engine/deletion_queue.hpp"
 #include "engine/grid.hpp"
 #include "engine/image.hpp"
 #include "engine/mesh.hpp"

@@ -28,6 +28,10 @@ class ImGuiOverlay {
 
   /// ImGui calls for one frame; run inside Window::render, between NewFrame and Render.
   std::function<void()> build;
+  /// Runs each frame after the GLFW back end set ImGui's input from the
+  /// window (io.MousePos, io.MouseDown, ...) and before build: where a test
+  /// or a scripted session puts input of its own.
+  std::function<void()> input;
 
  private:
   void release();  // also undoes a partial construction

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "engine/buffer.hpp"
+#include "engine/deletion_queue.hpp"
 #include "engine/image.hpp"
 #include "engine/png.hpp"
 #include "engine/render_target.hpp"
@@ -100,6 +101,19 @@ class Window final : public RenderTarget {
   /// The captured frame (RGBA8), or nullopt when none was captured since the last call.
   std::optional<RgbaImage> take_capture();
 
+  /// Destroys `object` once no frame in flight can use it: after the fence
+  /// of the newest frame begun so far (the one being recorded, if any) has
+  /// signalled. For GPU objects replaced while frames are in flight.
+  template <typename T>
+  void retire(std::unique_ptr<T> object) {
+    retired_.retire(std::move(object), frames_begun_);
+  }
+  /// Objects retired and not destroyed yet.
+  std::size_t retired_count() const { return retired_.size(); }
+  /// Frames whose recording began, and the newest known to be done on the GPU (serials from 1).
+  uint64_t frames_begun() const { return frames_begun_; }
+  uint64_t frames_completed() const { return frames_completed_; }
+
   uint64_t frames_presented() const { return frames_presented_; }
   uint32_t swapchain_recreations() const { return recreations_; }
 
@@ -110,6 +124,7 @@ class Window final : public RenderTarget {
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     VkSemaphore image_available = VK_NULL_HANDLE;
     VkFence in_flight = VK_NULL_HANDLE;
+    uint64_t serial = 0;  // the frame last submitted from this slot (0: none)
     bool capture_pending = false;
   };
   void destroy();  // also undoes a partial construction
@@ -142,6 +157,9 @@ class Window final : public RenderTarget {
   std::optional<RgbaImage> capture_;
   VkExtent2D capture_extent_{};
   uint64_t frames_presented_ = 0;
+  uint64_t frames_begun_ = 0;
+  uint64_t frames_completed_ = 0;
+  DeletionQueue retired_;
   uint32_t recreations_ = 0;
   bool glfw_ref_ = false;
 };
