@@ -5,7 +5,6 @@
 #include <span>
 
 #include "base64.hpp"
-#include "composition_geometry.hpp"
 #include "texture_images.hpp"
 #include "tools/atomic_file.hpp"
 #include "tools/image_probe.hpp"
@@ -348,7 +347,7 @@ Composition composition_from_json(const nlohmann::json& j) {
     if (ji.contains("deformations")) {
       try {
         i.deformations = deformations_from_json(ji.at("deformations"));
-      } catch (const CompositionError& e) {
+      } catch (const DeformationFormatError& e) {
         throw CompositionError(where + ": " + e.what());
       }
     }

@@ -13,19 +13,6 @@
 
 namespace app {
 
-/// A Bezier deformation as stored in an instance's "deformations" list:
-/// {"type": "bezier", "seed_face", "region_faces", "corners", "offsets": 16 [x,y,z]
-/// row-major by (i, j), "resolution": [N, M]}. Offsets are in the component's
-/// own frame, so moving or snapping the instance keeps the deformation.
-[[nodiscard]] nlohmann::json deformation_to_json(const tools::BezierDeformation& d);
-/// Every field is checked: the type, face and vertex indices (non-negative
-/// integers), 16 finite offsets, resolutions in [1, kMaxBezierResolution].
-/// \throw CompositionError naming the field and what is wrong with it.
-[[nodiscard]] tools::BezierDeformation deformation_from_json(const nlohmann::json& j);
-/// An instance's "deformations" list. \throw CompositionError naming the entry (from 1) and the field.
-[[nodiscard]] Deformations deformations_from_json(const nlohmann::json& list);
-[[nodiscard]] nlohmann::json deformations_to_json(const Deformations& list);
-
 /// The instance's component mesh with its deformations applied in order (each
 /// names faces of the mesh the previous ones produced), in the component's frame.
 /// \throw tools::DeformationError / CompositionError when a deformation no longer fits the mesh.

@@ -5,7 +5,6 @@
 #include <limits>
 #include <string>
 
-#include "composition_geometry.hpp"
 
 namespace app {
 
@@ -17,12 +16,12 @@ std::uint64_t next_version() {
 }
 
 const nlohmann::json& at(const nlohmann::json& j, const char* key) {
-  if (!j.contains(key)) throw CompositionError(std::string("\"") + key + "\" is missing");
+  if (!j.contains(key)) throw DeformationFormatError(std::string("\"") + key + "\" is missing");
   return j.at(key);
 }
 
 [[noreturn]] void wrong(const char* key, const std::string& what) {
-  throw CompositionError(std::string("\"") + key + "\" " + what);
+  throw DeformationFormatError(std::string("\"") + key + "\" " + what);
 }
 
 tools::PolygonMesh::Index index(const nlohmann::json& v, const char* key) {
@@ -98,7 +97,7 @@ nlohmann::json deformation_to_json(const tools::BezierDeformation& d) {
 }
 
 tools::BezierDeformation deformation_from_json(const nlohmann::json& j) {
-  if (!j.is_object()) throw CompositionError(std::string("is not an object {\"type\": \"bezier\", ...} but ") + j.type_name());
+  if (!j.is_object()) throw DeformationFormatError(std::string("is not an object {\"type\": \"bezier\", ...} but ") + j.type_name());
   const nlohmann::json& type = at(j, "type");
   if (!type.is_string() || type.get<std::string>() != "bezier")
     wrong("type", "is " + type.dump() + ", which this build does not know (it knows \"bezier\")");
@@ -123,13 +122,13 @@ tools::BezierDeformation deformation_from_json(const nlohmann::json& j) {
 }
 
 Deformations deformations_from_json(const nlohmann::json& list) {
-  if (!list.is_array()) throw CompositionError("\"deformations\" must be a list");
+  if (!list.is_array()) throw DeformationFormatError("\"deformations\" must be a list");
   std::vector<tools::BezierDeformation> out;
   for (std::size_t k = 0; k < list.size(); ++k) {
     try {
       out.push_back(deformation_from_json(list[k]));
-    } catch (const CompositionError& e) {
-      throw CompositionError("deformation " + std::to_string(k + 1) + ": " + e.what());
+    } catch (const DeformationFormatError& e) {
+      throw DeformationFormatError("deformation " + std::to_string(k + 1) + ": " + e.what());
     }
   }
   return Deformations(std::move(out));
