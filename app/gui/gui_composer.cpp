@@ -13,12 +13,6 @@
 
 namespace app {
 
-glm::vec2 ToolContext::viewport() const {
-  int w = 0, h = 0;
-  glfwGetWindowSize(window.glfw_window(), &w, &h);
-  return {float(w), float(h)};
-}
-
 Composer::Composer(engine::Context& context, engine::Window& window, ComponentLibrary library)
     : context_(context),
       window_(window),
