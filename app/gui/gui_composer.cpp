@@ -367,12 +367,13 @@ void Composer::build_ui() {
   std::optional<Inspector::Edit> edit;
   guarded([&] { edit = inspector_.build(tool_, selected_, status_, status_error_); });
   guarded([&] { collage_.build(selected_); });
-  if (segment_open_ && segment_) {
-    if (const auto added = segment_->build(&segment_open_)) {
-      library_changed(*added);
-      report("the palettes now hold the new model's components");
-    }
-  }
+  if (segment_open_ && segment_)
+    guarded([&] {
+      if (const auto added = segment_->build(&segment_open_)) {
+        library_changed(*added);
+        report("the palettes now hold the new model's components");
+      }
+    });
   FilePanel::Asked asked;
   guarded([&] { asked = files_.build(status_, status_error_, recoverable_.empty() ? nullptr : &recoverable_.front()); });
   if (add) guarded([&] { add_component(*add); });
