@@ -13,14 +13,6 @@
 
 namespace app {
 
-/// A Bezier deformation as stored in an instance's "deformations" list:
-/// {"type": "bezier", "seed_face", "region_faces", "corners", "offsets": 16 [x,y,z]
-/// row-major by (i, j), "resolution": [N, M]}. Offsets are in the component's
-/// own frame, so moving or snapping the instance keeps the deformation.
-[[nodiscard]] nlohmann::json deformation_to_json(const tools::BezierDeformation& d);
-/// \throw CompositionError naming what is malformed.
-[[nodiscard]] tools::BezierDeformation deformation_from_json(const nlohmann::json& j);
-
 /// The instance's component mesh with its deformations applied in order (each
 /// names faces of the mesh the previous ones produced), in the component's frame.
 /// \throw tools::DeformationError / CompositionError when a deformation no longer fits the mesh.

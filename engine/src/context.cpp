@@ -350,6 +350,11 @@ void Context::create_upload_resources() {
 
 Context::~Context() { release(); }
 
+void Context::wait_idle() const {
+  ++idle_waits_;
+  VK_CHECK(vkDeviceWaitIdle(device_));
+}
+
 void Context::release() {
   if (device_) {
     vkDeviceWaitIdle(device_);

@@ -144,7 +144,7 @@ ImGuiOverlay::ImGuiOverlay(const Context& context, Window& window) : context_(co
 ImGuiOverlay::~ImGuiOverlay() { release(); }
 
 void ImGuiOverlay::release() {
-  vkDeviceWaitIdle(context_.device());
+  context_.wait_idle();
   window_.overlay = nullptr;
   window_.on_swapchain_recreated = nullptr;
   window_.mouse_captured = nullptr;
@@ -189,6 +189,7 @@ void ImGuiOverlay::draw(const OverlayFrame& frame) {
   ImGui_ImplVulkan_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   feed_one_button_change_per_frame();
+  if (input) input();
   // The second click of a double click, handed over two frames after the
   // first, must still count where frames are slow.
   ImGuiIO& io = ImGui::GetIO();
