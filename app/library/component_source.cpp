@@ -1,6 +1,8 @@
 #include "component_source.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 
 #include "cli_args.hpp"
 #include "composition.hpp"
@@ -37,13 +39,22 @@ SourcedComponent load_component(const std::string& reference, const std::optiona
   return c;
 }
 
+tools::IsolationLimits import_limits_from_environment() {
+  tools::IsolationLimits limits;
+  if (const char* seconds = std::getenv("ARCHCOLLAGE_IMPORT_SECONDS"); seconds && *seconds)
+    limits.time = std::chrono::seconds(parse_int("ARCHCOLLAGE_IMPORT_SECONDS", seconds, 1, 24 * 3600));
+  if (const char* mib = std::getenv("ARCHCOLLAGE_IMPORT_MEMORY_MB"); mib && *mib)
+    limits.memory_bytes = std::uint64_t(parse_int("ARCHCOLLAGE_IMPORT_MEMORY_MB", mib, 64, 1 << 30)) << 20;
+  return limits;
+}
+
 tools::ImportedModel import_model_file(const std::filesystem::path& path) {
   if (is_composition_file(path))
     throw UsageError(path.string() + " is a composition, and this takes a model file; write one with: archcollage "
                                      "compose --from " + path.string() + " --out " + path.stem().string() + ".glb");
   // In a worker process: a reader that crashes or hangs on a damaged file
   // becomes an error naming it (tools/isolated_import.hpp).
-  return tools::import_mesh_isolated(path);
+  return tools::import_mesh_isolated(path, {}, import_limits_from_environment());
 }
 
 tools::Transform transform_from_json(const nlohmann::json& j, const std::string& where) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "component_library.hpp"
+#include "tools/isolated_import.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/model_units.hpp"
 #include "tools/polygon_mesh.hpp"
@@ -32,8 +33,15 @@ enum class FileUnits {
   metres,     ///< scaled to metres as `library add` would (a part joining library parts)
 };
 
+/// The import worker's limits: tools::IsolationLimits' defaults, or the
+/// environment's ARCHCOLLAGE_IMPORT_SECONDS (wall-clock seconds) and
+/// ARCHCOLLAGE_IMPORT_MEMORY_MB (MiB of address space) where set: for slow
+/// machines, and for scripted runs over many files (scripts/mutation-run.py).
+/// \throw UsageError naming the variable when it is not a whole number in range.
+[[nodiscard]] tools::IsolationLimits import_limits_from_environment();
+
 /// Imports a model file for the commands that take one (cut, deform, library
-/// add, a file part in compose).
+/// add, a file part in compose), in the import worker (import_limits_from_environment).
 /// \throw UsageError for a composition, saying how to make a model of it;
 ///        tools::MeshIoError as tools::import_mesh.
 [[nodiscard]] tools::ImportedModel import_model_file(const std::filesystem::path& path);

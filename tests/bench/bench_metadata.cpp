@@ -153,9 +153,41 @@ void BM_EdgeTopology(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(tools::build_edge_topology(m).edges.data());
 }
 
+// Planar regions on k coincident copies of a unit cube's faces (one set of
+// 8 vertices, 8,192 faces on each edge at k = 4,096) beside the baseline of
+// k separate cubes with as many faces: coincident faces must cost about what
+// the same number of ordinary faces costs, not k times more.
+void BM_PlanarRegionsCoincidentCopies(benchmark::State& state) {
+  const int copies = int(state.range(0));
+  const PolygonMesh m = testmeshes::coincident_copies(testmeshes::split_box(1, 1, 1), copies);
+  const auto topo = tools::build_edge_topology(m);
+  std::size_t regions = 0;
+  for (auto _ : state) regions = tools::find_planar_regions(m, topo).size();
+  state.counters["faces"] = double(m.face_count());
+  state.counters["regions"] = double(regions);
+}
+
+void BM_PlanarRegionsSeparateCubes(benchmark::State& state) {
+  const int copies = int(state.range(0));
+  PolygonMesh m;
+  const PolygonMesh cube = testmeshes::split_box(1, 1, 1);
+  for (int c = 0; c < copies; ++c) {
+    PolygonMesh moved = cube;
+    for (auto& p : moved.positions()) p += Vec3(2.0 * (c % 64), 2.0 * (c / 64), 0.0);
+    m.append(moved);
+  }
+  const auto topo = tools::build_edge_topology(m);
+  std::size_t regions = 0;
+  for (auto _ : state) regions = tools::find_planar_regions(m, topo).size();
+  state.counters["faces"] = double(m.face_count());
+  state.counters["regions"] = double(regions);
+}
+
 }  // namespace
 
 BENCHMARK(BM_NewellNormals)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NormalTable)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NormalMetadata)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EdgeTopology)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanarRegionsCoincidentCopies)->RangeMultiplier(4)->Range(64, 4096)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanarRegionsSeparateCubes)->RangeMultiplier(4)->Range(64, 4096)->Unit(benchmark::kMillisecond);

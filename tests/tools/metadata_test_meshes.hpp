@@ -57,6 +57,19 @@ inline PolygonMesh split_box(int nx, int ny, int nz, double step = 1.0) {
   return m;
 }
 
+/// The mesh with every face repeated `copies` times over the same vertices
+/// (face f of copy c is face c * face_count + f): the stacked duplicates of
+/// careless exports, and of a file instancing one part many times in place.
+inline PolygonMesh coincident_copies(const PolygonMesh& once, int copies) {
+  PolygonMesh m = once;
+  for (int c = 1; c < copies; ++c)
+    for (Index f = 0; f < once.face_count(); ++f) {
+      const auto verts = once.face(f);
+      m.add_face(std::vector<Index>(verts.begin(), verts.end()));
+    }
+  return m;
+}
+
 /// Flat unit quads in the z=0 plane (normal +z) at the given (x, y) cells.
 inline PolygonMesh flat_cells(const std::vector<std::pair<int, int>>& cells) {
   PolygonMesh m;

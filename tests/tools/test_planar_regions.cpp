@@ -348,6 +348,45 @@ TEST(PlanarRegions, DuplicatedFaceDoesNotBreakTracing) {
   for (const auto& loop : regions[0].boundary_loops) EXPECT_GE(loop.size(), 3u);
 }
 
+TEST(PlanarRegions, ManyCoincidentCopiesOfACubeGiveSixRegionsWithOneLoopPerCopy) {
+  // 4,096 copies of a unit cube's six faces over one set of 8 vertices: each
+  // edge is shared by 8,192 faces. Analytically: six regions, side s holding
+  // faces s, s + 6, s + 12, ...; area 4,096 (each copy counts), centroid the
+  // side's centre, and 4,096 loops, each the side's four corners in the
+  // face's own order.
+  constexpr int kCopies = 4096;
+  const PolygonMesh cube = split_box(1, 1, 1);
+  const PolygonMesh m = coincident_copies(cube, kCopies);
+  ASSERT_EQ(m.face_count(), 6u * kCopies);
+  const auto regions = regions_of(m);
+  ASSERT_EQ(regions.size(), 6u);
+  for (std::size_t r = 0; r < 6; ++r) {
+    const auto region = regions[r];
+    const auto side = cube.face(static_cast<Index>(r));
+    ASSERT_EQ(region.faces.size(), std::size_t(kCopies));
+    for (std::size_t k = 0; k < region.faces.size(); ++k) EXPECT_EQ(region.faces[k], r + 6 * k);
+    EXPECT_NEAR(region.area, double(kCopies), 1e-9 * kCopies);
+    Vec3 centre(0.0), expected_normal = glm::cross(cube.position(side[1]) - cube.position(side[0]),
+                                                   cube.position(side[2]) - cube.position(side[1]));
+    for (Index v : side) centre += cube.position(v) / 4.0;
+    EXPECT_NEAR(glm::length(region.centroid - centre), 0.0, 1e-9);
+    EXPECT_NEAR(glm::dot(region.normal, glm::normalize(expected_normal)), 1.0, 1e-12);
+    EXPECT_EQ(region.dropped_boundary_chains, 0u);
+    ASSERT_EQ(region.boundary_loops.size(), std::size_t(kCopies));
+    for (const auto loop : region.boundary_loops) {
+      ASSERT_EQ(loop.size(), 4u);
+      // A rotation of the side's corner order.
+      const auto first = std::find(side.begin(), side.end(), loop[0]);
+      ASSERT_NE(first, side.end());
+      const std::size_t offset = std::size_t(first - side.begin());
+      for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(loop[i], side[(offset + i) % 4]);
+    }
+  }
+  const PlanarRegion grown = tools::grow_planar_region(m, tools::build_edge_topology(m), 6 * 100 + 2);
+  EXPECT_EQ(grown.faces.size(), std::size_t(kCopies));
+  EXPECT_EQ(grown.boundary_loops.size(), std::size_t(kCopies));
+}
+
 TEST(PlanarRegions, RejectsBadOptionsAndForeignTopology) {
   const PolygonMesh box = split_box(1, 1, 1);
   const auto topo = tools::build_edge_topology(box);

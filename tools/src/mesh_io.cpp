@@ -200,19 +200,37 @@ std::string texture_reference(const aiScene& scene, const aiMaterial& mat, const
 // texture files are read: only from inside the model's folder, only regular
 // files within the size limit, only images. Nothing downstream reads a
 // texture path as a file again.
+// The pixels of a model's textures, added up in the order they are read;
+// a texture that would take the sum past the limit is refused.
+struct PixelBudget {
+  std::uint64_t limit, used = 0;
+  void spend(std::uint64_t width, std::uint64_t height) {
+    const std::uint64_t pixels = width * height;
+    if (pixels > limit - used)
+      throw ImageError("is " + std::to_string(width) + " x " + std::to_string(height) + " pixels, past the " +
+                       std::to_string(limit >> 20) + " Mpx a model's textures may have in all (" +
+                       std::to_string(used) + " pixels used by the textures before it)");
+    used += pixels;
+  }
+};
+
 void embed_texture_files(std::vector<Material>& materials, std::vector<EmbeddedTexture>& textures,
-                         const fs::path& model_dir, ImportReport& report) {
+                         const fs::path& model_dir, std::uint64_t max_total_pixels, ImportReport& report) {
   const ImageLimits limits;
+  PixelBudget budget{max_total_pixels};
   std::vector<bool> refused(textures.size(), false);
   for (std::size_t t = 0; t < textures.size(); ++t) {
     const EmbeddedTexture& tex = textures[t];
     try {
       if (tex.compressed()) {
-        (void)probe_image(tex.bytes, limits);
+        const ImageProbe probe = probe_image(tex.bytes, limits);
+        budget.spend(probe.width, probe.height);
       } else if (tex.width > limits.max_side || tex.height > limits.max_side ||
                  std::uint64_t(tex.width) * tex.height > limits.max_pixels) {
         throw ImageError("is " + std::to_string(tex.width) + " x " + std::to_string(tex.height) +
                          " pixels, more than a texture may have");
+      } else {
+        budget.spend(tex.width, tex.height);
       }
     } catch (const ImageError& e) {
       refused[t] = true;
@@ -232,7 +250,9 @@ void embed_texture_files(std::vector<Material>& materials, std::vector<EmbeddedT
       try {
         EmbeddedTexture t;
         t.bytes = read_file_beneath(model_dir, m.texture_path, limits.max_file_bytes);
-        t.format_hint = probe_image(t.bytes, limits).format;
+        const ImageProbe probe = probe_image(t.bytes, limits);
+        budget.spend(probe.width, probe.height);
+        t.format_hint = probe.format;
         t.name = fs::path(m.texture_path).filename().string();
         t.source_path = m.texture_path;
         it->second = embedded_texture_path(textures.size());
@@ -482,6 +502,56 @@ PolygonMesh weld_soup(Soup& soup, std::vector<Material> materials, double relati
   return mesh;
 }
 
+// Places every mesh instance of the node graph into the soup (transforms
+// accumulated in double precision), then the meshes no node uses, stopping
+// at the first limit passed.
+template <class MaterialOf>
+void flatten_scene(const fs::path& path, const aiScene& scene, const ImportLimits& limits, MaterialOf&& material_of,
+                   Soup& soup, ImportReport& report) {
+  std::vector<std::size_t> polygon_faces(scene.mNumMeshes, 0);
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+    for (unsigned f = 0; f < scene.mMeshes[m]->mNumFaces; ++f)
+      polygon_faces[m] += scene.mMeshes[m]->mFaces[f].mNumIndices >= 3;
+  std::size_t instances = 0;
+  auto place = [&](unsigned m, const glm::dmat4& world) {
+    if (++instances > limits.max_instances)
+      throw MeshIoError(path, "has more than " + std::to_string(limits.max_instances) +
+                                  " mesh instances, the most a model may have");
+    if (polygon_faces[m] > limits.max_faces - report.instanced_faces)
+      throw MeshIoError(path, "has more than " + std::to_string(limits.max_faces) +
+                                  " faces after instancing, the most a model may have");
+    add_instance(path, *scene.mMeshes[m], m, world, material_of(*scene.mMeshes[m]), soup, report);
+  };
+  std::vector<bool> used(scene.mNumMeshes, false);
+  struct Pending {
+    const aiNode* node;
+    glm::dmat4 world;
+    std::size_t depth;
+  };
+  std::vector<Pending> stack;
+  if (scene.mRootNode) stack.push_back({scene.mRootNode, to_dmat4(scene.mRootNode->mTransformation), 0});
+  while (!stack.empty()) {
+    const auto [node, world, depth] = stack.back();
+    stack.pop_back();
+    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+      const unsigned m = node->mMeshes[i];
+      if (m >= scene.mNumMeshes) throw MeshIoError(path, "a node refers to mesh " + std::to_string(m) + " which does not exist");
+      used[m] = true;
+      place(m, world);
+    }
+    if (node->mNumChildren > 0 && depth >= limits.max_node_depth)
+      throw MeshIoError(path, "nests its nodes more than " + std::to_string(limits.max_node_depth) +
+                                  " levels deep, the most a model may have");
+    for (unsigned c = 0; c < node->mNumChildren; ++c)
+      stack.push_back({node->mChildren[c], world * to_dmat4(node->mChildren[c]->mTransformation), depth + 1});
+  }
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    if (used[m]) continue;
+    ++report.unused_meshes;
+    place(m, glm::dmat4(1.0));
+  }
+}
+
 ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
   check_readable_file(path);
   if (!(options.weld_tolerance >= 0.0) || !std::isfinite(options.weld_tolerance))
@@ -527,7 +597,7 @@ ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
   std::vector<Material> materials;
   for (unsigned m = 0; m < scene->mNumMaterials; ++m)
     materials.push_back(convert_material(*scene, *scene->mMaterials[m], m, model_dir));
-  embed_texture_files(materials, model.textures, model_dir, report);
+  embed_texture_files(materials, model.textures, model_dir, options.limits.max_texture_pixels, report);
 
   Soup soup;
   report.meshes = scene->mNumMeshes;
@@ -542,10 +612,6 @@ ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
     check_finite_vertices(path, am, m);
   }
 
-  // Walk the node tree, accumulating transforms in double precision.
-  std::vector<bool> used(scene->mNumMeshes, false);
-  std::vector<std::pair<const aiNode*, glm::dmat4>> stack;
-  if (scene->mRootNode) stack.emplace_back(scene->mRootNode, to_dmat4(scene->mRootNode->mTransformation));
   // Materials enter the mesh when first used, so unused ones are left out.
   constexpr Index kNotAdded = ~Index(0);
   std::vector<Index> material_of(scene->mNumMaterials, kNotAdded);
@@ -555,23 +621,7 @@ ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
     if (material_of[m] == kNotAdded) material_of[m] = mesh.add_material(materials[m]);
     return material_of[m];
   };
-  while (!stack.empty()) {
-    auto [node, world] = stack.back();
-    stack.pop_back();
-    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-      const unsigned m = node->mMeshes[i];
-      if (m >= scene->mNumMeshes) throw MeshIoError(path, "a node refers to mesh " + std::to_string(m) + " which does not exist");
-      used[m] = true;
-      add_instance(path, *scene->mMeshes[m], m, world, mesh_material(*scene->mMeshes[m]), soup, report);
-    }
-    for (unsigned c = 0; c < node->mNumChildren; ++c)
-      stack.emplace_back(node->mChildren[c], world * to_dmat4(node->mChildren[c]->mTransformation));
-  }
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    if (used[m]) continue;
-    ++report.unused_meshes;
-    add_instance(path, *scene->mMeshes[m], m, glm::dmat4(1.0), mesh_material(*scene->mMeshes[m]), soup, report);
-  }
+  flatten_scene(path, *scene, options.limits, mesh_material, soup, report);
 
   if (soup.face_material.empty()) {
     std::string what = "contains no polygon faces";

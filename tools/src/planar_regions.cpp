@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <span>
 #include <stdexcept>
@@ -166,13 +167,61 @@ class PlanarRegionSetBuilder {
     for (std::size_t next = 0; next < faces.size(); ++next) {
       const Index f = faces[next];
       const std::size_t base = mesh_.first_corner(f), valence = mesh_.valence(f);
-      for (std::size_t i = 0; i < valence; ++i)
-        for (Index g : topo_.faces_of(topo_.corner_edge[base + i]))
+      for (std::size_t i = 0; i < valence; ++i) {
+        const Index e = topo_.corner_edge[base + i];
+        const auto around = topo_.faces_of(e);
+        // Whether a face joins depends only on the seed, so one look at the
+        // faces of an edge per region is enough. Where many faces share an
+        // edge (coincident copies of a face) looking again from each of
+        // them would be quadratic in their number.
+        if (around.size() > 2 && !first_visit(scanned_edge_, e, id)) continue;
+        for (Index g : around)
           if (g != f && joins(g)) {
             region_of_face_[g] = id;
             faces.push_back(g);
           }
+      }
     }
+  }
+
+  // True the first time edge e is seen for region id (marks live in `marks`,
+  // made on first use: manifold meshes never need them).
+  bool first_visit(std::vector<Index>& marks, Index e, Index id) {
+    if (marks.empty()) marks.assign(topo_.edge_count(), kNone);
+    if (marks[e] == id) return false;
+    marks[e] = id;
+    return true;
+  }
+
+  // How a region's faces run along a shared edge: the corners going v0 -> v1
+  // minus those going v1 -> v0 (counting each face once, as the edge lists
+  // a face once per corner on it), and the first corner in each direction.
+  struct EdgeWinding {
+    int net = 0;
+    std::size_t first_corner[2] = {~std::size_t(0), ~std::size_t(0)};
+  };
+
+  const EdgeWinding& edge_winding(Index e, Index id) {
+    if (winding_.empty()) winding_.resize(topo_.edge_count());
+    if (!first_visit(winding_edge_, e, id)) return winding_[e];
+    if (face_mark_.empty()) face_mark_.assign(mesh_.face_count(), 0);
+    ++face_pass_;
+    EdgeWinding w;
+    const Index v0 = topo_.edges[e].v0;
+    for (Index g : topo_.faces_of(e)) {
+      if (region_of_face_[g] != id || face_mark_[g] == face_pass_) continue;
+      face_mark_[g] = face_pass_;
+      const auto gv = mesh_.face(g);
+      const std::size_t gbase = mesh_.first_corner(g);
+      for (std::size_t j = 0; j < gv.size(); ++j) {
+        if (topo_.corner_edge[gbase + j] != e || gv[j] == gv[(j + 1) % gv.size()]) continue;
+        const int dir = gv[j] == v0 ? 0 : 1;
+        if (w.first_corner[dir] == ~std::size_t(0)) w.first_corner[dir] = gbase + j;
+        w.net += dir == 0 ? 1 : -1;
+      }
+    }
+    winding_[e] = w;
+    return winding_[e];
   }
 
   // The half-edges of a region's faces that are not cancelled by an opposite
@@ -196,7 +245,7 @@ class PlanarRegionSetBuilder {
         if (around.size() == 2 && around[0] != around[1]) {
           const Index g = around[0] == f ? around[1] : around[0];
           if (region_of_face_[g] != id) {
-            half_edges_.push_back({a, b});
+            half_edges_.push_back({a, b, 1});
             continue;
           }
           const auto gv = mesh_.face(g);
@@ -205,39 +254,30 @@ class PlanarRegionSetBuilder {
           while (j < gv.size() && topo_.corner_edge[gbase + j] != e) ++j;
           if (j < gv.size() && gv[j] == b) continue;
         }
-        int net = 0;
-        bool first_forward_is_this = false, seen_forward = false;
-        for (std::size_t k = 0; k < around.size(); ++k) {
-          const Index g = around[k];
-          if (region_of_face_[g] != id || std::find(around.begin(), around.begin() + k, g) != around.begin() + k)
-            continue;
-          const auto gv = mesh_.face(g);
-          const std::size_t gbase = mesh_.first_corner(g);
-          for (std::size_t j = 0; j < gv.size(); ++j) {
-            if (topo_.corner_edge[gbase + j] != e || gv[j] == gv[(j + 1) % gv.size()]) continue;
-            if (gv[j] == a) {
-              if (!seen_forward) first_forward_is_this = g == f && j == i;
-              seen_forward = true;
-              ++net;
-            } else {
-              --net;
-            }
-          }
-        }
-        if (first_forward_is_this)
-          for (int k = 0; k < net; ++k) half_edges_.push_back({a, b});
+        // Several faces on the edge: the net winding, once per edge, goes to
+        // the first corner running the way it points.
+        const EdgeWinding& w = edge_winding(e, id);
+        const int dir = a == topo_.edges[e].v0 ? 0 : 1;
+        const int net = dir == 0 ? w.net : -w.net;
+        if (net > 0 && w.first_corner[dir] == base + i) half_edges_.push_back({a, b, Index(net)});
       }
     }
   }
 
   // Appends the region's loops to the set; returns the chains it dropped.
+  // A half-edge with a count of k stands for k coincident ones (stacked
+  // copies of faces): each copy closes its own loop, so the k loops cost k
+  // times one, not k squared as walking k parallel candidates would.
   std::size_t trace_boundary(std::span<const Index> faces, const Vec3& n, Index id) {
     collect_boundary_half_edges(faces, id);
     std::size_t dropped = 0;
     const std::size_t h_count = half_edges_.size();
-    used_.assign(h_count, 0);
+    remaining_.resize(h_count);
     next_out_.assign(h_count, kNone);
+    std::size_t total = 0;
     for (Index h = 0; h < h_count; ++h) {
+      remaining_[h] = half_edges_[h].count;
+      total += half_edges_[h].count;
       next_out_[h] = out_head_[half_edges_[h].from];
       out_head_[half_edges_[h].from] = h;
     }
@@ -257,53 +297,55 @@ class PlanarRegionSetBuilder {
 
     loop_vertices_.clear();
     loops_.clear();
-    for (Index start = 0; start < h_count; ++start) {
-      if (used_[start]) continue;
-      const std::size_t loop_begin = loop_vertices_.size();
-      Index h = start;
-      bool closed = false;
-      used_[h] = 1;
-      for (std::size_t steps = 0; steps <= h_count; ++steps) {
-        loop_vertices_.push_back(half_edges_[h].from);
-        const Index v = half_edges_[h].to;
-        Index chosen = kNone;
-        double best = 1e300;
-        for (Index c = out_head_[v]; c != kNone; c = next_out_[c]) {
-          if (used_[c] && c != start) continue;
-          if (chosen == kNone) {
-            chosen = c;
-            continue;
+    for (Index start = 0; start < h_count; ++start)
+      while (remaining_[start] > 0) {
+        const std::size_t loop_begin = loop_vertices_.size();
+        Index h = start;
+        bool closed = false;
+        --remaining_[h];
+        for (std::size_t steps = 0; steps <= total; ++steps) {
+          loop_vertices_.push_back(half_edges_[h].from);
+          const Index v = half_edges_[h].to;
+          Index chosen = kNone;
+          double best = 1e300;
+          for (Index c = out_head_[v]; c != kNone; c = next_out_[c]) {
+            const bool closes = c == start;
+            if (remaining_[c] == 0 && !closes) continue;
+            if (chosen == kNone) {
+              chosen = c;
+              continue;
+            }
+            // Several candidates: only a vertex where the region touches itself.
+            const Vec2 back = flat(v, half_edges_[h].from);
+            if (best == 1e300) best = clockwise_angle(back, flat(v, half_edges_[chosen].to));
+            const double a = clockwise_angle(back, flat(v, half_edges_[c].to));
+            // On a tie (a coincident copy of the start) the loop closes.
+            if (a < best || (closes && a <= best)) {
+              best = a;
+              chosen = c;
+            }
           }
-          // Several candidates: only a vertex where the region touches itself.
-          const Vec2 back = flat(v, half_edges_[h].from);
-          if (best == 1e300) best = clockwise_angle(back, flat(v, half_edges_[chosen].to));
-          const double a = clockwise_angle(back, flat(v, half_edges_[c].to));
-          if (a < best) {
-            best = a;
-            chosen = c;
+          if (chosen == kNone) break;
+          if (chosen == start) {
+            closed = true;
+            break;
           }
+          --remaining_[chosen];
+          h = chosen;
         }
-        if (chosen == kNone) break;
-        if (chosen == start) {
-          closed = true;
-          break;
+        const std::size_t loop_size = loop_vertices_.size() - loop_begin;
+        if (!closed || loop_size < 3) {
+          ++dropped;
+          loop_vertices_.resize(loop_begin);
+          continue;
         }
-        used_[chosen] = 1;
-        h = chosen;
+        Vec3 newell(0.0);
+        const Index* loop = loop_vertices_.data() + loop_begin;
+        const Vec3 origin = mesh_.position(loop[0]);
+        for (std::size_t i = 0; i < loop_size; ++i)
+          newell += glm::cross(mesh_.position(loop[i]) - origin, mesh_.position(loop[(i + 1) % loop_size]) - origin);
+        loops_.push_back({loop_begin, loop_size, 0.5 * glm::dot(newell, n)});
       }
-      const std::size_t loop_size = loop_vertices_.size() - loop_begin;
-      if (!closed || loop_size < 3) {
-        ++dropped;
-        loop_vertices_.resize(loop_begin);
-        continue;
-      }
-      Vec3 newell(0.0);
-      const Index* loop = loop_vertices_.data() + loop_begin;
-      const Vec3 origin = mesh_.position(loop[0]);
-      for (std::size_t i = 0; i < loop_size; ++i)
-        newell += glm::cross(mesh_.position(loop[i]) - origin, mesh_.position(loop[(i + 1) % loop_size]) - origin);
-      loops_.push_back({loop_begin, loop_size, 0.5 * glm::dot(newell, n)});
-    }
     for (const HalfEdge& he : half_edges_) out_head_[he.from] = kNone;
 
     // Outer loop: the largest counter-clockwise one; then holes by size.
@@ -328,6 +370,7 @@ class PlanarRegionSetBuilder {
   };
   struct HalfEdge {
     Index from, to;
+    Index count;  // coincident copies
   };
 
   PlanarRegionSet set_;
@@ -341,7 +384,12 @@ class PlanarRegionSetBuilder {
   std::vector<Index> out_head_;  // per vertex: first outgoing boundary half-edge of the current region
   std::vector<HalfEdge> half_edges_;
   std::vector<Index> next_out_;
-  std::vector<char> used_;
+  std::vector<Index> remaining_;  // per half-edge: copies not yet in a loop
+  std::vector<Index> scanned_edge_;  // per edge: last region whose growth looked at its faces
+  std::vector<Index> winding_edge_;  // per edge: region winding_ was computed for
+  std::vector<EdgeWinding> winding_;
+  std::vector<std::uint32_t> face_mark_;  // per face: pass that counted it in edge_winding
+  std::uint32_t face_pass_ = 0;
   std::vector<Index> loop_vertices_;  // loops of the current region, back to back
   std::vector<LoopRange> loops_;
 };

@@ -35,6 +35,26 @@ class MeshIoError : public std::runtime_error {
   std::string problem_;
 };
 
+/// What one model may hold. Each limit is far above what a building model
+/// needs (the shared models have at most 60,694 faces, 37 mesh instances and
+/// 6 levels of nodes, under a hundredth of each) and low enough that a file past it cannot take the
+/// program's time or memory: importing stops with a MeshIoError naming the
+/// file and the limit before the geometry is built. Textures past the pixel
+/// budget are refused (listed in ImportReport::refused_files, drawn in their
+/// material's colour) and the model still loads.
+struct ImportLimits {
+  /// Levels of nodes below the root. Deeper graphs are generated, never
+  /// modelled, and every recursive walk of them risks the stack.
+  std::size_t max_node_depth = 1024;
+  /// Mesh instances: node-to-mesh references over the whole graph.
+  std::size_t max_instances = 100'000;
+  /// Polygon faces after instancing (each instance's faces count).
+  std::size_t max_faces = 20'000'000;
+  /// Pixels of all textures together (embedded and files): 512 Mpx, 2 GiB as
+  /// RGBA. One texture is limited by ImageLimits (64 Mpx).
+  std::uint64_t max_texture_pixels = 512ull << 20;
+};
+
 struct ImportOptions {
   /// Vertices closer than weld_tolerance * (bounding-box diagonal) become one.
   /// 0 (the default) welds only bit-identical positions (after the node
@@ -46,6 +66,7 @@ struct ImportOptions {
   /// rauma_town_hall.glb has 1,770 boundary edges welded exactly and 694 at
   /// 1e-6, the Kenney GLBs lose 10-20 each; 1e-6 is a good value for them.
   double weld_tolerance = 0.0;
+  ImportLimits limits;
 };
 
 /// The largest model file (or companion: .mtl, .bin) the importer reads: 2 GiB.
@@ -144,7 +165,8 @@ struct ImportedModel {
 ///
 /// \throw MeshIoError when the file is missing, not a regular file, empty,
 ///   unreadable, not understood by Assimp (truncated, garbage, bad indices),
-///   holds a NaN or infinite coordinate, or has no polygon face.
+///   holds a NaN or infinite coordinate, has no polygon face, or is past
+///   one of options.limits (node depth, instances, faces).
 [[nodiscard]] ImportedModel import_mesh(const std::filesystem::path& path, const ImportOptions& options = {});
 
 /// Writes the mesh in the format the extension names: .obj (with .mtl),

@@ -19,7 +19,7 @@ struct PlanarRegion {
   std::vector<Index> faces;  ///< sorted ascending
   Vec3 normal{0.0};          ///< unit, area-weighted mean of the faces' normals
   Vec3 centroid{0.0};        ///< area-weighted centroid of the region (lies in its plane)
-  double area = 0.0;
+  double area = 0.0;  ///< sum of the faces' areas
   /// Boundary of the region as closed vertex loops (each vertex once per
   /// visit, no repeated first vertex), traced along the region-boundary edges
   /// in the faces' own direction, so the region is always on the left seen
@@ -29,6 +29,9 @@ struct PlanarRegion {
   /// Where the region touches itself at a vertex (two of its faces meet only
   /// there, across a gap), the loop passes through that vertex twice, keeping
   /// the region's corners there apart: loops may touch but never cross.
+  /// Faces stacked over the same vertices (coincident copies) each count:
+  /// in the area, and with one loop per copy of their outline (k copies of a
+  /// lone quad give k loops of its four corners, all counter-clockwise).
   std::vector<std::vector<Index>> boundary_loops;
   /// Chains of boundary edges that could not be closed into a loop of at least
   /// three vertices (e.g. a dangling edge of a non-manifold configuration).
@@ -151,7 +154,9 @@ class PlanarRegionSet {
 };
 
 /// Every planar region of the mesh; each non-degenerate face is in exactly one,
-/// degenerate faces in none. Regions are seeded in face order. O(faces + corners).
+/// degenerate faces in none. Regions are seeded in face order. O(faces + corners)
+/// while few regions meet at any one edge (coincident copies of a face, however
+/// many, make one region).
 /// \pre topo == build_edge_topology(mesh)
 /// \throw std::invalid_argument when the options are out of range
 [[nodiscard]] PlanarRegionSet find_planar_regions(const PolygonMesh& mesh, const EdgeTopology& topo,
