@@ -39,6 +39,12 @@ const CommandSpec& info_spec() {
 
 namespace {
 
+// File names are bytes, not necessarily UTF-8, and JSON must be: a name
+// that is not prints with U+FFFD where its stray bytes were.
+std::string printable_json(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 // The counts `info` prints for a mesh, as JSON (the keys --json documents).
 nlohmann::json mesh_facts(const tools::PolygonMesh& mesh) {
   const auto topo = tools::build_edge_topology(mesh);
@@ -94,7 +100,7 @@ int info_composition(const std::string& path, bool json) {
   j["file"] = path;
   j["instances"] = parts;
   if (json) {
-    std::cout << j.dump(2) << "\n";
+    std::cout << printable_json(j) << "\n";
     return 0;
   }
   std::cout << path << "\n  a composition of " << parts.size() << (parts.size() == 1 ? " part" : " parts") << "\n";
@@ -136,7 +142,7 @@ int run_info(const ParsedArgs& args) {
                    {"refused_files", model.report.refused_files},
                    {"warnings", model.report.warnings}};
     j["time_ms"] = ms;
-    std::cout << j.dump(2) << "\n";
+    std::cout << printable_json(j) << "\n";
     return 0;
   }
   std::cout << path << "\n";

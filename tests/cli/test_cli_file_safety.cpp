@@ -3,8 +3,12 @@
 // where a save should not.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
 #include "composition.hpp"
@@ -149,4 +153,36 @@ TEST(CliFileSafety, AModelThatCrashesTheReaderIsAnErrorNotACrash) {
     EXPECT_EQ(r.exit_code, 1) << "not a clean error exit: " << r.err;
     EXPECT_NE(r.err.find("houses.dae"), std::string::npos) << r.err;
   }
+}
+
+TEST(CliFileSafety, TheImportWorkersTimeLimitComesFromTheEnvironment) {
+  // A PLY whose header ends mid-line: Assimp 5.2's reader never returns.
+  const auto dir = testsupport::scratch_dir("cli_safety_import_seconds");
+  const auto ply = dir / "midline.ply";
+  std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty flo";
+  setenv("ARCHCOLLAGE_IMPORT_SECONDS", "2", 1);
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = run("info " + quote(ply), dir);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("midline.ply: the PLY reader gave up: it had not finished after 2 s"), std::string::npos)
+      << r.err;
+  EXPECT_LT(took, 30.0);  // not the default minute
+  setenv("ARCHCOLLAGE_IMPORT_SECONDS", "two", 1);
+  const auto bad = run("info " + quote(ply), dir);
+  unsetenv("ARCHCOLLAGE_IMPORT_SECONDS");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("ARCHCOLLAGE_IMPORT_SECONDS: 'two' is not a whole number"), std::string::npos) << bad.err;
+}
+
+TEST(CliFileSafety, InfoJsonOfAModelWithAStrayByteInAMaterialName) {
+  // Found by the mutation run (a flipped byte in pandora.mtl): the JSON
+  // printer refused the name and info failed with a library message.
+  const auto dir = testsupport::scratch_dir("cli_safety_utf8_names");
+  std::ofstream(dir / "m.mtl") << "newmtl brick\x8F\nKd 1 0 0\n";
+  std::ofstream(dir / "tri.obj") << "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl brick\x8F\nf 1 2 3\n";
+  const auto r = run("info " + quote(dir / "tri.obj") + " --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("faces"), 1);
 }

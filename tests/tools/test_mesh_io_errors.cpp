@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -171,4 +172,30 @@ TEST(MeshImportErrors, InvalidOptions) {
   tools::ImportOptions options;
   options.weld_tolerance = -1.0;
   EXPECT_THROW((void)tools::import_mesh(path, options), std::invalid_argument);
+}
+
+TEST(MeshImportErrors, NamesFromTheFileBecomeValidUtf8) {
+  // Found by the mutation run: a flipped byte in a material name made
+  // `info --json` fail ("invalid UTF-8 byte"). Bytes that start no
+  // well-formed UTF-8 sequence become U+FFFD; well-formed text stays.
+  const auto dir = testsupport::scratch_dir("MeshImportErrors_Utf8");
+  write_bytes(dir / "m.mtl",
+              "newmtl flip\x8Fped\nKd 1 0 0\n"
+              "newmtl Ziegel\xC3\xA4\xE2\x82\xAC\nKd 0 1 0\n"
+              "newmtl over\xC0\xAFlong\nKd 0 0 1\n"
+              "newmtl sur\xED\xA0\x80rogate\nKd 1 1 0\n"
+              "newmtl cut\xE2\x82\nKd 0 1 1\n");
+  std::string obj = "mtllib m.mtl\n";
+  const char* names[] = {"flip\x8Fped", "Ziegel\xC3\xA4\xE2\x82\xAC", "over\xC0\xAFlong", "sur\xED\xA0\x80rogate",
+                         "cut\xE2\x82"};
+  for (int i = 0; i < 5; ++i)
+    obj += "v " + std::to_string(i) + " 0 0\nv " + std::to_string(i) + " 1 0\nv " + std::to_string(i) +
+           " 0 1\nusemtl " + names[i] + "\nf -3 -2 -1\n";
+  const auto model = tools::import_mesh(write_bytes(dir / "names.obj", obj));
+  std::set<std::string> got;
+  for (const auto& m : model.mesh.materials()) got.insert(m.name);
+  const std::string r = "\xEF\xBF\xBD";
+  for (const std::string& expected : {"flip" + r + "ped", std::string("Ziegel\xC3\xA4\xE2\x82\xAC"),
+                                      "over" + r + r + "long", "sur" + r + r + r + "rogate", "cut" + r + r})
+    EXPECT_EQ(got.count(expected), 1u) << expected;
 }

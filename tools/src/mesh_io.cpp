@@ -391,6 +391,59 @@ std::vector<Index> weld_tolerant(const std::vector<Vec3>& in, double tolerance, 
   return map;
 }
 
+// --- text from the file -------------------------------------------------------
+
+// The string with every byte that does not start a well-formed UTF-8
+// sequence (RFC 3629: no overlong forms, no surrogates, nothing past
+// U+10FFFF) replaced by U+FFFD. Names and messages from a model end up in
+// JSON (info --json, library rows), which must be UTF-8: one stray byte in
+// a material name would otherwise fail whatever prints or stores it.
+std::string valid_utf8(const std::string& in) {
+  std::string out;
+  out.reserve(in.size());
+  const auto* b = reinterpret_cast<const unsigned char*>(in.data());
+  const std::size_t n = in.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = b[i];
+    std::size_t len = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+    if (c < 0x80) {
+      len = 1;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      lo = c == 0xE0 ? 0xA0 : 0x80;  // E0 80..9F would be overlong
+      hi = c == 0xED ? 0x9F : 0xBF;  // ED A0..BF would be a surrogate
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      lo = c == 0xF0 ? 0x90 : 0x80;  // overlong
+      hi = c == 0xF4 ? 0x8F : 0xBF;  // past U+10FFFF
+    }
+    bool ok = len > 0 && i + len <= n;
+    for (std::size_t k = 1; ok && k < len; ++k)
+      ok = k == 1 ? b[i + 1] >= lo && b[i + 1] <= hi : (b[i + k] & 0xC0) == 0x80;
+    if (ok) {
+      out.append(in, i, len);
+      i += len;
+    } else {
+      out += "\xEF\xBF\xBD";
+      ++i;
+    }
+  }
+  return out;
+}
+
+void make_text_valid_utf8(ImportedModel& model) {
+  for (Material& m : model.mesh.materials()) m.name = valid_utf8(m.name);
+  for (EmbeddedTexture& t : model.textures) {
+    t.name = valid_utf8(t.name);
+    t.format_hint = valid_utf8(t.format_hint);
+  }
+  for (auto* list : {&model.report.warnings, &model.report.missing_textures, &model.report.refused_files})
+    for (std::string& s : *list) s = valid_utf8(s);
+}
+
 // --- scene flattening -------------------------------------------------------------
 
 // Faces as Assimp gives them, placed in world space, before welding.
@@ -634,6 +687,7 @@ ImportedModel read_model(const fs::path& path, const ImportOptions& options) {
   mesh = weld_soup(soup, mesh.materials(), options.weld_tolerance, report);
   if (mesh.face_count() == 0)
     throw MeshIoError(path, "every face is degenerate (fewer than 3 distinct vertices after welding)");
+  make_text_valid_utf8(model);
   return model;
 }
 
