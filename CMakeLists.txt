@@ -12,9 +12,22 @@ endif()
 option(ARCHCOLLAGE_TESTS "Build the tests" ON)
 option(ARCHCOLLAGE_BENCHMARKS "Build the benchmarks" ON)
 option(ARCHCOLLAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARCHCOLLAGE_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see the fuzz preset)" OFF)
 
 if(ARCHCOLLAGE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(ARCHCOLLAGE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ARCHCOLLAGE_FUZZ needs clang (libFuzzer): configure with the fuzz preset")
+  endif()
+  # Everything is instrumented for coverage and checked by the sanitizers;
+  # only the fuzz targets link libFuzzer's main.
+  # clang 14 leaves C++14 sized deallocation off unless asked (gcc has it on).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -fsized-deallocation)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,6 +58,10 @@ add_subdirectory(tools)
 add_subdirectory(engine)
 add_subdirectory(content)
 add_subdirectory(app)
+
+if(ARCHCOLLAGE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(ARCHCOLLAGE_TESTS)
   enable_testing()

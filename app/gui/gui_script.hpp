@@ -53,16 +53,9 @@
 
 #include "engine/engine.hpp"
 #include "gui_composer.hpp"
+#include "gui_script_reader.hpp"
 
 namespace app {
-
-struct ScriptLine {
-  int number = 0;  ///< in the file, from 1
-  std::vector<std::string> words;
-};
-
-/// \throw std::runtime_error naming the file and line for an unknown action or a wrong argument count.
-[[nodiscard]] std::vector<ScriptLine> read_gui_script(const std::filesystem::path& path);
 
 class ScriptRunner {
  public:
