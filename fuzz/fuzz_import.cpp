@@ -2,6 +2,9 @@
 // (the file's extension), the rest is the file. Whatever the reader does in
 // the worker (crash, hang, run out of memory), the caller gets a model or
 // one MeshIoError naming the file; a model it gets is sound.
+#include <pthread.h>
+#include <sanitizer/common_interface_defs.h>
+
 #include <cmath>
 #include <iterator>
 
@@ -10,6 +13,15 @@
 
 namespace {
 constexpr const char* kExtensions[] = {".obj", ".gltf", ".glb", ".dae", ".ply", ".stl", ".fbx", ".3ds", ".off"};
+}
+
+// The worker is a fork of this process. A reader that crashes there is the
+// worker's to report (the parent turns its death into a MeshIoError, which
+// is what is tested), so the child must not write libFuzzer's crash report
+// of the parent's input as if the target had crashed.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  pthread_atfork(nullptr, nullptr, [] { __sanitizer_set_death_callback(nullptr); });
+  return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -17,13 +17,16 @@ for target in "$@"; do
   echo "== $target: ${seconds}s"
   # Leak checking stays on; -rss_limit_mb bounds the target (the import
   # worker is a child process with limits of its own).
-  if ! "$build/fuzz/$target" "${dict[@]}" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 \
+  # The CPU time (user + system, the worker processes of fuzz_import
+  # included) goes to the log's last line.
+  if ! /usr/bin/time -a -o "$build/findings/$target.log" -f "cpu_seconds: %U user %S system" \
+      "$build/fuzz/$target" "${dict[@]}" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 \
       -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/findings/$target-" \
       "$build/corpus/$target" "$root/fuzz/corpus/$target" >"$build/findings/$target.log" 2>&1; then
     echo "   FINDING: see $build/findings/$target.log"
     failed=1
   fi
-  grep -E "^stat::number_of_executed_units|^stat::average_exec_per_sec|cov:" "$build/findings/$target.log" | tail -3 \
-    | sed 's/^/   /'
+  grep -E "^stat::number_of_executed_units|^stat::average_exec_per_sec|cov:|^cpu_seconds" "$build/findings/$target.log" \
+    | tail -4 | sed 's/^/   /'
 done
 exit $failed
