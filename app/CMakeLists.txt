@@ -34,6 +34,8 @@ target_link_libraries(app_cli PUBLIC app_gui app_library app_document app_base)
 
 add_executable(archcollage cli/main.cpp)
 target_link_libraries(archcollage PRIVATE app_cli)
+# Model imports run in this worker program (tools/isolated_import.hpp).
+add_dependencies(archcollage archcollage-import-worker)
 archcollage_warnings(archcollage)
 
 # The built-in component library: the project's own buildings, segmented and

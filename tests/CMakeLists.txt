@@ -19,6 +19,8 @@ function(archcollage_test_binary name label)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE test_support GTest::gtest_main ${ARCHCOLLAGE_TEST_LIBS})
+  # Imports run in the worker program when it is built (tools/CMakeLists.txt).
+  add_dependencies(${name} archcollage-import-worker)
   archcollage_warnings(${name})
   # Window tests drive real input and frame timing: they run alone, so a
   # parallel test's load cannot starve their frames.
@@ -75,6 +77,7 @@ if(ARCHCOLLAGE_BENCHMARKS)
     # Not part of "all": CI builds and runs the tests only; make bench builds this.
     add_executable(archcollage_bench EXCLUDE_FROM_ALL ${BENCH_SOURCES} support/test_support.cpp tools/mesh_corpus.cpp)
     target_include_directories(archcollage_bench PRIVATE support tools)
+    add_dependencies(archcollage_bench archcollage-import-worker)
     target_compile_definitions(archcollage_bench PRIVATE
       ARCHCOLLAGE_MODELS_DIR="${ARCHCOLLAGE_MODELS_DIR}"
       ARCHCOLLAGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

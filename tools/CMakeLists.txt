@@ -25,3 +25,15 @@ if(ARCHCOLLAGE_SANITIZE)
   # other checks stay on for this file.
   set_source_files_properties(src/polygon_overlap.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
 endif()
+
+# The isolated import's worker (tools/isolated_import.hpp) as a small program
+# of its own, started fresh for each import instead of forking the caller.
+# Only what the import needs is linked (--as-needed drops the rest), so it
+# starts in milliseconds. tools looks for it where it is built, then beside
+# the running program, and forks when it is in neither place.
+add_executable(archcollage-import-worker worker/import_worker_main.cpp)
+target_link_libraries(archcollage-import-worker PRIVATE tools)
+target_link_options(archcollage-import-worker PRIVATE -Wl,--as-needed)
+archcollage_warnings(archcollage-import-worker)
+target_compile_definitions(tools PRIVATE
+  ARCHCOLLAGE_IMPORT_WORKER_BUILT="$<TARGET_FILE:archcollage-import-worker>")

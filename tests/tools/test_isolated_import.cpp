@@ -6,6 +6,9 @@
 #include <fstream>
 #include <string>
 
+#include <cstdlib>
+
+#include "import_worker.hpp"
 #include "test_support.hpp"
 #include "tools/isolated_import.hpp"
 
@@ -18,9 +21,27 @@ fs::path write_text(const fs::path& p, const std::string& text) {
   return p;
 }
 
+// Every test runs twice: with the worker forked from the test process, and
+// with the worker program (tools/worker/) started fresh, which the import
+// chooses by file size (ARCHCOLLAGE_IMPORT_SPAWN_FROM moves the line).
+class IsolatedImport : public ::testing::TestWithParam<const char*> {
+ protected:
+  void SetUp() override { ::setenv("ARCHCOLLAGE_IMPORT_SPAWN_FROM", GetParam(), 1); }
+  void TearDown() override { ::unsetenv("ARCHCOLLAGE_IMPORT_SPAWN_FROM"); }
+};
+
 }  // namespace
 
-TEST(IsolatedImport, AReaderThatCrashesGivesAnErrorNamingTheFile) {
+INSTANTIATE_TEST_SUITE_P(ForkedAndSpawned, IsolatedImport, ::testing::Values("18446744073709551615", "0"),
+                         [](const auto& info) { return std::string(info.index == 0 ? "Forked" : "Spawned"); });
+
+TEST(IsolatedImportWorker, TheWorkerProgramIsBuiltBesideTheTests) {
+  const auto worker = tools::detail::import_worker_executable();
+  ASSERT_TRUE(worker.has_value()) << "archcollage-import-worker not found: the spawned runs would fork instead";
+  EXPECT_EQ(worker->filename(), "archcollage-import-worker");
+}
+
+TEST_P(IsolatedImport, AReaderThatCrashesGivesAnErrorNamingTheFile) {
   const auto dir = testsupport::scratch_dir("isolated_crash");
   const auto dae = write_text(dir / "houses.dae", testsupport::kCrashingCollada);
   try {
@@ -34,7 +55,7 @@ TEST(IsolatedImport, AReaderThatCrashesGivesAnErrorNamingTheFile) {
   }
 }
 
-TEST(IsolatedImport, AReaderThatNeverFinishesIsStoppedAtTheLimit) {
+TEST_P(IsolatedImport, AReaderThatNeverFinishesIsStoppedAtTheLimit) {
   const auto dir = testsupport::scratch_dir("isolated_hang");
   // A PLY header that ends mid-line: Assimp 5.2's reader loops forever.
   const auto ply = write_text(dir / "cut-short.ply",
@@ -52,7 +73,7 @@ TEST(IsolatedImport, AReaderThatNeverFinishesIsStoppedAtTheLimit) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
 }
 
-TEST(IsolatedImport, AGoodModelComesBackWholeWithItsTexturesAndReport) {
+TEST_P(IsolatedImport, AGoodModelComesBackWholeWithItsTexturesAndReport) {
   const auto dir = testsupport::scratch_dir("isolated_good");
   const auto png = testsupport::png_bytes(3, 2, 0x336699ffu);
   testsupport::write_bytes(dir / "brick.png", png);
@@ -76,7 +97,7 @@ TEST(IsolatedImport, AGoodModelComesBackWholeWithItsTexturesAndReport) {
   EXPECT_FALSE(m.report.stated_metres_per_unit.has_value()) << "OBJ states no unit";
 }
 
-TEST(IsolatedImport, ErrorsOfTheImporterPassThrough) {
+TEST_P(IsolatedImport, ErrorsOfTheImporterPassThrough) {
   const auto dir = testsupport::scratch_dir("isolated_errors");
   EXPECT_THROW((void)tools::import_mesh_isolated(dir / "absent.obj"), tools::MeshIoError);
   const auto nan = write_text(dir / "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
@@ -89,7 +110,7 @@ TEST(IsolatedImport, ErrorsOfTheImporterPassThrough) {
 }
 
 #if !defined(__SANITIZE_ADDRESS__)
-TEST(IsolatedImport, AnImportPastTheMemoryLimitFailsAndTheCallerCarriesOn) {
+TEST_P(IsolatedImport, AnImportPastTheMemoryLimitFailsAndTheCallerCarriesOn) {
   const auto dir = testsupport::scratch_dir("isolated_memory");
   // 400,000 triangles: far more than 24 MiB of new address space holds once
   // Assimp and the importer have their copies.

@@ -1,13 +1,18 @@
 #include "tools/isolated_import.hpp"
 
+#include "import_worker.hpp"
+
 #include <fcntl.h>
 #include <poll.h>
+#include <spawn.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -155,7 +160,11 @@ std::uint64_t mapped_bytes() {
   return page > 0 ? pages * std::uint64_t(page) : 0;
 }
 
-[[noreturn]] void run_worker(int fd, const fs::path& path, const ImportOptions& options, std::uint64_t memory) {
+}  // namespace
+
+namespace detail {
+
+[[noreturn]] void serve_import(int fd, const fs::path& path, const ImportOptions& options, std::uint64_t memory) {
   ::signal(SIGPIPE, SIG_IGN);
 #if !defined(__SANITIZE_ADDRESS__)
   if (memory > 0) {
@@ -192,6 +201,88 @@ std::uint64_t mapped_bytes() {
   ::_exit(0);
 }
 
+std::optional<fs::path> import_worker_executable() {
+  auto runnable = [](const fs::path& p) { return !p.empty() && ::access(p.c_str(), X_OK) == 0; };
+  if (const char* env = std::getenv("ARCHCOLLAGE_IMPORT_WORKER")) {
+    if (!*env) return std::nullopt;
+    return runnable(env) ? std::optional<fs::path>(env) : std::nullopt;
+  }
+#ifdef ARCHCOLLAGE_IMPORT_WORKER_BUILT
+  if (runnable(ARCHCOLLAGE_IMPORT_WORKER_BUILT)) return fs::path(ARCHCOLLAGE_IMPORT_WORKER_BUILT);
+#endif
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path beside = self.parent_path() / "archcollage-import-worker";
+    if (runnable(beside)) return beside;
+  }
+  return std::nullopt;
+}
+
+}  // namespace detail
+
+namespace {
+
+// Model files from this size on are imported with huge pages (spawn_worker).
+constexpr std::uintmax_t kHugePagesFrom = 2u << 20;
+
+// Which worker a file gets. Forking costs a copy of the caller's page tables
+// and, in the child, copy-on-write faults on the caller's freed heap; a fresh
+// worker program costs its start (a few ms) and first touches of its pages,
+// which huge pages make cheap. Measured in the benchmark binary: below about
+// 2 MB the fork is faster (a 40 KB GLB 8-13 ms against 12-18 ms), above it
+// the fresh program (the 100k-face OBJ 692 -> 213 ms).
+// ARCHCOLLAGE_IMPORT_SPAWN_FROM (bytes) moves the line; 0 spawns always.
+bool spawns_worker(const fs::path& path) {
+  std::uintmax_t from = 2u << 20;
+  if (const char* env = std::getenv("ARCHCOLLAGE_IMPORT_SPAWN_FROM"); env && *env) from = std::strtoull(env, nullptr, 10);
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  return !ec && size >= from;
+}
+
+// Starts the worker executable with the pipe's write end as its standard
+// output and /dev/null as its input. Returns its pid, or -1 with `err` set.
+pid_t spawn_worker(const fs::path& worker, int write_fd, const fs::path& path, const ImportOptions& options,
+                   std::uint64_t memory, int& err) {
+  char tolerance[64];
+  std::snprintf(tolerance, sizeof tolerance, "%.17g", options.weld_tolerance);
+  const std::string memory_text = std::to_string(memory);
+  const std::string program = worker.string(), file = path.string();
+  char* argv[] = {const_cast<char*>(program.c_str()), const_cast<char*>(file.c_str()), tolerance,
+                  const_cast<char*>(memory_text.c_str()), nullptr};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, write_fd, 1);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  // A large model's worker keeps its heap on transparent huge pages: a fresh
+  // process faults in every page it touches, and on this project's VM a
+  // fault costs ~14 µs; 2 MB pages cut that by up to 512x (measured: the
+  // 100k-face OBJ 692 -> 213 ms). Zeroing a 2 MB page costs more than a small
+  // import saves, so files under kHugePagesFrom keep 4 KB pages. The memory
+  // goes when the worker exits, so the larger pages cost nothing that lasts.
+  std::error_code ec;
+  const bool huge_pages = fs::file_size(path, ec) >= kHugePagesFrom && !ec;
+  std::vector<std::string> env_text;
+  bool tunables = !huge_pages;
+  for (char** e = environ; e && *e; ++e) {
+    std::string entry = *e;
+    if (huge_pages && entry.starts_with("GLIBC_TUNABLES=")) {
+      entry += entry.size() > 15 ? ":glibc.malloc.hugetlb=1" : "glibc.malloc.hugetlb=1";
+      tunables = true;
+    }
+    env_text.push_back(std::move(entry));
+  }
+  if (!tunables) env_text.emplace_back("GLIBC_TUNABLES=glibc.malloc.hugetlb=1");
+  std::vector<char*> envp;
+  for (std::string& e : env_text) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  pid_t pid = -1;
+  err = ::posix_spawn(&pid, program.c_str(), &actions, nullptr, argv, envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  return err == 0 ? pid : -1;
+}
+
 std::string reader_name(const fs::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::toupper(c)); });
@@ -216,16 +307,22 @@ ImportedModel import_mesh_isolated(const fs::path& path, const ImportOptions& op
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw MeshIoError(path, std::string("cannot start the import: ") + std::strerror(errno));
   const std::uint64_t memory = limits.memory_bytes ? limits.memory_bytes : default_memory();
-  const pid_t pid = ::fork();
+  pid_t pid = -1;
+  int err = 0;
+  if (const auto worker = spawns_worker(path) ? detail::import_worker_executable() : std::nullopt) {
+    pid = spawn_worker(*worker, fds[1], path, options, memory, err);
+  } else {
+    pid = ::fork();
+    err = errno;
+    if (pid == 0) {
+      ::close(fds[0]);
+      detail::serve_import(fds[1], path, options, memory);
+    }
+  }
   if (pid < 0) {
-    const int err = errno;
     ::close(fds[0]);
     ::close(fds[1]);
     throw MeshIoError(path, std::string("cannot start the import: ") + std::strerror(err));
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    run_worker(fds[1], path, options, memory);
   }
   ::close(fds[1]);
 
