@@ -125,3 +125,21 @@ TEST_P(IsolatedImport, AnImportPastTheMemoryLimitFailsAndTheCallerCarriesOn) {
   EXPECT_EQ(tools::import_mesh_isolated(dir / "big.obj").mesh.face_count(), 400000u);
 }
 #endif
+
+// The options reach the worker, forked or started as a program.
+TEST_P(IsolatedImport, TheImportOptionsReachTheWorker) {
+  const auto dir = testsupport::scratch_dir(std::string("isolated_options_") + (GetParam()[0] == '0' ? "spawned" : "forked"));
+  const auto obj = write_text(dir / "cube.obj",
+                              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                              "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  tools::ImportOptions options;
+  options.limits.max_faces = 6;
+  EXPECT_EQ(tools::import_mesh_isolated(obj, options).mesh.face_count(), 6u);
+  options.limits.max_faces = 5;
+  try {
+    (void)tools::import_mesh_isolated(obj, options);
+    ADD_FAILURE() << "the face limit did not reach the worker";
+  } catch (const tools::MeshIoError& e) {
+    EXPECT_NE(std::string(e.what()).find("cube.obj"), std::string::npos) << e.what();
+  }
+}

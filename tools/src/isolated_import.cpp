@@ -247,10 +247,19 @@ pid_t spawn_worker(const fs::path& worker, int write_fd, const fs::path& path, c
                    std::uint64_t memory, int& err) {
   char tolerance[64];
   std::snprintf(tolerance, sizeof tolerance, "%.17g", options.weld_tolerance);
-  const std::string memory_text = std::to_string(memory);
-  const std::string program = worker.string(), file = path.string();
-  char* argv[] = {const_cast<char*>(program.c_str()), const_cast<char*>(file.c_str()), tolerance,
-                  const_cast<char*>(memory_text.c_str()), nullptr};
+  const ImportLimits& l = options.limits;
+  std::vector<std::string> args = {worker.string(),
+                                   path.string(),
+                                   tolerance,
+                                   std::to_string(l.max_node_depth),
+                                   std::to_string(l.max_instances),
+                                   std::to_string(l.max_faces),
+                                   std::to_string(l.max_texture_pixels),
+                                   std::to_string(memory)};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string& program = args.front();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, write_fd, 1);
@@ -278,7 +287,7 @@ pid_t spawn_worker(const fs::path& worker, int write_fd, const fs::path& path, c
   for (std::string& e : env_text) envp.push_back(e.data());
   envp.push_back(nullptr);
   pid_t pid = -1;
-  err = ::posix_spawn(&pid, program.c_str(), &actions, nullptr, argv, envp.data());
+  err = ::posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   return err == 0 ? pid : -1;
 }
