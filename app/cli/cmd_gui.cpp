@@ -3,7 +3,11 @@
 #include <imgui.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
 #include <cstdlib>
 #include <iostream>
 
@@ -74,6 +78,35 @@ class FrameCounterFile {
   std::uint64_t frames_ = 0;
 };
 
+// ARCHCOLLAGE_FRAME_TIMES=FILE: each frame's duration (from the start of one
+// frame's callback to the next one's) in milliseconds and whether the
+// collage worker was busy (running, or its result not yet collected) when
+// it began, one "MS BUSY" line a frame, written when the window closes.
+// Tests compare the frames during a run with the frames before it.
+class FrameTimesFile {
+ public:
+  FrameTimesFile() {
+    if (const char* path = std::getenv("ARCHCOLLAGE_FRAME_TIMES"); path && *path) path_ = path;
+  }
+  void frame_began(bool collage_busy) {
+    if (path_.empty()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (last_) text_ += std::to_string(std::chrono::duration<double, std::milli>(now - *last_).count()) + " " +
+                        (last_busy_ ? "1" : "0") + "\n";
+    last_ = now;
+    last_busy_ = collage_busy;
+  }
+  void write() const {
+    if (!path_.empty()) tools::write_file_atomically(path_, std::span<const char>(text_.data(), text_.size()));
+  }
+
+ private:
+  std::filesystem::path path_;
+  std::optional<std::chrono::steady_clock::time_point> last_;
+  bool last_busy_ = false;
+  std::string text_;
+};
+
 }  // namespace
 
 int run_gui(const ParsedArgs& args) {
@@ -110,8 +143,10 @@ int run_gui(const ParsedArgs& args) {
       w.request_close();
     };
     FrameCounterFile frame_counter;
+    FrameTimesFile frame_times;
     window.run(composer.scene(), [&](engine::Window& w) {
       frame_counter.count_frame();
+      frame_times.frame_began(composer.collage_busy());
       if (!closing && glfwWindowShouldClose(w.glfw_window()) && !composer.confirm_close())
         glfwSetWindowShouldClose(w.glfw_window(), GLFW_FALSE);
       double x = 0, y = 0;
@@ -139,6 +174,7 @@ int run_gui(const ParsedArgs& args) {
         }
       }
     });
+    frame_times.write();
   }
   return finish_with_validation(*context, code);
 }

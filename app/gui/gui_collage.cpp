@@ -9,6 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "component_source.hpp"
 #include "composition_geometry.hpp"
 #include "tools/model_units.hpp"
 
@@ -87,8 +88,12 @@ void CollagePanel::run(tools::PolygonMesh composition_mesh, ComponentLibrary& li
     case CollageTargetKind::massing:
       request.target = massing_mesh(massing_);
       break;
+    case CollageTargetKind::model_file:
+      if (target_file_.empty()) throw std::runtime_error("no model file chosen as the target");
+      break;  // read on the worker thread: a large file takes seconds
   }
-  ghost_ = request.target;
+  if (target_kind_ == CollageTargetKind::model_file) ghost_.reset();
+  else ghost_ = request.target;
   request.components.clear();
   for (const ComponentSummary& c : library.list())
     if (labels_[c.label] && !(target_kind_ == CollageTargetKind::component && c.id == target_component_))
@@ -103,7 +108,9 @@ void CollagePanel::run(tools::PolygonMesh composition_mesh, ComponentLibrary& li
     fraction_ = 0.0;
     result_.reset();
   }
-  worker_ = std::thread([this, request = std::move(request)] {
+  std::filesystem::path model_file;
+  if (target_kind_ == CollageTargetKind::model_file) model_file = target_file_;
+  worker_ = std::thread([this, request = std::move(request), model_file]() mutable {
     Finished f;
     tools::CollageControl control;
     control.cancel = &cancel_;
@@ -114,6 +121,11 @@ void CollagePanel::run(tools::PolygonMesh composition_mesh, ComponentLibrary& li
       return !cancel_.load();
     };
     try {
+      if (!model_file.empty()) {
+        control.progress("reading " + model_file.filename().string(), 0.0);
+        request.target = load_component(model_file.string(), std::nullopt, FileUnits::metres).mesh;
+        f.target = request.target;
+      }
       f.outcome = session_->run(request, control);
     } catch (const tools::CollageCancelled&) {
       f.error = "cancelled";
@@ -140,6 +152,7 @@ std::optional<CollagePanel::Finished> CollagePanel::take_finished() {
   std::optional<Finished> f = std::move(result_);
   result_.reset();
   finished_ = false;
+  if (f && f->target) ghost_ = std::move(f->target);
   if (f && f->outcome) last_ = f->outcome;
   if (f) message_ = f->outcome ? std::to_string(f->outcome->parts.size()) + " parts, " +
                                      std::to_string(int(std::round(f->outcome->coverage * 100))) + "% of the target covered"
@@ -177,6 +190,8 @@ CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> s
   ImGui::RadioButton("Composition", &kind, int(CollageTargetKind::composition));
   ImGui::SameLine();
   ImGui::RadioButton("Component", &kind, int(CollageTargetKind::component));
+  ImGui::SameLine();
+  ImGui::RadioButton("Model file", &kind, int(CollageTargetKind::model_file));
   target_kind_ = CollageTargetKind(kind);
   if (target_kind_ == CollageTargetKind::massing) {
     ImGui::TextDisabled("boxes W x D x H [at X,Z], metres, ';' between");
@@ -191,6 +206,11 @@ CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> s
   } else if (target_kind_ == CollageTargetKind::component) {
     int id = int(target_component_);
     if (ImGui::InputInt("component id", &id)) target_component_ = std::max(0, id);
+  } else if (target_kind_ == CollageTargetKind::model_file) {
+    if (ImGui::Button("Choose...")) asked.choose_model_file = true;
+    ImGui::SameLine();
+    ImGui::TextUnformatted(target_file_.empty() ? "(no file)" : target_file_.filename().string().c_str());
+    if (!target_file_.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", target_file_.string().c_str());
   }
 
   ImGui::Separator();
@@ -412,16 +432,18 @@ void CollageTool::swap(InstanceId id, std::size_t alternative) {
   tools_.apply(command);
 }
 
-void CollageTool::build(std::optional<InstanceId> selected) {
-  if (!open_ || !panel_) return;
+bool CollageTool::build(std::optional<InstanceId> selected) {
+  if (!open_ || !panel_) return false;
   std::optional<std::size_t> part;
   if (selected) part = part_index(*selected);
   const CollagePanel::Asked asked = panel_->build(&open_, part, tools_.library);
   if (asked.run) run();
-  if (!selected) return;
-  if (asked.swap_alternative) swap(*selected, *asked.swap_alternative);
-  if (asked.keep) keep(*selected);
-  if (asked.adjust || asked.disregard) adjust_region(*selected, asked.disregard);
+  if (selected) {
+    if (asked.swap_alternative) swap(*selected, *asked.swap_alternative);
+    if (asked.keep) keep(*selected);
+    if (asked.adjust || asked.disregard) adjust_region(*selected, asked.disregard);
+  }
+  return asked.choose_model_file;
 }
 
 void CollageTool::add_ghost(engine::Scene& scene, tools::Aabb& all) const {

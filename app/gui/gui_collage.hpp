@@ -32,7 +32,7 @@
 
 namespace app {
 
-enum class CollageTargetKind { composition, component, massing };
+enum class CollageTargetKind { composition, component, massing, model_file };
 
 class CollagePanel {
  public:
@@ -46,6 +46,10 @@ class CollagePanel {
   void set_target(CollageTargetKind kind) { target_kind_ = kind; }
   [[nodiscard]] CollageTargetKind target_kind() const { return target_kind_; }
   void set_target_component(std::int64_t id) { target_component_ = id; }
+  /// A model file (any format the importer reads), scaled to metres as
+  /// `library add` does; it is read on the worker thread when the run starts.
+  void set_target_file(std::filesystem::path path) { target_file_ = std::move(path); }
+  [[nodiscard]] const std::filesystem::path& target_file() const { return target_file_; }
   /// \throw std::invalid_argument as parse_massing.
   void set_massing(const std::string& text);
   /// Which labels' components are the elements.
@@ -63,6 +67,8 @@ class CollagePanel {
   void run(tools::PolygonMesh composition_mesh, ComponentLibrary& library);
   void cancel();
   [[nodiscard]] bool running() const { return worker_.joinable() && !finished_; }
+  /// Running, or ended with its result not yet taken.
+  [[nodiscard]] bool busy() const { return worker_.joinable(); }
   /// The stage and its done fraction, while running.
   [[nodiscard]] std::pair<std::string, double> progress() const;
   /// Once, when a run has ended: its outcome, or the error that ended it (a
@@ -70,6 +76,7 @@ class CollagePanel {
   struct Finished {
     std::optional<CollageOutcome> outcome;
     std::string error;
+    std::optional<tools::PolygonMesh> target;  ///< a model file's target, as read (shown as the ghost)
   };
   [[nodiscard]] std::optional<Finished> take_finished();
   /// The outcome with part `part` replaced by its alternative `alternative`
@@ -91,6 +98,7 @@ class CollagePanel {
     bool run = false;
     std::optional<std::size_t> swap_alternative;  ///< for the selected part
     bool keep = false, disregard = false, adjust = false;  ///< for the selected part
+    bool choose_model_file = false;  ///< the file panel, for the target
   };
   Asked build(bool* open, std::optional<std::size_t> selected_part, ComponentLibrary& library);
 
@@ -100,6 +108,7 @@ class CollagePanel {
   std::filesystem::path library_path_;
   CollageTargetKind target_kind_ = CollageTargetKind::massing;
   std::int64_t target_component_ = 0;
+  std::filesystem::path target_file_;
   std::vector<MassingBox> massing_;
   std::array<char, 256> massing_text_{};
   std::map<std::string, bool> labels_{{"top", true}, {"central", true}, {"bottom", true}, {"side", true}};
@@ -131,6 +140,7 @@ class CollageTool {
   /// The window, opened.
   CollagePanel& panel();
   [[nodiscard]] bool running() const { return panel_ && panel_->running(); }
+  [[nodiscard]] bool busy() const { return panel_ && panel_->busy(); }
   /// Starts a run with the window's settings; the composition as target is
   /// what is on screen less the last run's parts not kept.
   /// \throw std::runtime_error when a run is going or there is no target or element.
@@ -147,8 +157,10 @@ class CollageTool {
   void adjust_region(InstanceId id, bool disregard);
   /// Replaces part `id` by alternative `alternative` of its spot (one undo step).
   void swap(InstanceId id, std::size_t alternative);
-  /// The window, when open; what its buttons ask for the selected part is done after it is drawn.
-  void build(std::optional<InstanceId> selected);
+  /// The window, when open; what its buttons ask for the selected part is
+  /// done after it is drawn. Returns true when it asks for the file panel
+  /// to choose a model file as the target (the composer's, purpose "collage-target").
+  bool build(std::optional<InstanceId> selected);
   /// The target as a ghost: its polygons' edges (a large target, its box); extends `all` by it.
   void add_ghost(engine::Scene& scene, tools::Aabb& all) const;
 

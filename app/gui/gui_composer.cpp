@@ -320,6 +320,10 @@ void Composer::confirm_path() {
   files_.confirm(
       [this](const std::string& purpose, const std::filesystem::path& p) {
         if (purpose == "open") open(p);
+        else if (purpose == "collage-target") {
+          collage_.panel().set_target_file(p);
+          collage_.panel().set_target(CollageTargetKind::model_file);
+        }
         else if (purpose == "export") export_model(p);
         else save(p);
       },
@@ -366,7 +370,9 @@ void Composer::build_ui() {
   guarded([&] { add = palette_.build(); });
   std::optional<Inspector::Edit> edit;
   guarded([&] { edit = inspector_.build(tool_, selected_, status_, status_error_); });
-  guarded([&] { collage_.build(selected_); });
+  guarded([&] {
+    if (collage_.build(selected_)) ask_for_path("collage-target");
+  });
   if (segment_open_ && segment_)
     guarded([&] {
       if (const auto added = segment_->build(&segment_open_)) {

@@ -61,7 +61,8 @@ class Composer {
   [[nodiscard]] bool asking_to_discard() const { return files_.asking_to_discard(); }
   void open(const std::filesystem::path& path);
   /// The file panel (gui_file_browser.hpp) as File > Open, Save as and
-  /// Export bring it up: `purpose` is "open", "save" or "export".
+  /// Export bring it up: `purpose` is "open", "save" or "export"; the
+  /// Collage window's "Choose..." brings it up for "collage-target".
   void ask_for_path(const std::string& purpose);
   /// The file panel while it is up (for scripts: a click on an entry), else null.
   [[nodiscard]] FileBrowser* file_browser() { return files_.browser(); }
@@ -84,6 +85,8 @@ class Composer {
   /// \throw std::runtime_error when a run is going or there is no target or element.
   void run_collage() { collage_.run(); }
   [[nodiscard]] bool collage_running() const { return collage_.running(); }
+  /// A run is going or its result is not yet in the document.
+  [[nodiscard]] bool collage_busy() const { return collage_.busy(); }
   /// Per frame: puts a finished run's parts into the document (one undo
   /// step, replacing the previous run's parts not kept) or reports its error.
   /// Returns true when a run ended this frame.

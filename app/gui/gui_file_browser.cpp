@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include "gui_imgui_scope.hpp"
+#include "tools/mesh_io.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -144,15 +145,17 @@ bool FileBrowser::build(float width, float listing_height) {
 
 void FilePanel::show(const std::string& purpose, const std::filesystem::path& folder,
                      const std::optional<std::filesystem::path>& document) {
-  if (purpose != "open" && purpose != "save" && purpose != "export")
-    throw std::invalid_argument("no file panel for '" + purpose + "' (open, save or export)");
+  if (purpose != "open" && purpose != "save" && purpose != "export" && purpose != "collage-target")
+    throw std::invalid_argument("no file panel for '" + purpose + "' (open, save, export or collage-target)");
   purpose_ = purpose;
   open_popup_ = true;
   std::string name;
   if (purpose == "save") name = document ? document->filename().string() : "untitled.archcollage";
   if (purpose == "export") name = (document ? document->stem().string() : std::string("untitled")) + ".glb";
   browser_.show(folder, name,
-                purpose == "export" ? std::vector<std::string>{".glb", ".obj"} : std::vector<std::string>{".archcollage"});
+                purpose == "export"           ? std::vector<std::string>{".glb", ".obj"}
+                : purpose == "collage-target" ? tools::import_extensions()
+                                              : std::vector<std::string>{".archcollage"});
 }
 
 void FilePanel::confirm(const CarryOut& carry_out, const Report& report) {
@@ -216,6 +219,7 @@ FilePanel::Asked FilePanel::build(const std::string& status, bool status_error, 
   if (const auto popup = gui_scope::popup_modal("File")) {
     const char* what = purpose_ == "open"     ? "Open composition (.archcollage)"
                        : purpose_ == "export" ? "Export as (.glb or .obj)"
+                       : purpose_ == "collage-target" ? "Model file as the collage's target"
                                               : "Save composition as (.archcollage)";
     ImGui::TextUnformatted(what);
     if (browser_.build(480.0f, 240.0f) | ImGui::Button("OK")) asked.confirm = true;  // |: the button is drawn either way

@@ -59,7 +59,8 @@ class FileBrowser {
 };
 
 /// The composer's file panel: File > Open, Save as and Export bring up a
-/// FileBrowser in a popup for one purpose ("open", "save" or "export"), and
+/// FileBrowser in a popup for one purpose ("open", "save", "export", or
+/// "collage-target": a model file as the Collage window's target), and
 /// OK carries it out; also the questions about documents: "discard unsaved
 /// changes?" that New, Open and closing the window ask first, and "recover
 /// unsaved work?" after a session that did not end (autosave.hpp). The composer carries out what is
@@ -107,7 +108,7 @@ class FilePanel {
 
  private:
   FileBrowser browser_;
-  std::string purpose_;        // "open", "save", "export"; empty while no file panel is up
+  std::string purpose_;        // "open", "save", "export", "collage-target"; empty while no file panel is up
   bool open_popup_ = false;    // open the file panel at the next frame
   bool close_popup_ = false;   // the file panel's choice was carried out
   std::optional<std::filesystem::path> last_folder_;

@@ -206,11 +206,14 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
         panel.set_target(CollageTargetKind::massing);
       } else if (w[1] == "composition") {
         panel.set_target(CollageTargetKind::composition);
+      } else if (w[1] == "file" && w.size() == 3) {
+        panel.set_target_file(w[2]);
+        panel.set_target(CollageTargetKind::model_file);
       } else if (w[1] == "component" && w.size() == 3) {
         panel.set_target_component(whole(line, 2, 0, kLargestWhole, "a component id"));
         panel.set_target(CollageTargetKind::component);
       } else {
-        throw std::runtime_error("collage-target massing BOXES | composition | component ID");
+        throw std::runtime_error("collage-target massing BOXES | composition | component ID | file PATH");
       }
     } else if (a == "collage-elements") {
       CollagePanel& panel = composer.collage_panel();

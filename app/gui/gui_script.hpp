@@ -22,7 +22,7 @@
 //                             fractions of the other two extents, in x, y, z order;
 //                             tilted about the first other axis by DEGREES)
 //   segment-add NAME          (segments by the cuts and adds the model to the library)
-//   file-panel open|save|export|segment
+//   file-panel open|save|export|collage-target|segment
 //                             (File > Open, Save as, Export, Segment: the file panel or
 //                             the Segment window's model chooser, as the menu shows them)
 //   browse NAME               (a click on an entry of the panel's listing: "..", a folder, a file)
@@ -30,7 +30,7 @@
 //   key r|s|m|z|y|plus|minus|delete|escape [shift|ctrl|ctrl+shift]
 //                             (a key press, as the window passes it on)
 //   recover / decline-recovery (answers "recover unsaved work?" after a crash)
-//   collage-target massing W x D x H [at X,Z] [; ...] | composition | component ID
+//   collage-target massing W x D x H [at X,Z] [; ...] | composition | component ID | file PATH (a model file)
 //   collage-elements LABEL...  (the labels whose components are the elements)
 //   collage-param NAME VALUE   (alpha, min-size, visibility, overlap, coverage, max-elements, upright, finish)
 //   collage-run / collage-cancel / collage-wait (until the run's parts are in the document)

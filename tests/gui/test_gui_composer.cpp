@@ -19,7 +19,9 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <algorithm>
 #include <array>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -1116,4 +1118,91 @@ TEST(GuiComposer, CollageStylesInTheViewMenu) {
   }
   EXPECT_GT(darker, 200u) << "depth darkening darkened nothing";
   EXPECT_LT(brighter, darker / 20 + 10) << "depth darkening brightened pixels";
+}
+
+// The collage is computed off the UI thread: while it runs the window keeps
+// drawing at its usual pace. What is asserted: the run spans many frames
+// (it is not computed inside one), and no frame while the worker is busy —
+// the result's arrival in the document included — takes more than 100 ms
+// longer than the slowest frame of the same window, Collage window open,
+// before the run (the machine's own pace, so a slow machine is accounted for).
+TEST(GuiComposer, CollageRunKeepsTheWindowDrawing) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_collage_frames");
+  ASSERT_EQ(run("library list", dir).exit_code, 0);
+  const auto times = dir / "frames.txt";
+  ::setenv("ARCHCOLLAGE_FRAME_TIMES", times.c_str(), 1);
+  run_gui_script(dir, "frames",
+                 "collage-target massing 24x10x16; 5x5x26 at 18,5\n"
+                 "collage-elements central bottom\n"
+                 "collage-param max-elements 8\n"
+                 "wait 60\n"
+                 "collage-run\ncollage-wait\n"
+                 "wait 10\nquit\n");
+  ::unsetenv("ARCHCOLLAGE_FRAME_TIMES");
+  if (HasFatalFailure()) return;
+  std::ifstream in(times);
+  ASSERT_TRUE(in) << "no frame times written to " << times;
+  std::vector<double> idle, busy;
+  double ms = 0;
+  int flag = 0;
+  bool seen_busy = false;
+  for (int frame = 0; in >> ms >> flag; ++frame) {
+    if (flag) {
+      busy.push_back(ms);
+      seen_busy = true;
+    } else if (!seen_busy && frame >= 10) {  // the first frames build pipelines and fonts
+      idle.push_back(ms);
+    }
+  }
+  ASSERT_GE(idle.size(), 30u);
+  ASSERT_GE(busy.size(), 5u) << "the run took " << busy.size() << " frames: was it computed in the UI thread?";
+  const double slowest_idle = *std::max_element(idle.begin(), idle.end());
+  const double slowest_busy = *std::max_element(busy.begin(), busy.end());
+  std::cout << "frames before the run: " << idle.size() << ", slowest " << slowest_idle << " ms; during: " << busy.size()
+            << ", slowest " << slowest_busy << " ms\n";
+  EXPECT_LE(slowest_busy, slowest_idle + 100.0) << "a frame during the run took " << slowest_busy << " ms";
+}
+
+// A model file as the collage's target, chosen in the file panel as a
+// person does ("Choose..." in the Collage window): a 30 m x 18 m x 12 m
+// block written here, so its box is known without the importer. The parts'
+// union must stand where the block is and be about its size.
+TEST(GuiComposer, CollageOfAModelFileChosenInTheFilePanel) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_collage_file");
+  ASSERT_EQ(run("library list", dir).exit_code, 0);
+  std::filesystem::create_directories(dir / "targets");
+  clitest::write_box_obj(dir / "targets" / "block.obj", 30, 18, 12);
+  const auto out = dir / "collage.archcollage";
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(dir, "file",
+                                         "collage-elements central bottom top\n"
+                                         "collage-param max-elements 10\n"
+                                         // Saved once, so the file panel starts in dir.
+                                         "save " + (dir / "empty.archcollage").string() + "\n"
+                                         "file-panel collage-target\nbrowse targets\nbrowse block.obj\nbrowse-ok\n"
+                                         "collage-run\ncollage-wait\n"
+                                         "save " + out.string() + "\nquit\n"));
+  const app::Composition doc = app::load_composition(out);
+  ASSERT_GE(doc.instances().size(), 2u) << "the collage placed too little";
+  tools::Aabb all;
+  for (const app::Instance& i : doc.instances()) all.extend(app::instance_world_mesh(doc, i.id).bounding_box());
+  const tools::Vec3 want_min{0, 0, 0}, want_max{30, 18, 12};
+  std::cout << "parts' box " << all.min.x << "," << all.min.y << "," << all.min.z << " to " << all.max.x << ","
+            << all.max.y << "," << all.max.z << "\n";
+  // Within a fifth of the block's largest side (6 m) at every face of the box.
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_NEAR(all.min[axis], want_min[axis], 6.0) << "axis " << axis;
+    EXPECT_NEAR(all.max[axis], want_max[axis], 6.0) << "axis " << axis;
+  }
+
+  // A file the importer cannot read ends the run with an error naming it, the document untouched.
+  write(dir / "targets" / "broken.obj", "v 1 2\nf 1 2 3\n");
+  const auto bad = dir / "bad.archcollage";
+  write(dir / "broken.txt", "collage-target file " + (dir / "targets" / "broken.obj").string() +
+                                "\ncollage-run\ncollage-wait\nsave " + bad.string() + "\nquit\n");
+  const auto r = run(gui(dir / "broken.txt", dir / "broken.png"), dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("broken.obj"), std::string::npos) << "the error does not name the file: " << r.err;
+  EXPECT_TRUE(app::load_composition(bad).instances().empty());
 }
