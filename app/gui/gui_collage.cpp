@@ -40,12 +40,55 @@ void CollagePanel::set_label(const std::string& label, bool on) {
   labels_[label] = on;
 }
 
-void CollagePanel::set_parameter(const std::string& name, double value) {
+void CollagePanel::set_parameter(const std::string& name, double value) { set_collage_parameter(request_, name, value); }
+
+double CollagePanel::parameter(const std::string& name) const {
+  const tools::AssemblyParams& a = request_.assembly;
+  if (name == "alpha") return a.alpha;
+  if (name == "min-size") return a.min_size;
+  if (name == "visibility") return a.visibility;
+  if (name == "overlap") return a.overlap;
+  if (name == "coverage") return a.target_coverage;
+  if (name == "max-elements") return double(a.max_elements);
+  throw std::invalid_argument("'" + name + "' is not a collage parameter one can step (" + navigable_names() + ")");
+}
+
+std::optional<tools::AssemblyParams> CollagePanel::stepped(const std::string& name, int direction) const {
+  CollageRequest r = request_;
+  try {
+    set_collage_parameter(r, name, parameter(name) + direction * parameter_step(name));
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // past the parameter's range
+  }
+  return r.assembly;
+}
+
+CollageOutcome CollagePanel::navigate(const std::string& name, int direction) {
+  if (running()) throw std::logic_error("a collage is being computed");
+  if (!last_) throw std::logic_error("run the collage once before stepping its parameters");
+  const double from = parameter(name), to = from + direction * parameter_step(name);
+  try {
+    set_parameter(name, to);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(name + " cannot go " + (direction > 0 ? "up" : "down") + " from " +
+                                std::to_string(from) + ": " + e.what());
+  }
+  last_ = session_->reassemble(request_.assembly, true);
+  ++outcome_revision_;
+  return *last_;
+}
+
+CollageOutcome CollagePanel::neighbour(const tools::AssemblyParams& params) {
+  if (running()) throw std::logic_error("a collage is being computed");
+  return session_->reassemble(params, false);
+}
+
+void set_collage_parameter(CollageRequest& request, const std::string& name, double value) {
   auto share = [&](double& field) {
     if (!(value >= 0.0 && value <= 1.0)) throw std::invalid_argument(name + " is a share between 0 and 1");
     field = value;
   };
-  tools::AssemblyParams& a = request_.assembly;
+  tools::AssemblyParams& a = request.assembly;
   if (name == "alpha") {
     if (!(value >= 0.0) || !std::isfinite(value)) throw std::invalid_argument("alpha must be 0 or more");
     a.alpha = value;
@@ -62,9 +105,9 @@ void CollagePanel::set_parameter(const std::string& name, double value) {
     if (!(value >= 1.0 && value <= 1000.0)) throw std::invalid_argument("max-elements is 1 to 1000");
     a.max_elements = std::size_t(value);
   } else if (name == "upright") {
-    request_.match.mode = value != 0.0 ? tools::FrameMode::upright : tools::FrameMode::free;
+    request.match.mode = value != 0.0 ? tools::FrameMode::upright : tools::FrameMode::free;
   } else if (name == "finish") {
-    request_.finish = value != 0.0;
+    request.finish = value != 0.0;
   } else {
     throw std::invalid_argument("'" + name +
                                 "' is not a collage parameter (alpha, min-size, visibility, overlap, coverage, "
@@ -153,7 +196,7 @@ std::optional<CollagePanel::Finished> CollagePanel::take_finished() {
   result_.reset();
   finished_ = false;
   if (f && f->target) ghost_ = std::move(f->target);
-  if (f && f->outcome) last_ = f->outcome;
+  if (f && f->outcome) last_ = f->outcome, ++outcome_revision_;
   if (f) message_ = f->outcome ? std::to_string(f->outcome->parts.size()) + " parts, " +
                                      std::to_string(int(std::round(f->outcome->coverage * 100))) + "% of the target covered"
                                : f->error;
@@ -167,16 +210,19 @@ CollageOutcome CollagePanel::adjust_region(const std::vector<std::size_t>& regio
   for (const ComponentSummary& c : library.list())
     if (labels_[c.label]) elements.push_back(c.id);
   last_ = session_->adjust_region(region, keep, disregard, request_.assembly, elements);
+  ++outcome_revision_;
   return *last_;
 }
 
 CollageOutcome CollagePanel::swap(std::size_t part, std::size_t alternative) {
   if (running()) throw std::logic_error("a collage is being computed");
   last_ = session_->swap(part, alternative);
+  ++outcome_revision_;
   return *last_;
 }
 
-CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> selected_part, ComponentLibrary& library) {
+CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> selected_part, ComponentLibrary& library,
+                                        engine::Context& gpu) {
   Asked asked;
   ImGui::SetNextWindowPos({290, 40}, ImGuiCond_FirstUseEver);
   // End() runs however the body leaves (an exception from the library included).
@@ -248,6 +294,7 @@ CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> s
     asked.run = true;
   }
   if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
+  asked.navigate = navigator_.build(*this, library, gpu);
 
   if (last_ && selected_part && *selected_part < last_->parts.size()) {
     ImGui::Separator();
@@ -410,6 +457,13 @@ void CollageTool::apply(const CollageOutcome& outcome, bool whole, const std::st
                 false);
 }
 
+void CollageTool::navigate(const std::string& name, int direction) {
+  if (!panel_) throw std::runtime_error("run the collage once before stepping its parameters");
+  const CollageOutcome outcome = panel_->navigate(name, direction);
+  apply(outcome, false, "Collage " + name + (direction > 0 ? " up" : " down") + " (" +
+                            std::to_string(outcome.parts.size()) + " parts)");
+}
+
 void CollageTool::swap(InstanceId id, std::size_t alternative) {
   const auto index = part_index(id);
   if (!index || !panel_) throw std::runtime_error("instance " + std::to_string(id) + " is not a part of the last collage");
@@ -436,8 +490,9 @@ bool CollageTool::build(std::optional<InstanceId> selected) {
   if (!open_ || !panel_) return false;
   std::optional<std::size_t> part;
   if (selected) part = part_index(*selected);
-  const CollagePanel::Asked asked = panel_->build(&open_, part, tools_.library);
+  const CollagePanel::Asked asked = panel_->build(&open_, part, tools_.library, tools_.gpu);
   if (asked.run) run();
+  if (asked.navigate) navigate(asked.navigate->first, asked.navigate->second);
   if (selected) {
     if (asked.swap_alternative) swap(*selected, *asked.swap_alternative);
     if (asked.keep) keep(*selected);

@@ -28,11 +28,17 @@
 #include "collage_session.hpp"
 #include "component_library.hpp"
 #include "gui_tool_context.hpp"
+#include "gui_collage_navigation.hpp"
 #include "massing.hpp"
 
 namespace app {
 
 enum class CollageTargetKind { composition, component, massing, model_file };
+
+/// Sets a parameter of `request` by name: alpha, min-size, visibility,
+/// overlap, coverage, max-elements, upright (0/1), finish (0/1).
+/// \throw std::invalid_argument for an unknown name or a value out of range.
+void set_collage_parameter(CollageRequest& request, const std::string& name, double value);
 
 class CollagePanel {
  public:
@@ -58,6 +64,19 @@ class CollagePanel {
   /// \throw std::invalid_argument for an unknown name or a value out of range.
   void set_parameter(const std::string& name, double value);
   [[nodiscard]] const CollageRequest& request() const { return request_; }
+  /// A parameter the navigation steps (navigable_names), by name. \throw std::invalid_argument for another.
+  [[nodiscard]] double parameter(const std::string& name) const;
+  /// The assembly parameters with `name` one step (parameter_step) up
+  /// (`direction` 1) or down (-1); nullopt when that leaves its range.
+  [[nodiscard]] std::optional<tools::AssemblyParams> stepped(const std::string& name, int direction) const;
+  /// The paper's parameter navigation (Figure 4): steps `name` and
+  /// re-assembles the last run's matches with it (fast: no matching).
+  /// \throw std::logic_error while running or before a run; std::invalid_argument past the range.
+  CollageOutcome navigate(const std::string& name, int direction);
+  /// The last run's matches assembled with `params`, the run left as it is (a neighbour's view).
+  [[nodiscard]] CollageOutcome neighbour(const tools::AssemblyParams& params);
+  /// Counts changes of the last outcome (a run, swap, region edit or step), so views of it know when to redraw.
+  [[nodiscard]] std::uint64_t outcome_revision() const { return outcome_revision_; }
 
   // --- running ----------------------------------------------------------------
   /// Starts a run on the worker thread. `composition_mesh` is the document's
@@ -99,8 +118,9 @@ class CollagePanel {
     std::optional<std::size_t> swap_alternative;  ///< for the selected part
     bool keep = false, disregard = false, adjust = false;  ///< for the selected part
     bool choose_model_file = false;  ///< the file panel, for the target
+    std::optional<std::pair<std::string, int>> navigate;  ///< a neighbour clicked: its parameter and step
   };
-  Asked build(bool* open, std::optional<std::size_t> selected_part, ComponentLibrary& library);
+  Asked build(bool* open, std::optional<std::size_t> selected_part, ComponentLibrary& library, engine::Context& gpu);
 
  private:
   void join();
@@ -126,6 +146,8 @@ class CollagePanel {
   std::optional<tools::PolygonMesh> ghost_;
   bool show_ghost_ = true;
   std::string message_;
+  std::uint64_t outcome_revision_ = 0;
+  CollageNavigator navigator_;
 };
 
 /// The Collage window in the composer: the panel (made on first use) and
@@ -155,6 +177,9 @@ class CollageTool {
   /// The paper's region control: "adjust" assembles the target part `id`
   /// covers again, "disregard" removes it and assembles its region without it.
   void adjust_region(InstanceId id, bool disregard);
+  /// Steps parameter `name` up (1) or down (-1) and puts the collage it
+  /// gives in place of the run's parts not kept (one undo step).
+  void navigate(const std::string& name, int direction);
   /// Replaces part `id` by alternative `alternative` of its spot (one undo step).
   void swap(InstanceId id, std::size_t alternative);
   /// The window, when open; what its buttons ask for the selected part is

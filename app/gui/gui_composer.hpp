@@ -99,6 +99,8 @@ class Composer {
   void adjust_collage_region(InstanceId id, bool disregard) { collage_.adjust_region(id, disregard); }
   /// Replaces the collage part `id` by alternative `alternative` of its spot (one undo step).
   void swap_collage_part(InstanceId id, std::size_t alternative) { collage_.swap(id, alternative); }
+  /// The parameter navigation: adopts the neighbour with `name` one step up (1) or down (-1). One undo step.
+  void navigate_collage(const std::string& name, int direction) { collage_.navigate(name, direction); }
   /// The Segment window (gui_segment.hpp), opened: cut a model file into library components.
   SegmentPanel& segment_panel();
   /// The Segment window if it is open, else null (opens nothing).

@@ -63,6 +63,10 @@ inline Scope menu(const char* label) {
   const bool shown = ImGui::BeginMenu(label);
   return {shown, shown, [] { ImGui::EndMenu(); }};
 }
+inline Scope combo(const char* label, const char* preview) {
+  const bool shown = ImGui::BeginCombo(label, preview);
+  return {shown, shown, [] { ImGui::EndCombo(); }};
+}
 inline Scope tab_bar(const char* id) {
   const bool shown = ImGui::BeginTabBar(id);
   return {shown, shown, [] { ImGui::EndTabBar(); }};

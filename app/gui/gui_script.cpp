@@ -30,7 +30,7 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
       {"recover", {0, 0}}, {"decline-recovery", {0, 0}},
       {"collage-target", {1, 12}}, {"collage-elements", {1, 4}}, {"collage-param", {2, 2}}, {"collage-run", {0, 0}},
       {"collage-wait", {0, 0}}, {"collage-cancel", {0, 0}}, {"collage-keep", {0, 1}}, {"collage-swap", {1, 2}},
-      {"collage-adjust", {0, 1}}, {"collage-disregard", {0, 1}}, {"style", {1, 1}},
+      {"collage-adjust", {0, 1}}, {"collage-navigate", {2, 2}}, {"collage-disregard", {0, 1}}, {"style", {1, 1}},
   };
   return all;
 }
@@ -230,6 +230,10 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
       const auto style = engine::parse_render_style(w[1]);
       if (!style) throw std::runtime_error("style is standard, back-to-front or depth-darkening");
       composer.set_render_style(*style);
+    }
+    else if (a == "collage-navigate") {
+      if (w[2] != "up" && w[2] != "down") throw std::runtime_error("collage-navigate PARAMETER up|down");
+      composer.navigate_collage(w[1], w[2] == "up" ? 1 : -1);
     }
     else if (a == "collage-adjust") composer.adjust_collage_region(id_at(line, 1, composer), false);
     else if (a == "collage-disregard") composer.adjust_collage_region(id_at(line, 1, composer), true);

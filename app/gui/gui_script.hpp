@@ -36,6 +36,7 @@
 //   collage-run / collage-cancel / collage-wait (until the run's parts are in the document)
 //   collage-keep [ID]          collage-swap ALTERNATIVE [ID]  (a part of the last run)
 //   collage-adjust [ID]        collage-disregard [ID]  (its region assembled again; without it)
+//   collage-navigate PARAM up|down (adopt the neighbour: PARAM one step up or down, re-assembled)
 //   style standard|back-to-front|depth-darkening      (View > the drawing style)
 //
 // touch and await let an outside driver take turns with the script (a test

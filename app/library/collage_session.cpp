@@ -173,6 +173,22 @@ CollageOutcome CollageSession::adjust_region(const std::vector<std::size_t>& reg
   return outcome_of(*s.result, *s.matches, s.library_ids, finish ? &*finish : nullptr);
 }
 
+CollageOutcome CollageSession::reassemble(const tools::AssemblyParams& params, bool adopt) {
+  State& s = *state_;
+  if (!s.result || !s.matches) throw std::logic_error("collage: run it once before changing its parameters");
+  tools::CollageResult result = tools::assemble_collage(*s.matches, params);
+  std::optional<tools::FinishReport> finish;
+  if (s.finish) {
+    std::vector<tools::PolygonMesh> meshes;
+    for (std::int64_t id : s.library_ids) meshes.push_back(s.meshes.at(id));
+    finish = tools::finish_architectural(result, *s.matches, meshes);
+  }
+  CollageOutcome out = outcome_of(result, *s.matches, s.library_ids, finish ? &*finish : nullptr);
+  out.reassembled_only = true;
+  if (adopt) s.result = std::move(result);
+  return out;
+}
+
 CollageOutcome CollageSession::swap(std::size_t part, std::size_t alternative) {
   State& s = *state_;
   if (!s.result || !s.matches) throw std::logic_error("collage: nothing to swap before a run");

@@ -83,6 +83,14 @@ class CollageSession {
                                const std::vector<std::size_t>& disregard, const tools::AssemblyParams& params,
                                const std::vector<std::int64_t>& elements, const tools::CollageControl& control = {});
 
+  /// The last run's matches assembled with `params` (about a millisecond
+  /// plus the finish: no matching), the finish as that run had it. With
+  /// `adopt` the result becomes the session's (later swaps and region edits
+  /// start from it); without, the session is unchanged (the parameter
+  /// navigation's neighbours).
+  /// \throw std::logic_error before a run, tools::CollageError.
+  CollageOutcome reassemble(const tools::AssemblyParams& params, bool adopt);
+
   /// The previous outcome with part `part` replaced by its alternative `alternative`.
   /// \throw std::out_of_range for indices out of range, std::logic_error before a run.
   CollageOutcome swap(std::size_t part, std::size_t alternative);

@@ -1206,3 +1206,50 @@ TEST(GuiComposer, CollageOfAModelFileChosenInTheFilePanel) {
   EXPECT_NE(r.err.find("broken.obj"), std::string::npos) << "the error does not name the file: " << r.err;
   EXPECT_TRUE(app::load_composition(bad).instances().empty());
 }
+
+// The parameter navigation (3D Collage, Figure 4): adopting the neighbour
+// with max-elements one step up gives one part more than the run it started
+// from and exactly the parts a run made directly with that value places;
+// the step is one undo step back to the first run's parts.
+TEST(GuiComposer, CollageNavigationAdoptsANeighboursParameters) {
+  REQUIRE_DISPLAY();
+  const auto dir = testsupport::scratch_dir("gui_collage_navigate");
+  ASSERT_EQ(run("library list", dir).exit_code, 0);
+  const std::string setup = "collage-target massing 30x12x18; 6x6x30 at 24,6\ncollage-elements central\n";
+  const auto first = dir / "first.archcollage", stepped = dir / "stepped.archcollage", undone = dir / "undone.archcollage",
+             direct = dir / "direct.archcollage";
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(dir, "navigate",
+                                         setup + "collage-param max-elements 3\ncollage-run\ncollage-wait\nwait 3\n"
+                                                 "save " + first.string() + "\n"
+                                                 "collage-navigate max-elements up\nwait 3\n"
+                                                 "save " + stepped.string() + "\nundo\n"
+                                                 "save " + undone.string() + "\nquit\n"));
+  ASSERT_NO_FATAL_FAILURE(run_gui_script(dir, "direct",
+                                         setup + "collage-param max-elements 4\ncollage-run\ncollage-wait\n"
+                                                 "save " + direct.string() + "\nquit\n"));
+  const app::Composition a = app::load_composition(first), b = app::load_composition(stepped),
+                         c = app::load_composition(direct);
+  ASSERT_EQ(a.instances().size(), 3u) << "the first run did not place its 3 parts";
+  EXPECT_EQ(b.instances().size(), 4u) << "the step up did not allow one part more";
+  ASSERT_EQ(b.instances().size(), c.instances().size());
+  for (std::size_t k = 0; k < b.instances().size(); ++k) {
+    const app::Instance& x = b.instances()[k];
+    const app::Instance& y = c.instances()[k];
+    EXPECT_EQ(b.asset(x.component).library_id, c.asset(y.component).library_id) << "part " << k;
+    const tools::Vec3 d = x.transform.translation - y.transform.translation;
+    EXPECT_LT(std::sqrt(glm::dot(d, d)), 1e-6) << "part " << k << " stands elsewhere";
+    EXPECT_LT(std::abs(std::abs(glm::dot(x.transform.rotation, y.transform.rotation)) - 1.0), 1e-9) << "part " << k;
+    EXPECT_NEAR(x.transform.scale.x, y.transform.scale.x, 1e-9) << "part " << k;
+  }
+  const app::Composition back = app::load_composition(undone);
+  ASSERT_EQ(back.instances().size(), a.instances().size());
+  for (std::size_t k = 0; k < a.instances().size(); ++k)
+    EXPECT_EQ(back.instances()[k].transform, a.instances()[k].transform);
+
+  // Past a parameter's range the step is refused with the reason, the document unchanged.
+  write(dir / "range.txt", setup + "collage-param max-elements 1\ncollage-run\ncollage-wait\n"
+                                   "collage-navigate max-elements down\nquit\n");
+  const auto r = run(gui(dir / "range.txt", dir / "range.png"), dir);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("max-elements cannot go down"), std::string::npos) << r.err;
+}
