@@ -294,7 +294,16 @@ CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> s
     asked.run = true;
   }
   if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
-  asked.navigate = navigator_.build(*this, library, gpu);
+  if (!running()) {
+    NavigatedCollage navigated{last_ ? &*last_ : nullptr, outcome_revision_,
+                               [this](const std::string& name) { return parameter(name); },
+                               [this](const std::string& name, int direction) -> std::optional<CollageOutcome> {
+                                 const auto params = stepped(name, direction);
+                                 if (!params) return std::nullopt;
+                                 return neighbour(*params);
+                               }};
+    asked.navigate = navigator_.build(navigated, library, gpu);
+  }
 
   if (last_ && selected_part && *selected_part < last_->parts.size()) {
     ImGui::Separator();

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "engine/png.hpp"
-#include "gui_collage.hpp"
 #include "gui_imgui_scope.hpp"
 
 namespace app {
@@ -49,23 +48,22 @@ ThumbnailCells CollageNavigator::render(const CollageOutcome& outcome, Component
   return make_thumbnail_cells(engine::decode_image((*maker_)(all)), kViewWidth, kViewHeight);
 }
 
-void CollageNavigator::redraw(CollagePanel& panel, ComponentLibrary& library, engine::Context& gpu) {
+void CollageNavigator::redraw(const NavigatedCollage& collage, ComponentLibrary& library, engine::Context& gpu) {
   views_.clear();
-  views_.push_back({"", 0, render(*panel.last_outcome(), library, gpu)});
+  views_.push_back({"", 0, render(*collage.current, library, gpu)});
   for (int slot : chosen_) {
     const std::string& name = navigable_parameters()[std::size_t(slot)];
     for (int direction : {-1, 1}) {
       View view{name, direction, std::nullopt};
-      if (const auto params = panel.stepped(name, direction))
-        view.cells = render(panel.neighbour(*params), library, gpu);
+      if (const auto outcome = collage.neighbour(name, direction)) view.cells = render(*outcome, library, gpu);
       views_.push_back(std::move(view));
     }
   }
 }
 
-std::optional<std::pair<std::string, int>> CollageNavigator::build(CollagePanel& panel, ComponentLibrary& library,
-                                                                   engine::Context& gpu) {
-  if (!panel.last_outcome() || panel.running()) return std::nullopt;
+std::optional<std::pair<std::string, int>> CollageNavigator::build(const NavigatedCollage& collage,
+                                                                   ComponentLibrary& library, engine::Context& gpu) {
+  if (!collage.current) return std::nullopt;
   ImGui::Separator();
   ImGui::TextUnformatted("Neighbours (click one to adopt its parameters)");
   const auto& names = navigable_parameters();
@@ -79,10 +77,10 @@ std::optional<std::pair<std::string, int>> CollageNavigator::build(CollagePanel&
   }
   // Redrawn when the collage or a parameter changed, not while a slider is held.
   std::vector<double> values;
-  for (const std::string& n : names) values.push_back(panel.parameter(n));
-  const auto key = std::make_pair(panel.outcome_revision(), values);
+  for (const std::string& n : names) values.push_back(collage.parameter(n));
+  const auto key = std::make_pair(collage.revision, values);
   if ((!shown_ || *shown_ != key || shown_choice_ != chosen_) && !ImGui::IsAnyItemActive()) {
-    redraw(panel, library, gpu);
+    redraw(collage, library, gpu);
     shown_ = key;
     shown_choice_ = chosen_;
   }
@@ -106,7 +104,7 @@ std::optional<std::pair<std::string, int>> CollageNavigator::build(CollagePanel&
       clicked = {view.parameter, view.direction};
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%s %s to %g", view.parameter.c_str(), view.direction > 0 ? "up" : "down",
-                        panel.parameter(view.parameter) + view.direction * parameter_step(view.parameter));
+                        collage.parameter(view.parameter) + view.direction * parameter_step(view.parameter));
   }
   return clicked;
 }

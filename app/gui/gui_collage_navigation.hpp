@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -23,8 +24,6 @@
 
 namespace app {
 
-class CollagePanel;
-
 /// The parameters the navigation steps, and "alpha, min-size, ..." for messages.
 [[nodiscard]] const std::vector<std::string>& navigable_parameters();
 [[nodiscard]] std::string navigable_names();
@@ -32,11 +31,20 @@ class CollagePanel;
 /// \throw std::invalid_argument for a parameter it does not step.
 [[nodiscard]] double parameter_step(const std::string& name);
 
+/// What the navigation is shown of the collage (by the Collage window).
+struct NavigatedCollage {
+  const CollageOutcome* current = nullptr;  ///< none before a run
+  std::uint64_t revision = 0;               ///< changes whenever the current collage does
+  std::function<double(const std::string&)> parameter;  ///< a navigable parameter's value
+  /// The collage with parameter `name` one step up (1) or down (-1); nullopt past its range.
+  std::function<std::optional<CollageOutcome>(const std::string& name, int direction)> neighbour;
+};
+
 class CollageNavigator {
  public:
   /// Draws the section inside the Collage window: the two parameter
   /// choices and the views. Returns the neighbour clicked (its parameter and step).
-  std::optional<std::pair<std::string, int>> build(CollagePanel& panel, ComponentLibrary& library,
+  std::optional<std::pair<std::string, int>> build(const NavigatedCollage& collage, ComponentLibrary& library,
                                                    engine::Context& gpu);
 
  private:
@@ -45,7 +53,7 @@ class CollageNavigator {
     int direction = 0;  // 0: the current collage
     std::optional<ThumbnailCells> cells;  // none: past the parameter's range
   };
-  void redraw(CollagePanel& panel, ComponentLibrary& library, engine::Context& gpu);
+  void redraw(const NavigatedCollage& collage, ComponentLibrary& library, engine::Context& gpu);
   [[nodiscard]] ThumbnailCells render(const CollageOutcome& outcome, ComponentLibrary& library, engine::Context& gpu);
 
   std::array<int, 2> chosen_{0, 1};  // into navigable_parameters()
