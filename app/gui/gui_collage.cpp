@@ -142,6 +142,10 @@ void CollagePanel::run(tools::PolygonMesh composition_mesh, ComponentLibrary& li
     if (labels_[c.label] && !(target_kind_ == CollageTargetKind::component && c.id == target_component_))
       request.components.push_back(c.id);
   if (request.components.empty()) throw std::runtime_error("no elements: tick at least one label that has components");
+  // Matching scores on every core by default; one is left to the UI thread,
+  // whose frames (lavapipe draws on the CPU) otherwise wait behind it.
+  const unsigned cores = std::thread::hardware_concurrency();
+  request.match.threads = cores > 1 ? cores - 1 : 1;
 
   cancel_ = false;
   finished_ = false;

@@ -48,16 +48,25 @@ ThumbnailCells CollageNavigator::render(const CollageOutcome& outcome, Component
   return make_thumbnail_cells(engine::decode_image((*maker_)(all)), kViewWidth, kViewHeight);
 }
 
-void CollageNavigator::redraw(const NavigatedCollage& collage, ComponentLibrary& library, engine::Context& gpu) {
-  views_.clear();
-  views_.push_back({"", 0, render(*collage.current, library, gpu)});
-  for (int slot : chosen_) {
-    const std::string& name = navigable_parameters()[std::size_t(slot)];
-    for (int direction : {-1, 1}) {
-      View view{name, direction, std::nullopt};
-      if (const auto outcome = collage.neighbour(name, direction)) view.cells = render(*outcome, library, gpu);
-      views_.push_back(std::move(view));
-    }
+void CollageNavigator::lay_out() {
+  std::vector<View> views{{"", 0, std::nullopt}};
+  for (int slot : chosen_)
+    for (int direction : {-1, 1}) views.push_back({navigable_parameters()[std::size_t(slot)], direction, std::nullopt});
+  for (std::size_t k = 0; k < views.size() && k < views_.size(); ++k)
+    if (views_[k].parameter == views[k].parameter) views[k].cells = std::move(views_[k].cells);
+  views_ = std::move(views);
+  next_redraw_ = 0;
+}
+
+void CollageNavigator::redraw_next(const NavigatedCollage& collage, ComponentLibrary& library, engine::Context& gpu) {
+  if (next_redraw_ >= views_.size()) return;
+  View& view = views_[next_redraw_++];
+  if (view.direction == 0) {
+    view.cells = render(*collage.current, library, gpu);
+  } else if (const auto outcome = collage.neighbour(view.parameter, view.direction)) {
+    view.cells = render(*outcome, library, gpu);
+  } else {
+    view.cells.reset();
   }
 }
 
@@ -80,10 +89,11 @@ std::optional<std::pair<std::string, int>> CollageNavigator::build(const Navigat
   for (const std::string& n : names) values.push_back(collage.parameter(n));
   const auto key = std::make_pair(collage.revision, values);
   if ((!shown_ || *shown_ != key || shown_choice_ != chosen_) && !ImGui::IsAnyItemActive()) {
-    redraw(collage, library, gpu);
+    lay_out();
     shown_ = key;
     shown_choice_ = chosen_;
   }
+  redraw_next(collage, library, gpu);
   std::optional<std::pair<std::string, int>> clicked;
   for (std::size_t k = 0; k < views_.size(); ++k) {
     const View& view = views_[k];

@@ -53,11 +53,16 @@ class CollageNavigator {
     int direction = 0;  // 0: the current collage
     std::optional<ThumbnailCells> cells;  // none: past the parameter's range
   };
-  void redraw(const NavigatedCollage& collage, ComponentLibrary& library, engine::Context& gpu);
+  /// The views for the chosen parameters, their images kept until redrawn.
+  void lay_out();
+  /// Draws the next view waiting, if any: one a frame, so that a new collage
+  /// (five offscreen renders) never holds up one frame.
+  void redraw_next(const NavigatedCollage& collage, ComponentLibrary& library, engine::Context& gpu);
   [[nodiscard]] ThumbnailCells render(const CollageOutcome& outcome, ComponentLibrary& library, engine::Context& gpu);
 
   std::array<int, 2> chosen_{0, 1};  // into navigable_parameters()
   std::vector<View> views_;
+  std::size_t next_redraw_ = 0;  // views_[next_redraw_...] are out of date
   // What the views show: the outcome's revision and the parameters they were stepped from.
   std::optional<std::pair<std::uint64_t, std::vector<double>>> shown_;
   std::array<int, 2> shown_choice_{-1, -1};

@@ -27,6 +27,21 @@ struct CollageSession::State {
   bool finish = true;
 };
 
+namespace {
+
+// The architectural finish on `result` when `on`; `ids` are the elements in
+// the matches' order, `meshes` their meshes by library id.
+std::optional<tools::FinishReport> finished(bool on, const std::vector<std::int64_t>& ids,
+                                            const std::map<std::int64_t, tools::PolygonMesh>& meshes,
+                                            const tools::CollageMatches& matches, tools::CollageResult& result) {
+  if (!on) return std::nullopt;
+  std::vector<tools::PolygonMesh> in_order;
+  for (std::int64_t id : ids) in_order.push_back(meshes.at(id));
+  return tools::finish_architectural(result, matches, in_order);
+}
+
+}  // namespace
+
 CollageSession::CollageSession(std::filesystem::path library_path) : state_(std::make_unique<State>()) {
   state_->library_path = std::move(library_path);
 }
@@ -127,12 +142,7 @@ CollageOutcome CollageSession::run(const CollageRequest& request, const tools::C
   }
   s.result = tools::assemble_collage(*s.matches, request.assembly, control);
   s.finish = request.finish;
-  std::optional<tools::FinishReport> finish;
-  if (request.finish) {
-    std::vector<tools::PolygonMesh> meshes;
-    for (std::int64_t id : s.library_ids) meshes.push_back(s.meshes.at(id));
-    finish = tools::finish_architectural(*s.result, *s.matches, meshes);
-  }
+  const std::optional<tools::FinishReport> finish = finished(s.finish, s.library_ids, s.meshes, *s.matches, *s.result);
   const bool reused = out.reassembled_only;
   out = outcome_of(*s.result, *s.matches, s.library_ids, finish ? &*finish : nullptr);
   out.reassembled_only = reused;
@@ -164,12 +174,7 @@ CollageOutcome CollageSession::adjust_region(const std::vector<std::size_t>& reg
   for (std::size_t k : keep) edit.keep.push_back(std::uint32_t(k));
   for (std::size_t k : disregard) edit.disregard.push_back(std::uint32_t(k));
   s.result = tools::recompute_region(*s.matches, *s.result, edit, control);
-  std::optional<tools::FinishReport> finish;
-  if (s.finish) {
-    std::vector<tools::PolygonMesh> meshes;
-    for (std::int64_t id : s.library_ids) meshes.push_back(s.meshes.at(id));
-    finish = tools::finish_architectural(*s.result, *s.matches, meshes);
-  }
+  const std::optional<tools::FinishReport> finish = finished(s.finish, s.library_ids, s.meshes, *s.matches, *s.result);
   return outcome_of(*s.result, *s.matches, s.library_ids, finish ? &*finish : nullptr);
 }
 
@@ -177,12 +182,7 @@ CollageOutcome CollageSession::reassemble(const tools::AssemblyParams& params, b
   State& s = *state_;
   if (!s.result || !s.matches) throw std::logic_error("collage: run it once before changing its parameters");
   tools::CollageResult result = tools::assemble_collage(*s.matches, params);
-  std::optional<tools::FinishReport> finish;
-  if (s.finish) {
-    std::vector<tools::PolygonMesh> meshes;
-    for (std::int64_t id : s.library_ids) meshes.push_back(s.meshes.at(id));
-    finish = tools::finish_architectural(result, *s.matches, meshes);
-  }
+  const std::optional<tools::FinishReport> finish = finished(s.finish, s.library_ids, s.meshes, *s.matches, result);
   CollageOutcome out = outcome_of(result, *s.matches, s.library_ids, finish ? &*finish : nullptr);
   out.reassembled_only = true;
   if (adopt) s.result = std::move(result);

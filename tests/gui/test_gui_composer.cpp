@@ -1123,7 +1123,8 @@ TEST(GuiComposer, CollageStylesInTheViewMenu) {
 // The collage is computed off the UI thread: while it runs the window keeps
 // drawing at its usual pace. What is asserted: the run spans many frames
 // (it is not computed inside one), and no frame while the worker is busy —
-// the result's arrival in the document included — takes more than 100 ms
+// the result's arrival in the document and the 8 frames after it, which
+// draw the parameter navigation's views, included — takes more than 100 ms
 // longer than the slowest frame of the same window, Collage window open,
 // before the run (the machine's own pace, so a slow machine is accounted for).
 TEST(GuiComposer, CollageRunKeepsTheWindowDrawing) {
@@ -1138,7 +1139,7 @@ TEST(GuiComposer, CollageRunKeepsTheWindowDrawing) {
                  "collage-param max-elements 8\n"
                  "wait 60\n"
                  "collage-run\ncollage-wait\n"
-                 "wait 10\nquit\n");
+                 "wait 12\nquit\n");
   ::unsetenv("ARCHCOLLAGE_FRAME_TIMES");
   if (HasFatalFailure()) return;
   std::ifstream in(times);
@@ -1147,12 +1148,15 @@ TEST(GuiComposer, CollageRunKeepsTheWindowDrawing) {
   double ms = 0;
   int flag = 0;
   bool seen_busy = false;
+  int after = 0;  // frames since the run ended: the neighbour views are drawn then
   for (int frame = 0; in >> ms >> flag; ++frame) {
     if (flag) {
       busy.push_back(ms);
       seen_busy = true;
     } else if (!seen_busy && frame >= 10) {  // the first frames build pipelines and fonts
       idle.push_back(ms);
+    } else if (seen_busy && after++ < 8) {
+      busy.push_back(ms);
     }
   }
   ASSERT_GE(idle.size(), 30u);
