@@ -304,7 +304,11 @@ CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> s
                                [this](const std::string& name, int direction) -> std::optional<CollageOutcome> {
                                  const auto params = stepped(name, direction);
                                  if (!params) return std::nullopt;
-                                 return neighbour(*params);
+                                 try {
+                                   return neighbour(*params);
+                                 } catch (const std::logic_error&) {
+                                   return std::nullopt;  // a cancelled run left no matches to re-assemble
+                                 }
                                }};
     asked.navigate = navigator_.build(navigated, library, gpu);
   }

@@ -1,11 +1,13 @@
 // The composer's Collage window (3D Collage, Gal et al., sections 4 and 6):
-// choose a target (the composition on screen, a library component, or a
-// massing typed in metres) and the elements (by label), set the
+// choose a target (the composition on screen, a library component, a
+// massing typed in metres, or a model file read on the worker thread) and
+// the elements (by label), set the
 // parameters, and Run: the collage is computed on a worker thread, with a
 // progress bar and Cancel, while the window keeps drawing; the result comes
 // back as instances of library components, in one undo step, replacing the
 // previous run's parts that were not kept. A placed part's other candidates
-// can be swapped in.
+// can be swapped in, and the collages with a parameter stepped down or up
+// (gui_collage_navigation.hpp) adopted.
 //
 // The panel owns the run (its thread and its CollageSession); the composer
 // owns the document and applies what the panel hands back.
