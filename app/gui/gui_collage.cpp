@@ -9,6 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "component_source.hpp"
 #include "composition_geometry.hpp"
 #include "tools/model_units.hpp"
 
@@ -39,12 +40,55 @@ void CollagePanel::set_label(const std::string& label, bool on) {
   labels_[label] = on;
 }
 
-void CollagePanel::set_parameter(const std::string& name, double value) {
+void CollagePanel::set_parameter(const std::string& name, double value) { set_collage_parameter(request_, name, value); }
+
+double CollagePanel::parameter(const std::string& name) const {
+  const tools::AssemblyParams& a = request_.assembly;
+  if (name == "alpha") return a.alpha;
+  if (name == "min-size") return a.min_size;
+  if (name == "visibility") return a.visibility;
+  if (name == "overlap") return a.overlap;
+  if (name == "coverage") return a.target_coverage;
+  if (name == "max-elements") return double(a.max_elements);
+  throw std::invalid_argument("'" + name + "' is not a collage parameter one can step (" + navigable_names() + ")");
+}
+
+std::optional<tools::AssemblyParams> CollagePanel::stepped(const std::string& name, int direction) const {
+  CollageRequest r = request_;
+  try {
+    set_collage_parameter(r, name, parameter(name) + direction * parameter_step(name));
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // past the parameter's range
+  }
+  return r.assembly;
+}
+
+CollageOutcome CollagePanel::navigate(const std::string& name, int direction) {
+  if (running()) throw std::logic_error("a collage is being computed");
+  if (!last_) throw std::logic_error("run the collage once before stepping its parameters");
+  const double from = parameter(name), to = from + direction * parameter_step(name);
+  try {
+    set_parameter(name, to);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(name + " cannot go " + (direction > 0 ? "up" : "down") + " from " +
+                                std::to_string(from) + ": " + e.what());
+  }
+  last_ = session_->reassemble(request_.assembly, true);
+  ++outcome_revision_;
+  return *last_;
+}
+
+CollageOutcome CollagePanel::neighbour(const tools::AssemblyParams& params) {
+  if (running()) throw std::logic_error("a collage is being computed");
+  return session_->reassemble(params, false);
+}
+
+void set_collage_parameter(CollageRequest& request, const std::string& name, double value) {
   auto share = [&](double& field) {
     if (!(value >= 0.0 && value <= 1.0)) throw std::invalid_argument(name + " is a share between 0 and 1");
     field = value;
   };
-  tools::AssemblyParams& a = request_.assembly;
+  tools::AssemblyParams& a = request.assembly;
   if (name == "alpha") {
     if (!(value >= 0.0) || !std::isfinite(value)) throw std::invalid_argument("alpha must be 0 or more");
     a.alpha = value;
@@ -61,9 +105,9 @@ void CollagePanel::set_parameter(const std::string& name, double value) {
     if (!(value >= 1.0 && value <= 1000.0)) throw std::invalid_argument("max-elements is 1 to 1000");
     a.max_elements = std::size_t(value);
   } else if (name == "upright") {
-    request_.match.mode = value != 0.0 ? tools::FrameMode::upright : tools::FrameMode::free;
+    request.match.mode = value != 0.0 ? tools::FrameMode::upright : tools::FrameMode::free;
   } else if (name == "finish") {
-    request_.finish = value != 0.0;
+    request.finish = value != 0.0;
   } else {
     throw std::invalid_argument("'" + name +
                                 "' is not a collage parameter (alpha, min-size, visibility, overlap, coverage, "
@@ -87,13 +131,21 @@ void CollagePanel::run(tools::PolygonMesh composition_mesh, ComponentLibrary& li
     case CollageTargetKind::massing:
       request.target = massing_mesh(massing_);
       break;
+    case CollageTargetKind::model_file:
+      if (target_file_.empty()) throw std::runtime_error("no model file chosen as the target");
+      break;  // read on the worker thread: a large file takes seconds
   }
-  ghost_ = request.target;
+  if (target_kind_ == CollageTargetKind::model_file) ghost_.reset();
+  else ghost_ = request.target;
   request.components.clear();
   for (const ComponentSummary& c : library.list())
     if (labels_[c.label] && !(target_kind_ == CollageTargetKind::component && c.id == target_component_))
       request.components.push_back(c.id);
   if (request.components.empty()) throw std::runtime_error("no elements: tick at least one label that has components");
+  // Matching scores on every core by default; one is left to the UI thread,
+  // whose frames (lavapipe draws on the CPU) otherwise wait behind it.
+  const unsigned cores = std::thread::hardware_concurrency();
+  request.match.threads = cores > 1 ? cores - 1 : 1;
 
   cancel_ = false;
   finished_ = false;
@@ -103,7 +155,9 @@ void CollagePanel::run(tools::PolygonMesh composition_mesh, ComponentLibrary& li
     fraction_ = 0.0;
     result_.reset();
   }
-  worker_ = std::thread([this, request = std::move(request)] {
+  std::filesystem::path model_file;
+  if (target_kind_ == CollageTargetKind::model_file) model_file = target_file_;
+  worker_ = std::thread([this, request = std::move(request), model_file]() mutable {
     Finished f;
     tools::CollageControl control;
     control.cancel = &cancel_;
@@ -114,6 +168,11 @@ void CollagePanel::run(tools::PolygonMesh composition_mesh, ComponentLibrary& li
       return !cancel_.load();
     };
     try {
+      if (!model_file.empty()) {
+        control.progress("reading " + model_file.filename().string(), 0.0);
+        request.target = load_component(model_file.string(), std::nullopt, FileUnits::metres).mesh;
+        f.target = request.target;
+      }
       f.outcome = session_->run(request, control);
     } catch (const tools::CollageCancelled&) {
       f.error = "cancelled";
@@ -140,7 +199,8 @@ std::optional<CollagePanel::Finished> CollagePanel::take_finished() {
   std::optional<Finished> f = std::move(result_);
   result_.reset();
   finished_ = false;
-  if (f && f->outcome) last_ = f->outcome;
+  if (f && f->target) ghost_ = std::move(f->target);
+  if (f && f->outcome) last_ = f->outcome, ++outcome_revision_;
   if (f) message_ = f->outcome ? std::to_string(f->outcome->parts.size()) + " parts, " +
                                      std::to_string(int(std::round(f->outcome->coverage * 100))) + "% of the target covered"
                                : f->error;
@@ -154,16 +214,19 @@ CollageOutcome CollagePanel::adjust_region(const std::vector<std::size_t>& regio
   for (const ComponentSummary& c : library.list())
     if (labels_[c.label]) elements.push_back(c.id);
   last_ = session_->adjust_region(region, keep, disregard, request_.assembly, elements);
+  ++outcome_revision_;
   return *last_;
 }
 
 CollageOutcome CollagePanel::swap(std::size_t part, std::size_t alternative) {
   if (running()) throw std::logic_error("a collage is being computed");
   last_ = session_->swap(part, alternative);
+  ++outcome_revision_;
   return *last_;
 }
 
-CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> selected_part, ComponentLibrary& library) {
+CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> selected_part, ComponentLibrary& library,
+                                        engine::Context& gpu) {
   Asked asked;
   ImGui::SetNextWindowPos({290, 40}, ImGuiCond_FirstUseEver);
   // End() runs however the body leaves (an exception from the library included).
@@ -177,6 +240,8 @@ CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> s
   ImGui::RadioButton("Composition", &kind, int(CollageTargetKind::composition));
   ImGui::SameLine();
   ImGui::RadioButton("Component", &kind, int(CollageTargetKind::component));
+  ImGui::SameLine();
+  ImGui::RadioButton("Model file", &kind, int(CollageTargetKind::model_file));
   target_kind_ = CollageTargetKind(kind);
   if (target_kind_ == CollageTargetKind::massing) {
     ImGui::TextDisabled("boxes W x D x H [at X,Z], metres, ';' between");
@@ -191,6 +256,11 @@ CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> s
   } else if (target_kind_ == CollageTargetKind::component) {
     int id = int(target_component_);
     if (ImGui::InputInt("component id", &id)) target_component_ = std::max(0, id);
+  } else if (target_kind_ == CollageTargetKind::model_file) {
+    if (ImGui::Button("Choose...")) asked.choose_model_file = true;
+    ImGui::SameLine();
+    ImGui::TextUnformatted(target_file_.empty() ? "(no file)" : target_file_.filename().string().c_str());
+    if (!target_file_.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", target_file_.string().c_str());
   }
 
   ImGui::Separator();
@@ -228,6 +298,20 @@ CollagePanel::Asked CollagePanel::build(bool* open, std::optional<std::size_t> s
     asked.run = true;
   }
   if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
+  if (!running()) {
+    NavigatedCollage navigated{last_ ? &*last_ : nullptr, outcome_revision_,
+                               [this](const std::string& name) { return parameter(name); },
+                               [this](const std::string& name, int direction) -> std::optional<CollageOutcome> {
+                                 const auto params = stepped(name, direction);
+                                 if (!params) return std::nullopt;
+                                 try {
+                                   return neighbour(*params);
+                                 } catch (const std::logic_error&) {
+                                   return std::nullopt;  // a cancelled run left no matches to re-assemble
+                                 }
+                               }};
+    asked.navigate = navigator_.build(navigated, library, gpu);
+  }
 
   if (last_ && selected_part && *selected_part < last_->parts.size()) {
     ImGui::Separator();
@@ -390,6 +474,13 @@ void CollageTool::apply(const CollageOutcome& outcome, bool whole, const std::st
                 false);
 }
 
+void CollageTool::navigate(const std::string& name, int direction) {
+  if (!panel_) throw std::runtime_error("run the collage once before stepping its parameters");
+  const CollageOutcome outcome = panel_->navigate(name, direction);
+  apply(outcome, false, "Collage " + name + (direction > 0 ? " up" : " down") + " (" +
+                            std::to_string(outcome.parts.size()) + " parts)");
+}
+
 void CollageTool::swap(InstanceId id, std::size_t alternative) {
   const auto index = part_index(id);
   if (!index || !panel_) throw std::runtime_error("instance " + std::to_string(id) + " is not a part of the last collage");
@@ -412,16 +503,19 @@ void CollageTool::swap(InstanceId id, std::size_t alternative) {
   tools_.apply(command);
 }
 
-void CollageTool::build(std::optional<InstanceId> selected) {
-  if (!open_ || !panel_) return;
+bool CollageTool::build(std::optional<InstanceId> selected) {
+  if (!open_ || !panel_) return false;
   std::optional<std::size_t> part;
   if (selected) part = part_index(*selected);
-  const CollagePanel::Asked asked = panel_->build(&open_, part, tools_.library);
+  const CollagePanel::Asked asked = panel_->build(&open_, part, tools_.library, tools_.gpu);
   if (asked.run) run();
-  if (!selected) return;
-  if (asked.swap_alternative) swap(*selected, *asked.swap_alternative);
-  if (asked.keep) keep(*selected);
-  if (asked.adjust || asked.disregard) adjust_region(*selected, asked.disregard);
+  if (asked.navigate) navigate(asked.navigate->first, asked.navigate->second);
+  if (selected) {
+    if (asked.swap_alternative) swap(*selected, *asked.swap_alternative);
+    if (asked.keep) keep(*selected);
+    if (asked.adjust || asked.disregard) adjust_region(*selected, asked.disregard);
+  }
+  return asked.choose_model_file;
 }
 
 void CollageTool::add_ghost(engine::Scene& scene, tools::Aabb& all) const {

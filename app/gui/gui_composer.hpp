@@ -61,7 +61,8 @@ class Composer {
   [[nodiscard]] bool asking_to_discard() const { return files_.asking_to_discard(); }
   void open(const std::filesystem::path& path);
   /// The file panel (gui_file_browser.hpp) as File > Open, Save as and
-  /// Export bring it up: `purpose` is "open", "save" or "export".
+  /// Export bring it up: `purpose` is "open", "save" or "export"; the
+  /// Collage window's "Choose..." brings it up for "collage-target".
   void ask_for_path(const std::string& purpose);
   /// The file panel while it is up (for scripts: a click on an entry), else null.
   [[nodiscard]] FileBrowser* file_browser() { return files_.browser(); }
@@ -84,6 +85,8 @@ class Composer {
   /// \throw std::runtime_error when a run is going or there is no target or element.
   void run_collage() { collage_.run(); }
   [[nodiscard]] bool collage_running() const { return collage_.running(); }
+  /// A run is going or its result is not yet in the document.
+  [[nodiscard]] bool collage_busy() const { return collage_.busy(); }
   /// Per frame: puts a finished run's parts into the document (one undo
   /// step, replacing the previous run's parts not kept) or reports its error.
   /// Returns true when a run ended this frame.
@@ -96,6 +99,8 @@ class Composer {
   void adjust_collage_region(InstanceId id, bool disregard) { collage_.adjust_region(id, disregard); }
   /// Replaces the collage part `id` by alternative `alternative` of its spot (one undo step).
   void swap_collage_part(InstanceId id, std::size_t alternative) { collage_.swap(id, alternative); }
+  /// The parameter navigation: adopts the neighbour with `name` one step up (1) or down (-1). One undo step.
+  void navigate_collage(const std::string& name, int direction) { collage_.navigate(name, direction); }
   /// The Segment window (gui_segment.hpp), opened: cut a model file into library components.
   SegmentPanel& segment_panel();
   /// The Segment window if it is open, else null (opens nothing).

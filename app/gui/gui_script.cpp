@@ -165,11 +165,14 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
         panel.set_target(CollageTargetKind::massing);
       } else if (w[1] == "composition") {
         panel.set_target(CollageTargetKind::composition);
+      } else if (w[1] == "file" && w.size() == 3) {
+        panel.set_target_file(w[2]);
+        panel.set_target(CollageTargetKind::model_file);
       } else if (w[1] == "component" && w.size() == 3) {
         panel.set_target_component(whole(line, 2, 0, kLargestWhole, "a component id"));
         panel.set_target(CollageTargetKind::component);
       } else {
-        throw std::runtime_error("collage-target massing BOXES | composition | component ID");
+        throw std::runtime_error("collage-target massing BOXES | composition | component ID | file PATH");
       }
     } else if (a == "collage-elements") {
       CollagePanel& panel = composer.collage_panel();
@@ -186,6 +189,10 @@ bool ScriptRunner::step(Composer& composer, engine::Window& window) {
       const auto style = engine::parse_render_style(w[1]);
       if (!style) throw std::runtime_error("style is standard, back-to-front or depth-darkening");
       composer.set_render_style(*style);
+    }
+    else if (a == "collage-navigate") {
+      if (w[2] != "up" && w[2] != "down") throw std::runtime_error("collage-navigate PARAMETER up|down");
+      composer.navigate_collage(w[1], w[2] == "up" ? 1 : -1);
     }
     else if (a == "collage-adjust") composer.adjust_collage_region(id_at(line, 1, composer), false);
     else if (a == "collage-disregard") composer.adjust_collage_region(id_at(line, 1, composer), true);

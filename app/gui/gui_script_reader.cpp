@@ -24,7 +24,7 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& actions() {
       {"recover", {0, 0}}, {"decline-recovery", {0, 0}},
       {"collage-target", {1, 12}}, {"collage-elements", {1, 4}}, {"collage-param", {2, 2}}, {"collage-run", {0, 0}},
       {"collage-wait", {0, 0}}, {"collage-cancel", {0, 0}}, {"collage-keep", {0, 1}}, {"collage-swap", {1, 2}},
-      {"collage-adjust", {0, 1}}, {"collage-disregard", {0, 1}}, {"style", {1, 1}},
+      {"collage-adjust", {0, 1}}, {"collage-navigate", {2, 2}}, {"collage-disregard", {0, 1}}, {"style", {1, 1}},
   };
   return all;
 }
