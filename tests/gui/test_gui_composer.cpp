@@ -1209,6 +1209,19 @@ TEST(GuiComposer, CollageOfAModelFileChosenInTheFilePanel) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("broken.obj"), std::string::npos) << "the error does not name the file: " << r.err;
   EXPECT_TRUE(app::load_composition(bad).instances().empty());
+
+  // A file that crashes Assimp's COLLADA reader: the worker dies, the
+  // composer says so naming the file and goes on (it saves and quits).
+  write(dir / "targets" / "houses.dae", testsupport::kCrashingCollada);
+  const auto after_crash = dir / "after_crash.archcollage";
+  write(dir / "crash.txt", "collage-target file " + (dir / "targets" / "houses.dae").string() +
+                               "\ncollage-run\ncollage-wait\nsave " + after_crash.string() + "\nquit\n");
+  const auto crashed = run(gui(dir / "crash.txt", dir / "crash.png"), dir);
+  EXPECT_EQ(crashed.exit_code, 0) << crashed.err;
+  EXPECT_NE(crashed.err.find("houses.dae"), std::string::npos) << crashed.err;
+  EXPECT_TRUE(crashed.err.find("crashed") != std::string::npos || crashed.err.find("cannot be read") != std::string::npos)
+      << crashed.err;
+  EXPECT_TRUE(app::load_composition(after_crash).instances().empty());
 }
 
 // The parameter navigation (3D Collage, Figure 4): adopting the neighbour
