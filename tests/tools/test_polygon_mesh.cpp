@@ -175,15 +175,19 @@ TEST(PolygonMesh, TrustedBulkWriteGivesTheAddFaceMeshAndIsCheckedInDebugBuilds) 
   for (PolygonMesh::Index f = 0; f < m.face_count(); ++f) EXPECT_EQ(m.valence(f), reference.valence(f));
   EXPECT_NEAR(m.face_area(0) + m.face_area(1), 1.5, 1e-15);
 
-  PolygonMesh bad;
-  auto rows = write_square_and_triangle(bad, false);
-  rows.corners[5] = 9;  // no such vertex
+  // The same bad rows (a corner naming no vertex), written afresh for each
+  // check: a failed check clears the mesh.
+  auto bad_rows = [](PolygonMesh& bad) { write_square_and_triangle(bad, false).corners[5] = 9; };
 #ifdef NDEBUG
   std::cout << "[   NOTE   ] release build: trusted rows are not validated (the debug/sanitize run checks that)\n";
 #else
-  EXPECT_THROW(bad.finish_bulk_write(PolygonMesh::BulkCheck::trusted), std::invalid_argument);
+  PolygonMesh trusted;
+  bad_rows(trusted);
+  EXPECT_THROW(trusted.finish_bulk_write(PolygonMesh::BulkCheck::trusted), std::invalid_argument);
 #endif
-  EXPECT_THROW(bad.finish_bulk_write(PolygonMesh::BulkCheck::checked), std::invalid_argument);
+  PolygonMesh checked;
+  bad_rows(checked);
+  EXPECT_THROW(checked.finish_bulk_write(PolygonMesh::BulkCheck::checked), std::invalid_argument);
 }
 
 // 32-bit indices: the room check every growth path asks (a mesh of 2^32
