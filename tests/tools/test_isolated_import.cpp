@@ -28,6 +28,10 @@ class IsolatedImport : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override { ::setenv("ARCHCOLLAGE_IMPORT_SPAWN_FROM", GetParam(), 1); }
   void TearDown() override { ::unsetenv("ARCHCOLLAGE_IMPORT_SPAWN_FROM"); }
+  // A folder of this run's own: the two runs of a test go in parallel under ctest.
+  [[nodiscard]] fs::path scratch(const std::string& name) const {
+    return testsupport::scratch_dir(name + (GetParam()[0] == '0' ? "_spawned" : "_forked"));
+  }
 };
 
 }  // namespace
@@ -42,7 +46,7 @@ TEST(IsolatedImportWorker, TheWorkerProgramIsBuiltBesideTheTests) {
 }
 
 TEST_P(IsolatedImport, AReaderThatCrashesGivesAnErrorNamingTheFile) {
-  const auto dir = testsupport::scratch_dir("isolated_crash");
+  const auto dir = scratch("isolated_crash");
   const auto dae = write_text(dir / "houses.dae", testsupport::kCrashingCollada);
   try {
     (void)tools::import_mesh_isolated(dae);
@@ -56,7 +60,7 @@ TEST_P(IsolatedImport, AReaderThatCrashesGivesAnErrorNamingTheFile) {
 }
 
 TEST_P(IsolatedImport, AReaderThatNeverFinishesIsStoppedAtTheLimit) {
-  const auto dir = testsupport::scratch_dir("isolated_hang");
+  const auto dir = scratch("isolated_hang");
   // A PLY header that ends mid-line: Assimp 5.2's reader loops forever.
   const auto ply = write_text(dir / "cut-short.ply",
                               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
@@ -74,7 +78,7 @@ TEST_P(IsolatedImport, AReaderThatNeverFinishesIsStoppedAtTheLimit) {
 }
 
 TEST_P(IsolatedImport, AGoodModelComesBackWholeWithItsTexturesAndReport) {
-  const auto dir = testsupport::scratch_dir("isolated_good");
+  const auto dir = scratch("isolated_good");
   const auto png = testsupport::png_bytes(3, 2, 0x336699ffu);
   testsupport::write_bytes(dir / "brick.png", png);
   write_text(dir / "m.mtl", "newmtl brick\nKd 0.5 0.25 0.125\nmap_Kd brick.png\nnewmtl glass\nmap_Kd missing.png\n");
@@ -98,7 +102,7 @@ TEST_P(IsolatedImport, AGoodModelComesBackWholeWithItsTexturesAndReport) {
 }
 
 TEST_P(IsolatedImport, ErrorsOfTheImporterPassThrough) {
-  const auto dir = testsupport::scratch_dir("isolated_errors");
+  const auto dir = scratch("isolated_errors");
   EXPECT_THROW((void)tools::import_mesh_isolated(dir / "absent.obj"), tools::MeshIoError);
   const auto nan = write_text(dir / "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
   try {
@@ -111,7 +115,7 @@ TEST_P(IsolatedImport, ErrorsOfTheImporterPassThrough) {
 
 #if !defined(__SANITIZE_ADDRESS__)
 TEST_P(IsolatedImport, AnImportPastTheMemoryLimitFailsAndTheCallerCarriesOn) {
-  const auto dir = testsupport::scratch_dir("isolated_memory");
+  const auto dir = scratch("isolated_memory");
   // 400,000 triangles: far more than 24 MiB of new address space holds once
   // Assimp and the importer have their copies.
   std::ofstream out(dir / "big.obj");
@@ -128,7 +132,7 @@ TEST_P(IsolatedImport, AnImportPastTheMemoryLimitFailsAndTheCallerCarriesOn) {
 
 // The options reach the worker, forked or started as a program.
 TEST_P(IsolatedImport, TheImportOptionsReachTheWorker) {
-  const auto dir = testsupport::scratch_dir(std::string("isolated_options_") + (GetParam()[0] == '0' ? "spawned" : "forked"));
+  const auto dir = scratch("isolated_options");
   const auto obj = write_text(dir / "cube.obj",
                               "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
                               "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
